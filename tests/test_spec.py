@@ -5,7 +5,7 @@ from hypothesis import strategies as st
 
 from lgmodels import cli
 from lgmodels.spec import SpecError, parse, quantity, run_spec
-from lgmodels.papers.quoted import data_dir
+from lgmodels.paths import data_dir
 
 EXAMPLES = sorted((data_dir() / "examples").glob("*.toml"))
 LINEAR = """

@@ -2,21 +2,17 @@
 
 from __future__ import annotations
 
-import os
 from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
 
+from lgmodels.paths import data_dir
 from lgmodels.units import SI_UNIT, to_si
 
 REQUIRED = ("key", "item", "quantity", "value", "unit")
 
 
-def data_dir() -> Path:
-    """The ``data/`` folder: ``$LGMODELS_DATA`` or the repository's (editable install)."""
-    env = os.environ.get("LGMODELS_DATA")
-    return Path(env) if env else Path(__file__).resolve().parents[2] / "data"
 
 
 def load_table(seed: str, name: str) -> pd.DataFrame:

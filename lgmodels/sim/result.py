@@ -1,10 +1,90 @@
-"""Pieces shared by the simulation results: events and the energy audit."""
+"""Pieces shared by the simulation results: the result protocol, peaks, events, the energy audit.
+
+Every simulation returns an object satisfying :class:`SimulationResult`
+(python-control's ``TimeResponseData`` is the model): its time series as a
+DataFrame with unit-suffixed columns, named peaks, events, an energy audit and
+a figure. Peak and event code lives here, once.
+"""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Protocol, runtime_checkable
 
 import numpy as np
+
+__all__ = ["Event", "Peak", "EnergyAudit", "SimulationResult", "peak_of"]
+
+
+@dataclass(frozen=True)
+class Peak:
+    """The largest value of a series: ``value`` [``unit``] at ``time`` [s]."""
+
+    name: str
+    value: float
+    time: float
+    unit: str
+
+    def __str__(self) -> str:
+        return f"{self.name:<22s} {self.value:12.5g} {self.unit:<6s} at t = {self.time:.4f} s"
+
+
+def peak_of(name: str, time, series, unit: str, *, absolute: bool = False) -> Peak:
+    """The peak of ``series`` over ``time`` [s], refined between samples.
+
+    The grid maximum is refined by the parabola through it and its two
+    neighbours (exact for a smooth maximum to third order in the step), so the
+    peak time is not quantised to the output step.
+
+    Parameters
+    ----------
+    name : str  what the peak is; time : array [s]; series : array [unit]
+    unit : str  unit of ``series``
+    absolute : bool  peak of ``|series|`` instead of ``series``
+    """
+    t = np.asarray(time, dtype=float)
+    y = np.abs(np.asarray(series, dtype=float)) if absolute else np.asarray(series, dtype=float)
+    if t.shape != y.shape or t.size == 0:
+        raise ValueError(f"peak_of({name!r}): time and series must be equal, non-empty arrays")
+    i = int(np.argmax(y))
+    if 0 < i < y.size - 1:
+        t0, t1, t2 = t[i - 1:i + 2]
+        y0, y1, y2 = y[i - 1:i + 2]
+        denom = (t0 - t1) * (t0 - t2) * (t1 - t2)
+        if denom != 0.0:
+            a = (t2 * (y1 - y0) + t1 * (y0 - y2) + t0 * (y2 - y1)) / denom
+            b = (t2**2 * (y0 - y1) + t1**2 * (y2 - y0) + t0**2 * (y1 - y2)) / denom
+            if a < 0.0:
+                tv = -b / (2.0 * a)
+                if t0 <= tv <= t2:
+                    c = y1 - a * t1**2 - b * t1
+                    return Peak(name, float(max(y1, a * tv**2 + b * tv + c)), float(tv), unit)
+    return Peak(name, float(y[i]), float(t[i]), unit)
+
+
+@runtime_checkable
+class SimulationResult(Protocol):
+    """What every simulation returns."""
+
+    time: np.ndarray
+
+    @property
+    def peaks(self) -> dict:
+        """Named :class:`Peak` values of the run."""
+
+    @property
+    def events(self) -> list:
+        """:class:`Event` list in time order (touchdown, bottoming, ...)."""
+
+    @property
+    def audit(self) -> "EnergyAudit":
+        """The run's :class:`EnergyAudit`."""
+
+    def to_dataframe(self):
+        """Time series as a DataFrame with unit-suffixed columns (``stroke_m``, ``force_N``)."""
+
+    def plot(self, *args, **kwargs):
+        """A matplotlib figure of the run."""
 
 
 @dataclass(frozen=True)
