@@ -1,11 +1,16 @@
-"""Figures of the simulation results (the only library module importing matplotlib)."""
+"""Figures of the simulation results and the robust record (the only library module importing matplotlib).
+
+matplotlib picks its own backend: Agg on a machine without a screen, the inline
+backend in a notebook kernel, so the committed notebooks show every figure.
+"""
 
 from __future__ import annotations
 
-import matplotlib
+import math
 
-matplotlib.use("Agg", force=False)
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
+
+__all__ = ["plot_drop", "plot_tornado", "mark_paper_value", "save"]
 
 
 def plot_drop(result, axes=None, label=None):
@@ -44,7 +49,91 @@ def plot_drop(result, axes=None, label=None):
     return fig
 
 
+def mark_paper_value(ax, *, x=None, y=None, label: str, scale: float = 1.0, **style):
+    """Mark a value the paper quotes on ``ax``: a point at (x, y), or a line at x or y.
+
+    Parameters
+    ----------
+    ax : matplotlib axes
+    x, y : float  the paper's value(s) in SI; a point when both are given
+    label : str  legend text (say where the paper gives it)
+    scale : float  factor from SI to the axis unit, applied to ``y`` (1e-3 for kN)
+    """
+    style = {"color": "crimson", **style}
+    if x is not None and y is not None:
+        ax.plot([x], [y * scale], marker=style.pop("marker", "D"), ls="none", label=label, **style)
+    elif y is not None:
+        ax.axhline(y * scale, ls=style.pop("ls", "--"), label=label, **style)
+    elif x is not None:
+        ax.axvline(x, ls=style.pop("ls", "--"), label=label, **style)
+    else:
+        raise ValueError("mark_paper_value: give x, y or both")
+
+
+def _scaled(row) -> tuple[float, str]:
+    """A display factor and unit for a row's values (kN for N, MPa for Pa, mm for m)."""
+    unit = str(row["unit"])
+    scale_of = {"N": (1e-3, "kN"), "Pa": (1e-6, "MPa"), "m": (1e3, "mm"), "N m": (1e-3, "kN m"),
+                "J": (1e-3, "kJ")}
+    scale, shown = scale_of.get(unit, (1.0, unit))
+    if unit == "m" and abs(row["paper"]) >= 2.0:
+        scale, shown = 1.0, "m"
+    return scale, shown
+
+
+def plot_tornado(robust, row_ids: list, *, top: int = 6):
+    """One tornado chart per record row: the row's model value at each assumption's low and high.
+
+    Each bar spans the model value with one assumption at its low and at its high
+    (the others nominal), largest span on top; the nominal model value, the paper
+    value and the criterion's pass region are drawn behind.
+
+    Parameters
+    ----------
+    robust : RobustRecord
+    row_ids : list of str  the rows to draw
+    top : int  assumptions shown per row (largest spans)
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    if not row_ids:
+        raise ValueError("plot_tornado: no rows to draw")
+    cols = 2 if len(row_ids) > 1 else 1
+    nrows = math.ceil(len(row_ids) / cols)
+    fig, axes = plt.subplots(nrows, cols, figsize=(6.5 * cols, 2.3 * nrows + 0.4),
+                             constrained_layout=True, squeeze=False)
+    for ax in axes.ravel()[len(row_ids):]:
+        ax.set_visible(False)
+    for ax, row_id in zip(axes.ravel(), row_ids):
+        row = robust.record.row(row_id)
+        crit = robust.record.criteria[row_id]
+        scale, unit = _scaled(row)
+        oat = robust.tornado(row_id).head(top).iloc[::-1]
+        nominal = row["model"] * scale
+        for i, (_, r) in enumerate(oat.iterrows()):
+            lo, hi = r["model_at_low"] * scale, r["model_at_high"] * scale
+            ax.barh(i, hi - nominal, left=nominal, color="tab:orange", alpha=0.8)
+            ax.barh(i, lo - nominal, left=nominal, color="tab:blue", alpha=0.8)
+        ax.set_yticks(range(len(oat)), [f"{a}" for a in oat["assumption"]], fontsize=7)
+        paper = row["paper"] * scale
+        allowed = (crit.tolerance if crit.absolute else crit.tolerance * abs(row["paper"])) * scale
+        band = {"within": (paper - allowed, paper + allowed),
+                "at most": (ax.get_xlim()[0], paper + allowed),
+                "at least": (paper - allowed, ax.get_xlim()[1])}[crit.check]
+        ax.axvspan(*band, color="green", alpha=0.12, label="passes")
+        ax.axvline(paper, color="crimson", ls="--", label="paper")
+        ax.axvline(nominal, color="k", lw=0.8, label="model (nominal)")
+        ax.set_title(f"{row['quantity'][:60]} [{row['status']}]", fontsize=8)
+        ax.set_xlabel(f"[{unit}]  blue: assumption low, orange: high", fontsize=7)
+        ax.tick_params(labelsize=7)
+    axes.ravel()[0].legend(fontsize=7, loc="best")
+    return fig
+
+
 def save(fig, path):
-    """Save ``fig`` as PNG at ``path`` and close it."""
+    """Save ``fig`` as PNG at ``path``; close it unless a notebook will show it inline."""
     fig.savefig(path, dpi=110)
-    plt.close(fig)
+    if "inline" not in plt.get_backend():
+        plt.close(fig)

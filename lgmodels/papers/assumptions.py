@@ -1,19 +1,95 @@
-"""Base of every study's ``Assumptions``: the inputs a paper does not give, with reasons."""
+"""Base of every study's ``Assumptions``: the inputs a paper does not give, with reasons and ranges.
+
+Each study's ``Assumptions`` is a frozen dataclass whose class has a ``REASONS``
+dict (why the nominal value) and a ``RANGES`` dict (the plausible range of an
+assumption and where that range comes from), fixed before any sensitivity run.
+A range is a :class:`Range` or the shorthand ``(low, high, source)``.
+"""
 
 from __future__ import annotations
 
 import dataclasses
+import math
+from dataclasses import dataclass
+
+__all__ = ["Range", "AssumptionSet"]
+
+
+@dataclass(frozen=True)
+class Range:
+    """The plausible range of one assumption.
+
+    Parameters
+    ----------
+    low, high : float [unit of the assumption]  plausible extremes, ``low <= high``
+    source : str  where the range comes from (a handbook, the paper's own text, a reading)
+    levels : tuple of float, optional  the only admissible values (a discrete choice, such as
+        two readings of the paper); a Latin hypercube then picks among them
+    unit : str  unit of the assumption, for messages and tables
+    """
+
+    low: float
+    high: float
+    source: str
+    levels: tuple | None = None
+    unit: str = ""
+
+    def __post_init__(self):
+        if not (math.isfinite(self.low) and math.isfinite(self.high)) or self.low > self.high:
+            raise ValueError(f"range ({self.low!r}, {self.high!r}) [{self.unit}] must be finite "
+                             "with low <= high")
+        if not self.source.strip():
+            raise ValueError("a range needs its source or reasoning")
+        if self.levels is not None and (min(self.levels) != self.low
+                                        or max(self.levels) != self.high):
+            raise ValueError(f"levels {self.levels!r} must span low..high")
+
+    def pick(self, fraction: float) -> float:
+        """The value at ``fraction`` in [0, 1] of the range (the nearest level if discrete)."""
+        if self.levels is not None:
+            levels = sorted(self.levels)
+            return float(levels[min(int(fraction * len(levels)), len(levels) - 1)])
+        return float(self.low + fraction * (self.high - self.low))
 
 
 class AssumptionSet:
-    """Mixin for a frozen dataclass of assumptions whose class has a ``REASONS`` dict."""
+    """Mixin for a frozen dataclass of assumptions with ``REASONS`` and ``RANGES`` dicts."""
 
     REASONS: dict = {}
+    RANGES: dict = {}
+
+    @classmethod
+    def ranges(cls) -> dict[str, Range]:
+        """Every ranged assumption as ``{name: Range}``, checked against the fields.
+
+        Raises
+        ------
+        ValueError  if a range names no field, or the class default lies outside its range
+        """
+        fields = {f.name: f for f in dataclasses.fields(cls)}
+        out = {}
+        for name, spec in cls.RANGES.items():
+            if name not in fields:
+                raise ValueError(f"{cls.__qualname__}.RANGES names {name!r}, which is no assumption")
+            rng = spec if isinstance(spec, Range) else Range(*spec)
+            default = fields[name].default
+            if isinstance(default, (int, float)) and not rng.low <= default <= rng.high:
+                raise ValueError(f"{cls.__qualname__}.{name} = {default!r} lies outside its range "
+                                 f"({rng.low!r}, {rng.high!r})")
+            out[name] = rng
+        return out
 
     def table(self):
-        """The assumptions as a DataFrame (assumption, value, reason)."""
+        """The assumptions as a DataFrame (assumption, value, low, high, source, reason)."""
         import pandas as pd
 
-        return pd.DataFrame([{"assumption": f.name, "value": getattr(self, f.name),
-                              "reason": self.REASONS[f.name]}
-                             for f in dataclasses.fields(self)])
+        ranges = self.ranges()
+        rows = []
+        for f in dataclasses.fields(self):
+            rng = ranges.get(f.name)
+            rows.append({"assumption": f.name, "value": getattr(self, f.name),
+                         "low": rng.low if rng else math.nan,
+                         "high": rng.high if rng else math.nan,
+                         "source": rng.source if rng else "",
+                         "reason": self.REASONS[f.name]})
+        return pd.DataFrame(rows)

@@ -1,0 +1,244 @@
+"""Verdicts that survive their assumptions: each record row across the plausible assumptions.
+
+A study gives a function ``build(assumptions) -> ReproductionRecord`` that runs
+everything its record needs at one assumption set, calibrations included (a
+calibrated parameter is re-fitted inside each scenario: calibration is part of
+the model). :func:`evaluate` runs it at the nominal assumptions and at every
+scenario of :func:`scenario_design` (each ranged assumption at its low and high
+with the others nominal, plus a seeded Latin hypercube over all of them) through
+the Dask sweep, then fills each row's ``model_low``/``model_high`` (the range over
+all scenarios), ``status`` and ``deciding_assumption`` (DESIGN.md):
+
+- ``reproduced``: the criterion passes in every scenario;
+- ``depends``: it passes in some and fails in others;
+- ``differs``: it fails in every scenario;
+- ``not reproducible``: no model value (the row's note says which data are missing).
+
+The ranges and the criteria are fixed before this runs; nothing here is tuned
+to a verdict, and nothing is cached.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+from scipy.stats import qmc
+
+from lgmodels.record import ReproductionRecord
+
+__all__ = ["scenario_design", "evaluate", "RobustRecord", "NOMINAL"]
+
+NOMINAL = "nominal"
+#: prefix of a record row's column in the scenario table (keeps row ids apart from inputs)
+ROW = "row:"
+
+
+def scenario_design(assumptions, *, lhs: int, seed: int) -> pd.DataFrame:
+    """The scenarios of a sensitivity study of ``assumptions``.
+
+    Parameters
+    ----------
+    assumptions : AssumptionSet dataclass  the nominal assumptions (its class's ``RANGES``)
+    lhs : int  size of the seeded Latin hypercube over every ranged assumption (0: none)
+    seed : int  seed of the hypercube
+
+    Returns
+    -------
+    DataFrame  ``run``, ``varied`` (``low:<name>``, ``high:<name>``, ``lhs:<i>``) and one
+    column per ranged assumption
+    """
+    ranges = type(assumptions).ranges()
+    if not ranges:
+        raise ValueError(f"{type(assumptions).__qualname__} has no RANGES: nothing to vary")
+    if int(lhs) != lhs or lhs < 0:
+        raise ValueError(f"lhs = {lhs!r} [-] must be a whole number >= 0")
+    nominal = {name: getattr(assumptions, name) for name in ranges}
+    rows = []
+    for name, rng in ranges.items():
+        for side, value in (("low", rng.low), ("high", rng.high)):
+            if value != nominal[name]:
+                rows.append({**nominal, name: value, "varied": f"{side}:{name}"})
+    if lhs:
+        unit = qmc.LatinHypercube(d=len(ranges), rng=np.random.default_rng(seed)).random(int(lhs))
+        for i, fractions in enumerate(unit):
+            values = {name: rng.pick(f) for (name, rng), f in zip(ranges.items(), fractions)}
+            rows.append({**values, "varied": f"lhs:{i}"})
+    design = pd.DataFrame(rows, columns=[*ranges, "varied"])
+    design.insert(0, "run", np.arange(len(design)))
+    return design
+
+
+def _typed(assumptions, values: dict) -> dict:
+    """``values`` cast to the type of each field's nominal value (an int stays an int)."""
+    return {k: type(getattr(assumptions, k))(v) if isinstance(getattr(assumptions, k), int)
+            and not isinstance(getattr(assumptions, k), bool) else v for k, v in values.items()}
+
+
+def _run_scenario(build, nominal, **values) -> dict:
+    """Model values of every row of ``build`` at ``nominal`` with ``values`` replaced."""
+    scenario = dataclasses.replace(nominal, **_typed(nominal, values))
+    return {f"{ROW}{k}": v for k, v in build(scenario).model_values().items()}
+
+
+def evaluate(build, assumptions, *, lhs: int, seed: int, scheduler: str | None = None,
+             progress: bool = False) -> "RobustRecord":
+    """The record of ``build`` at ``assumptions`` with every row judged across the scenarios.
+
+    Parameters
+    ----------
+    build : callable  top-level function ``build(assumptions) -> ReproductionRecord``
+    assumptions : AssumptionSet dataclass  the nominal assumptions
+    lhs : int  Latin-hypercube size (state it in the notebook); seed : int  its seed
+    scheduler : str, optional  passed to :func:`lgmodels.sweep.run_sweep`
+    progress : bool  show the sweep's progress bar
+
+    Returns
+    -------
+    RobustRecord
+    """
+    from lgmodels.sweep import run_sweep
+
+    record = build(assumptions)
+    design = scenario_design(assumptions, lhs=lhs, seed=seed)
+    sweep = run_sweep(functools.partial(_run_scenario, build, assumptions), design,
+                      scheduler=scheduler, progress=progress)
+    robust = RobustRecord(record, sweep.table, type(assumptions).ranges(), assumptions)
+    robust.judge()
+    return robust
+
+
+@dataclass
+class RobustRecord:
+    """A study's record with its rows judged across the assumption scenarios.
+
+    ``scenarios`` holds one row per scenario: the design (``varied`` and the
+    assumption values), ``status``/``error`` of the run, and one column per record
+    row (``row_id``) with that row's model value in the scenario.
+    """
+
+    record: ReproductionRecord
+    scenarios: pd.DataFrame
+    ranges: dict
+    nominal: object
+
+    # -- judging -----------------------------------------------------------------------------
+    def values(self, row_id: str) -> np.ndarray:
+        """Model values of ``row_id`` over the scenarios that ran (nominal excluded)."""
+        col = ROW + row_id
+        if col not in self.scenarios:
+            return np.array([])
+        ok = self.scenarios[self.scenarios["status"] == "ok"]
+        v = pd.to_numeric(ok[col], errors="coerce").to_numpy(dtype=float)
+        return v[np.isfinite(v)]
+
+    def one_at_a_time(self, row_id: str) -> pd.DataFrame:
+        """Per ranged assumption: its low/high and the row's model value at each [row unit].
+
+        A side whose scenario did not run (or equals the nominal value) shows the nominal.
+        """
+        nominal = self.record.row(row_id)["model"]
+        rows = []
+        for name, rng in self.ranges.items():
+            out = {"assumption": name, "unit": rng.unit, "nominal": getattr(self.nominal, name),
+                   "low": rng.low, "high": rng.high,
+                   "model_at_low": nominal, "model_at_high": nominal}
+            for side in ("low", "high"):
+                hit = self.scenarios[(self.scenarios["varied"] == f"{side}:{name}")
+                                     & (self.scenarios["status"] == "ok")]
+                col = ROW + row_id
+                if len(hit) and col in hit and math.isfinite(float(hit[col].iloc[0])):
+                    out[f"model_at_{side}"] = float(hit[col].iloc[0])
+            out["span"] = abs(out["model_at_high"] - out["model_at_low"])
+            rows.append(out)
+        return pd.DataFrame(rows).sort_values("span", ascending=False, kind="stable")
+
+    def _flip(self, row: dict, oat: pd.Series) -> float | None:
+        """Where the verdict flips along one assumption (linear in the criterion margin)."""
+        crit = self.record.criteria[row["row_id"]]
+        pts = sorted([(oat["low"], oat["model_at_low"]), (oat["nominal"], row["model"]),
+                      (oat["high"], oat["model_at_high"])])
+        margins = [(a, crit.margin(row["paper"], v)) for a, v in pts]
+        for (a0, m0), (a1, m1) in zip(margins, margins[1:]):
+            if (m0 >= 0) != (m1 >= 0) and a1 != a0:
+                return float(a0 + (a1 - a0) * m0 / (m0 - m1))
+        return None
+
+    def judge(self) -> None:
+        """Fill ``model_low``, ``model_high``, ``status`` and ``deciding_assumption`` of each row."""
+        n_runs = len(self.scenarios)
+        failed = self.scenarios[self.scenarios["status"] != "ok"]
+        for row in self.record.rows:
+            if not math.isfinite(row["model"]):
+                continue
+            crit = self.record.criteria[row["row_id"]]
+            values = np.concatenate([[row["model"]], self.values(row["row_id"])])
+            row["model_low"], row["model_high"] = float(values.min()), float(values.max())
+            passes = [crit.passes(row["paper"], v) for v in values]
+            row["status"] = ("reproduced" if all(passes) else
+                             "differs" if not any(passes) else "depends")
+            oat = self.one_at_a_time(row["row_id"])
+            row["deciding_assumption"] = self._deciding(row, oat, row["status"])
+            if len(failed):
+                row["note"] = _join(row["note"], f"{len(failed)} of {n_runs} scenarios did not run "
+                                                  f"(first: {failed['error'].iloc[0]})")
+
+    def _deciding(self, row: dict, oat: pd.DataFrame, status: str) -> str:
+        top = oat.iloc[0] if len(oat) else None
+        if top is None or top["span"] == 0.0:
+            return ""
+        text = str(top["assumption"])
+        if status != "depends":
+            return text
+        for _, candidate in oat.iterrows():
+            where = self._flip(row, candidate)
+            if where is not None:
+                unit = f" {candidate['unit']}" if candidate["unit"] else ""
+                flips = f"{candidate['assumption']}: verdict flips at {where:.4g}{unit}"
+                return flips if candidate["assumption"] == top["assumption"] else (
+                    f"{text} (largest span); {flips}")
+        return f"{text}; the verdict flips only in combination (Latin hypercube)"
+
+    # -- views -------------------------------------------------------------------------------
+    def to_dataframe(self) -> pd.DataFrame:
+        """The judged record with the DESIGN.md columns."""
+        return self.record.to_dataframe()
+
+    def counts(self) -> dict:
+        """Headline counts of the judged record (each model quantity once)."""
+        return self.record.counts()
+
+    def tornado(self, row_id: str) -> pd.DataFrame:
+        """The one-at-a-time table of ``row_id`` (largest span first), for a tornado chart."""
+        return self.one_at_a_time(row_id)
+
+    def plot_tornado(self, row_ids=None, *, top: int = 6):
+        """Tornado charts of the predicted and calibrated rows (or ``row_ids``).
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
+        from lgmodels.plotting import plot_tornado
+
+        if row_ids is None:
+            row_ids = [r["row_id"] for r in self.record.rows
+                       if r["kind"] in ("predicted", "calibrated") and math.isfinite(r["model"])
+                       and not r["duplicate_of"]]
+        return plot_tornado(self, list(row_ids), top=top)
+
+    def write(self, folder) -> None:
+        """Write ``reproduction.csv`` and ``scenarios.csv`` (every scenario's values) to ``folder``."""
+        from pathlib import Path
+
+        folder = Path(folder)
+        self.record.write_csv(folder / "reproduction.csv")
+        self.scenarios.to_csv(folder / "scenarios.csv", index=False)
+
+
+def _join(a: str, b: str) -> str:
+    return f"{a}; {b}" if a else b

@@ -1,0 +1,92 @@
+"""The robust record: statuses, ranges and the deciding assumption on a toy study with a known answer."""
+
+from dataclasses import dataclass
+
+import pandas as pd
+import pytest
+
+from lgmodels.papers.assumptions import AssumptionSet, Range
+from lgmodels.record import Criterion, ReproductionRecord
+from lgmodels.robust import RobustRecord, _run_scenario, scenario_design
+
+
+@dataclass(frozen=True)
+class Toy(AssumptionSet):
+    """Two assumptions of a toy study: ``a`` moves the model, ``b`` does not."""
+
+    a: float = 1.0
+    b: float = 2.0
+    REASONS = {"a": "toy", "b": "toy"}
+    RANGES = {"a": Range(0.5, 1.5, "toy range", unit="m"), "b": (1.0, 3.0, "toy range")}
+
+
+def toy_build(assume: Toy) -> ReproductionRecord:
+    """Rows with known verdicts: y = 10 a against paper values 10 (5 %) and 10 (60 %), 20."""
+    rec = ReproductionRecord("toy")
+    y = 10.0 * assume.a
+    rec.add("T1", "y near", "m", 10.0, y, Criterion(0.05, "5 %"), "predicted", row_id="near")
+    rec.add("T1", "y loose", "m", 10.0, y, Criterion(0.6, "60 %"), "predicted", row_id="loose",
+            duplicate_of="near")
+    rec.add("T2", "y far", "m", 20.0, y, Criterion(0.05, "5 %"), "predicted", row_id="far",
+            null_model=19.5, null_note="a constant")
+    rec.add("T3", "b only", "m", 2.0, assume.b * 0 + 2.0, Criterion(0.01, "1 %"), "derived",
+            row_id="fixed")
+    return rec
+
+
+def judged(lhs=8) -> RobustRecord:
+    nominal = Toy()
+    design = scenario_design(nominal, lhs=lhs, seed=1)
+    outputs = [{**_run_scenario(toy_build, nominal, a=r["a"], b=r["b"]), "status": "ok", "error": ""}
+               for _, r in design.iterrows()]
+    table = pd.concat([design, pd.DataFrame(outputs)], axis=1)
+    robust = RobustRecord(toy_build(nominal), table, Toy.ranges(), nominal)
+    robust.judge()
+    return robust
+
+
+def test_design_has_each_side_and_the_hypercube():
+    design = scenario_design(Toy(), lhs=5, seed=3)
+    assert list(design["varied"][:4]) == ["low:a", "high:a", "low:b", "high:b"]
+    assert len(design) == 9 and design["a"].between(0.5, 1.5).all()
+    assert (scenario_design(Toy(), lhs=5, seed=3) == design).all().all()   # seeded
+
+
+def test_statuses_ranges_and_deciding_assumption():
+    r = judged()
+    near, loose, far, fixed = (r.record.row(k) for k in ("near", "loose", "far", "fixed"))
+    # y spans 5..15 over a in [0.5, 1.5]: within 5 % of 10 only near a = 1
+    assert near["model_low"] == pytest.approx(5.0) and near["model_high"] == pytest.approx(15.0)
+    assert near["status"] == "depends"
+    # the margin 0.5 - |10 a - 10| is zero at a = 0.95 and 1.05: linear interpolation from the
+    # nominal (margin 0.5) to the low side (margin -4.5) puts the flip at a = 1 - 0.5 * 0.5 / 5
+    assert "a: verdict flips at 0.95 m" in near["deciding_assumption"]
+    assert loose["status"] == "reproduced"            # within 60 % everywhere
+    assert far["status"] == "differs" and far["discriminating"] is False
+    assert fixed["status"] == "reproduced" and fixed["deciding_assumption"] == ""
+    counts = r.counts()
+    assert counts["rows"] == 3 and counts["duplicates"] == 1      # 'loose' re-uses 'near'
+    assert counts["depends"] == 1 and counts["differs"] == 1 and counts["reproduced"] == 1
+
+
+def test_failed_scenarios_are_reported_not_hidden():
+    r = judged(lhs=0)
+    r.scenarios.loc[0, "status"] = "error"
+    r.scenarios.loc[0, "error"] = "ValueError: calibration unreachable"
+    r.judge()
+    assert "1 of 4 scenarios did not run" in r.record.row("near")["note"]
+
+
+def test_ranges_are_checked():
+    @dataclass(frozen=True)
+    class Bad(AssumptionSet):
+        a: float = 5.0
+        REASONS = {"a": "x"}
+        RANGES = {"a": (0.0, 1.0, "outside")}
+
+    with pytest.raises(ValueError, match="outside its range"):
+        Bad.ranges()
+    with pytest.raises(ValueError, match="source"):
+        Range(0.0, 1.0, " ")
+    table = Toy().table()
+    assert list(table.columns) == ["assumption", "value", "low", "high", "source", "reason"]
