@@ -1,0 +1,459 @@
+"""Rigid fuselage on gear "springs" against an impact plane, up to fuselage contact.
+
+Paper 000's rigid phase: each landing gear is a force element along an axis
+fixed in the fuselage (:class:`lgmodels.components.crash_gear.GearSpring`), from
+its attachment to the ground, whose force depends on the element's stroke and
+stroke rate (the paper's user subroutine). The fuselage is a six-degree-of-
+freedom rigid body (position, unit quaternion, velocity, body angular velocity:
+no Euler-angle singularity); the run stops at the first contact of a fuselage
+lower-surface point with the plane, where the paper hands over to its flexible
+model.
+
+Ground axes: X forward, Y left, Z up, impact plane Z = 0. Read top to bottom:
+build (:class:`RigidCrash`), forces (:func:`_derivatives`), integrate
+(:meth:`RigidCrash.run`, fixed-step classical Runge-Kutta; the shear pins are
+updated between steps), record (:class:`CrashResult`).
+
+The right-hand side works on Python floats: a 13-state body with three gears
+is too small for numpy to pay off (one call costs about as much as the whole
+scalar expression). It is tested equal to the numpy rotation laws
+(:mod:`lgmodels.laws.rotation`) on random states.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import numpy as np
+
+from lgmodels import units as u
+from lgmodels.components.crash_gear import GearSpring, GearState
+from lgmodels.laws.rotation import quat_to_matrix
+from lgmodels.sim.result import EnergyAudit, Event, Peak, peak_of
+from lgmodels.validation import require_in_range, require_positive
+
+__all__ = ["RigidCrash", "CrashResult", "STATE_COLUMNS"]
+
+#: columns of :attr:`CrashResult.states` before the per-gear work and oleo strokes
+STATE_COLUMNS = ("x", "y", "z", "qw", "qx", "qy", "qz", "vx", "vy", "vz", "wx", "wy", "wz")
+_N_BODY = len(STATE_COLUMNS)
+
+
+# -- build ---------------------------------------------------------------------------
+@dataclass(frozen=True)
+class RigidCrash:
+    """A rigid fuselage with gear springs dropped onto the plane Z = 0.
+
+    Parameters
+    ----------
+    mass : float [kg]
+    inertia : (3, 3) array [kg m^2] about the c.g. in body axes
+    gears : tuple of GearSpring
+    lower_surface : (n, 3) array [m] fuselage lower-surface points in body axes
+    points : dict of str to (x, y, z) [m] body points whose velocities are reported
+    attitude : (4,) array [-] unit quaternion body -> ground at t = 0
+    velocity : (3,) tuple [m/s] c.g. velocity, ground axes
+    omega : (3,) tuple [rad/s] angular velocity, body axes
+    height : float [m] c.g. height at t = 0
+    duration : float [s] end of the run if no fuselage point touches
+    dt : float [s] fixed Runge-Kutta step
+    gravity : float [m/s^2]
+    """
+
+    mass: float
+    inertia: np.ndarray
+    gears: tuple
+    lower_surface: np.ndarray
+    points: dict
+    attitude: np.ndarray
+    velocity: tuple
+    omega: tuple
+    height: float
+    duration: float = 0.15
+    dt: float = 1e-4
+    gravity: float = u.g0
+    _inv: np.ndarray = field(init=False, repr=False, compare=False)
+    _fast: tuple = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self):
+        require_positive("mass", self.mass, "kg")
+        j = np.asarray(self.inertia, dtype=float)
+        if j.shape != (3, 3) or not np.allclose(j, j.T, rtol=1e-9, atol=1e-9):
+            raise ValueError(f"inertia = {self.inertia!r} [kg m^2] must be a symmetric 3x3 tensor")
+        if np.min(np.linalg.eigvalsh(j)) <= 0.0:
+            raise ValueError(f"inertia [kg m^2] is not positive definite (eigenvalues "
+                             f"{np.linalg.eigvalsh(j)})")
+        object.__setattr__(self, "inertia", j)
+        object.__setattr__(self, "_inv", np.linalg.inv(j))
+        # Python floats for the scalar right-hand side (numpy scalars are slower there)
+        object.__setattr__(self, "_fast", (tuple(j.ravel().tolist()),
+                                           tuple(self._inv.ravel().tolist()),
+                                           float(self.mass), float(self.mass * self.gravity)))
+        for g in self.gears:
+            if not isinstance(g, GearSpring):
+                raise ValueError(f"gears: {g!r} is not a GearSpring")
+        q = np.asarray(self.attitude, dtype=float)
+        require_in_range("|attitude|", float(np.linalg.norm(q)), "-", 1 - 1e-9, 1 + 1e-9)
+        require_positive("duration", self.duration, "s")
+        require_positive("dt", self.dt, "s")
+        low = self.height + (quat_to_matrix(q) @ self._surface().T)[2]
+        if low.size and np.min(low) <= 0.0:
+            raise ValueError(f"the initial state is already below the impact plane: a fuselage "
+                             f"point is at Z = {np.min(low):.4f} m (height = {self.height!r} [m])")
+
+    def _surface(self) -> np.ndarray:
+        return np.asarray(self.lower_surface, float).reshape(-1, 3)
+
+    def initial_state(self) -> np.ndarray:
+        """State vector at t = 0: body states, then per-gear work [J] and oleo stroke [m]."""
+        n_g = len(self.gears)
+        return np.concatenate([[0.0, 0.0, self.height], np.asarray(self.attitude, float),
+                               np.asarray(self.velocity, float), np.asarray(self.omega, float),
+                               np.zeros(n_g), np.zeros(n_g)])
+
+    # -- forces ------------------------------------------------------------------------
+    def derivatives(self, y, gear_states) -> np.ndarray:
+        """State derivative at ``y`` (see :meth:`initial_state`) with the gears' states."""
+        return np.array(_derivatives(self, list(map(float, y)), gear_states))
+
+    def gear_kinematics(self, y) -> list[tuple[float, float]]:
+        """(stroke [m], stroke rate [m/s]) of every gear at state ``y``."""
+        y = list(map(float, y))
+        rot = _rotation(*y[3:7])
+        return [_gear_stroke(g, y, rot)[:2] for g in self.gears]
+
+    # -- integrate ---------------------------------------------------------------------
+    def run(self) -> "CrashResult":
+        """Integrate until fuselage contact (or ``duration``); returns a :class:`CrashResult`."""
+        n_g, h = len(self.gears), self.dt
+        steps = int(round(self.duration / self.dt))
+        pts = self._surface()
+        y = self.initial_state().tolist()
+        states = [g.law.initial_state() for g in self.gears]
+        out, forces, strokes, z_low = [], [], [], []
+        pin_steps = [None] * n_g
+        for k in range(steps + 1):
+            y[3:7] = _normalised(y[3:7])
+            out.append(y)
+            rot = _rotation(*y[3:7])
+            f_k, s_k = [], []
+            for i, g in enumerate(self.gears):
+                s, rate, _ = _gear_stroke(g, y, rot)
+                f, _ = g.law.force_rate(s, rate, y[_N_BODY + n_g + i], states[i])
+                new = g.law.after_step(f, states[i])
+                if new != states[i] and pin_steps[i] is None:
+                    pin_steps[i] = k
+                states[i] = new
+                f_k.append(f)
+                s_k.append(s)
+            forces.append(f_k)
+            strokes.append(s_k)
+            z_low.append(_lowest(y, rot, pts))
+            if z_low[-1] <= 0.0 or k == steps:
+                break
+            y = _rk4_step(self, y, states, h)
+        return _record(self, out, forces, strokes, z_low, states, pin_steps)
+
+
+def _normalised(q):
+    n = math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])
+    return [q[0] / n, q[1] / n, q[2] / n, q[3] / n]
+
+
+def _rotation(w, x, y, z):
+    """Body-to-ground rotation matrix rows (as :func:`lgmodels.laws.rotation.quat_to_matrix`)."""
+    return ((1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)),
+            (2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)),
+            (2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)))
+
+
+def _gear_stroke(gear, y, rot):
+    """Stroke [m], stroke rate [m/s] and the attachment's velocity (ground) of ``gear``."""
+    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rot
+    ax, ay, az = gear.attach
+    dx, dy, dz = gear.axis
+    wx, wy, wz = y[10], y[11], y[12]
+    cx, cy, cz = wy * az - wz * ay, wz * ax - wx * az, wx * ay - wy * ax    # ω × r (body)
+    v_a = (y[7] + r00 * cx + r01 * cy + r02 * cz, y[8] + r10 * cx + r11 * cy + r12 * cz,
+           y[9] + r20 * cx + r21 * cy + r22 * cz)
+    d_z = r20 * dx + r21 * dy + r22 * dz
+    if d_z >= -1e-9:                 # axis not pointing at the ground
+        return -1.0, 0.0, v_a
+    a_z = y[2] + (r20 * ax + r21 * ay + r22 * az)
+    ell = -a_z / d_z                 # distance along the axis to the plane
+    # dℓ/dt from the attachment's descent (the axis turns slowly: its rate is dropped
+    # here and kept in the force direction, which is what the energy audit checks)
+    return gear.length - ell, v_a[2] / d_z, v_a
+
+
+def _derivatives(crash: RigidCrash, y, gear_states):
+    """Right-hand side on floats: rigid body, gear work and oleo strokes."""
+    n_g = len(crash.gears)
+    qw, qx, qy, qz = y[3:7]
+    rot = _rotation(*_normalised(y[3:7]))
+    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rot
+    j, inv, m, weight = crash._fast
+    fx, fy, fz = 0.0, 0.0, -weight
+    mx = my = mz = 0.0
+    powers, oleo_rates = [], []
+    for i, g in enumerate(crash.gears):
+        s, rate, v_a = _gear_stroke(g, y, rot)
+        f, rate_o = g.law.force_rate(s, rate, y[_N_BODY + n_g + i], gear_states[i])
+        oleo_rates.append(rate_o)
+        dx, dy, dz = g.axis
+        # the gear pushes the fuselage away from the ground: -f along its axis
+        gx = r00 * dx + r01 * dy + r02 * dz
+        gy = r10 * dx + r11 * dy + r12 * dz
+        gz = r20 * dx + r21 * dy + r22 * dz
+        fx, fy, fz = fx - f * gx, fy - f * gy, fz - f * gz
+        ax, ay, az = g.attach
+        bx, by, bz = -f * dx, -f * dy, -f * dz          # the same force in body axes
+        mx, my, mz = mx + ay * bz - az * by, my + az * bx - ax * bz, mz + ax * by - ay * bx
+        powers.append(f * (gx * v_a[0] + gy * v_a[1] + gz * v_a[2]))   # work done on the gear
+    wx, wy, wz = y[10:13]
+    j00, j01, j02, j10, j11, j12, j20, j21, j22 = j
+    hx = j00 * wx + j01 * wy + j02 * wz      # Euler: ω̇ = J⁻¹ (M - ω × J ω)
+    hy = j10 * wx + j11 * wy + j12 * wz
+    hz = j20 * wx + j21 * wy + j22 * wz
+    ex, ey, ez = mx - (wy * hz - wz * hy), my - (wz * hx - wx * hz), mz - (wx * hy - wy * hx)
+    i00, i01, i02, i10, i11, i12, i20, i21, i22 = inv
+    return [y[7], y[8], y[9],
+            0.5 * (-qx * wx - qy * wy - qz * wz), 0.5 * (qw * wx + qy * wz - qz * wy),
+            0.5 * (qw * wy - qx * wz + qz * wx), 0.5 * (qw * wz + qx * wy - qy * wx),
+            fx / m, fy / m, fz / m,
+            i00 * ex + i01 * ey + i02 * ez,
+            i10 * ex + i11 * ey + i12 * ez,
+            i20 * ex + i21 * ey + i22 * ez] + powers + oleo_rates
+
+
+def _rk4_step(crash, y, gear_states, h):
+    """One classical Runge-Kutta step; the gears' discrete states are held over it."""
+    k1 = _derivatives(crash, y, gear_states)
+    k2 = _derivatives(crash, [a + 0.5 * h * b for a, b in zip(y, k1)], gear_states)
+    k3 = _derivatives(crash, [a + 0.5 * h * b for a, b in zip(y, k2)], gear_states)
+    k4 = _derivatives(crash, [a + h * b for a, b in zip(y, k3)], gear_states)
+    return [a + h / 6.0 * (b + 2 * c + 2 * d + e) for a, b, c, d, e in zip(y, k1, k2, k3, k4)]
+
+
+def _lowest(y, rot, pts) -> float:
+    """Height [m] of the lowest lower-surface point (inf without points)."""
+    if not len(pts):
+        return math.inf
+    return float(y[2] + np.min(pts @ np.asarray(rot[2])))
+
+
+def _crossing(time, values, level=0.0):
+    """First time [s] ``values`` reaches ``level``, interpolated between samples (None if never)."""
+    hit = np.nonzero(values >= level)[0]
+    if not hit.size:
+        return None
+    k = int(hit[0])
+    if k == 0:
+        return float(time[0])
+    v0, v1 = values[k - 1], values[k]
+    return float(time[k - 1] + (time[k] - time[k - 1]) * (level - v0) / (v1 - v0))
+
+
+# -- record ------------------------------------------------------------------------------
+def _record(crash, out, forces, strokes, z_low, states, pin_steps) -> "CrashResult":
+    h = crash.dt
+    n = len(out)
+    time = np.arange(n) * h
+    z = np.asarray(z_low)
+    contact = z[-1] <= 0.0
+    t_fuse = _crossing(time, -z) if contact else None
+    point = None
+    if contact:
+        rot = quat_to_matrix(np.asarray(out[-1][3:7]))
+        point = int(np.argmin(out[-1][2] + (rot @ crash._surface().T)[2]))
+    pin_times = tuple(None if k is None else float(time[k]) for k in pin_steps)
+    return CrashResult(crash, time, np.asarray(out), np.asarray(forces).reshape(n, -1),
+                       np.asarray(strokes).reshape(n, -1), t_fuse, point, tuple(states),
+                       pin_times)
+
+
+@dataclass(frozen=True)
+class CrashResult:
+    """States, gear forces and strokes up to fuselage contact, with velocities at named points.
+
+    Parameters
+    ----------
+    crash : RigidCrash  the model that ran
+    time : (n,) array [s] output grid (the fixed step)
+    states : (n, 13 + 2 g) array  body states (:data:`STATE_COLUMNS`), gear work [J], oleo [m]
+    gear_force : (n, g) array [N]; gear_stroke : (n, g) array [m]
+    fuselage_contact : float or None [s] first fuselage contact, interpolated between steps
+    contact_point : int or None  index of the lower-surface point that touched
+    gear_states : tuple of GearState  each gear's state at the end
+    pin_times : tuple of float or None [s] step at which each gear's pins sheared
+    """
+
+    crash: RigidCrash
+    time: np.ndarray
+    states: np.ndarray
+    gear_force: np.ndarray
+    gear_stroke: np.ndarray
+    fuselage_contact: float | None
+    contact_point: int | None
+    gear_states: tuple
+    pin_times: tuple = ()
+
+    # -- named accessors (no caller reads state columns) ------------------------------
+    def _gear_index(self, name: str) -> int:
+        names = [g.name for g in self.crash.gears]
+        if name not in names:
+            raise ValueError(f"gear {name!r}: not one of {names}")
+        return names.index(name)
+
+    @property
+    def reached_fuselage_contact(self) -> bool:
+        """False when the run ended (``duration``) before any fuselage point touched."""
+        return self.fuselage_contact is not None
+
+    @property
+    def cg_position(self) -> np.ndarray:
+        """c.g. position [m], ground axes, shape (n, 3)."""
+        return self.states[:, 0:3]
+
+    @property
+    def cg_velocity(self) -> np.ndarray:
+        """c.g. velocity [m/s], ground axes, shape (n, 3)."""
+        return self.states[:, 7:10]
+
+    @property
+    def cg_vertical_velocity(self) -> np.ndarray:
+        """c.g. vertical velocity [m/s] (up positive), shape (n,)."""
+        return self.states[:, 9]
+
+    @property
+    def quaternion(self) -> np.ndarray:
+        """Attitude quaternions body -> ground [-], shape (n, 4)."""
+        return self.states[:, 3:7]
+
+    @property
+    def body_rates(self) -> np.ndarray:
+        """Angular velocity [rad/s], body axes, shape (n, 3)."""
+        return self.states[:, 10:13]
+
+    def gear_work(self, name: str) -> np.ndarray:
+        """Work [J] done on gear ``name`` so far (what it absorbed), shape (n,)."""
+        return self.states[:, _N_BODY + self._gear_index(name)]
+
+    def oleo_stroke(self, name: str) -> np.ndarray:
+        """Oleo (internal) stroke [m] of gear ``name``, shape (n,)."""
+        return self.states[:, _N_BODY + len(self.crash.gears) + self._gear_index(name)]
+
+    def point_velocity(self, name: str) -> np.ndarray:
+        """Ground-axis velocity [m/s] of the named body point over time, shape (n, 3)."""
+        r = np.asarray(self.crash.points[name], float)
+        w = self.body_rates
+        w_cross_r = np.stack([w[:, 1] * r[2] - w[:, 2] * r[1], w[:, 2] * r[0] - w[:, 0] * r[2],
+                              w[:, 0] * r[1] - w[:, 1] * r[0]], axis=1)
+        return self.cg_velocity + np.einsum("nij,nj->ni", self.rotations, w_cross_r)
+
+    @cached_property
+    def rotations(self) -> np.ndarray:
+        """Body-to-ground rotation matrices [-], shape (n, 3, 3) (computed once)."""
+        return quat_to_matrix(self.quaternion.T).transpose(2, 0, 1)
+
+    def point_acceleration(self, name: str) -> np.ndarray:
+        """Ground-axis acceleration [m/s^2] of a named point (differentiated velocity)."""
+        return np.gradient(self.point_velocity(name), self.time, axis=0)
+
+    def vertical_velocity_at(self, name: str, t: float) -> float:
+        """Vertical velocity [m/s] of point ``name`` at time ``t`` [s], interpolated."""
+        return float(np.interp(t, self.time, self.point_velocity(name)[:, 2]))
+
+    def touchdown_times(self) -> dict:
+        """First time each gear carries load [s], interpolated to zero stroke (None if never)."""
+        out = {}
+        for i, g in enumerate(self.crash.gears):
+            hit = np.nonzero(self.gear_force[:, i] > 0.0)[0]
+            out[g.name] = (_crossing(self.time, self.gear_stroke[:, i]) if hit.size else None)
+        return out
+
+    def bottoming_times(self) -> dict:
+        """First time each gear's crushing column is used up [s] (None if never)."""
+        out = {}
+        for i, g in enumerate(self.crash.gears):
+            done = np.nonzero(g.law.crushed_out(self.gear_stroke[:, i],
+                                                self.oleo_stroke(g.name)))[0]
+            out[g.name] = float(self.time[done[0]]) if done.size else None
+        return out
+
+    # -- the result protocol -----------------------------------------------------------
+    @property
+    def peaks(self) -> dict[str, Peak]:
+        """Peak force of each gear [N] and the peak c.g. deceleration [m/s^2]."""
+        out = {f"{g.name} force": peak_of(f"{g.name} force", self.time, self.gear_force[:, i], "N")
+               for i, g in enumerate(self.crash.gears)}
+        if len(self.time) > 2:
+            acc = np.gradient(self.cg_vertical_velocity, self.time)
+            out["c.g. vertical acceleration"] = peak_of("c.g. vertical acceleration", self.time,
+                                                        acc, "m/s^2")
+        return out
+
+    @property
+    def events(self) -> list[Event]:
+        """Gear contacts, shear-pin failures, honeycomb bottoming and fuselage contact."""
+        ev = [Event(f"{name} contact", t, 0.0, "s")
+              for name, t in self.touchdown_times().items() if t is not None]
+        for i, (g, t) in enumerate(zip(self.crash.gears, self.pin_times)):
+            if t is not None:
+                k = int(round(t / self.crash.dt))
+                ev.append(Event(f"{g.name} shear pins", t, float(self.gear_force[k, i]), "N"))
+        ev += [Event(f"{name} bottoming", t, 0.0, "s", "crushing column used up")
+               for name, t in self.bottoming_times().items() if t is not None]
+        if self.fuselage_contact is None:
+            ev.append(Event("no fuselage contact", float(self.time[-1]), 0.0, "s",
+                            "the run ended before any fuselage point reached the plane"))
+        else:
+            ev.append(Event("fuselage contact", self.fuselage_contact, float(self.contact_point),
+                            "point", "lower-surface point index"))
+        return sorted(ev, key=lambda e: e.time)
+
+    @property
+    def kinetic_energy(self) -> np.ndarray:
+        """Translational plus rotational kinetic energy [J], shape (n,)."""
+        w = self.body_rates
+        return 0.5 * self.crash.mass * np.sum(self.cg_velocity**2, axis=1) + 0.5 * np.einsum(
+            "ni,ij,nj->n", w, self.crash.inertia, w)
+
+    @property
+    def audit(self) -> EnergyAudit:
+        """Kinetic energy, gravity work and the energy each gear absorbed [J]."""
+        c = self.crash
+        z = self.cg_position[:, 2]
+        work_g = -c.mass * c.gravity * (z - z[0])
+        absorbed = {g.name: self.gear_work(g.name) for g in c.gears}
+        return EnergyAudit(self.time, self.kinetic_energy, work_g, 0.0 * self.time, {}, absorbed)
+
+    def to_dataframe(self):
+        """Time series: c.g. position and velocity, gear forces, strokes, oleo strokes."""
+        import pandas as pd
+
+        p, v = self.cg_position, self.cg_velocity
+        cols = {"time_s": self.time, "x_m": p[:, 0], "y_m": p[:, 1], "z_m": p[:, 2],
+                "vx_m_s": v[:, 0], "vy_m_s": v[:, 1], "vz_m_s": v[:, 2]}
+        for i, g in enumerate(self.crash.gears):
+            cols[f"{g.name}_force_N"] = self.gear_force[:, i]
+            cols[f"{g.name}_stroke_m"] = self.gear_stroke[:, i]
+            cols[f"{g.name}_oleo_stroke_m"] = self.oleo_stroke(g.name)
+        return pd.DataFrame(cols)
+
+    def plot(self):
+        """Gear forces and c.g. vertical velocity over time; returns the figure."""
+        import matplotlib.pyplot as plt
+
+        fig, axs = plt.subplots(1, 2, figsize=(11, 3.8), constrained_layout=True)
+        for i, g in enumerate(self.crash.gears):
+            axs[0].plot(self.time, self.gear_force[:, i] / 1e3, label=g.name)
+        axs[0].set(xlabel="time [s]", ylabel="force [kN]", title="Gear spring forces")
+        axs[1].plot(self.time, self.cg_vertical_velocity)
+        axs[1].set(xlabel="time [s]", ylabel="vz [m/s]", title="c.g. vertical velocity")
+        for a in axs:
+            a.grid(alpha=0.3)
+        axs[0].legend()
+        return fig
