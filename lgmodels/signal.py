@@ -13,14 +13,16 @@ from scipy.signal import butter, sosfiltfilt
 
 from lgmodels.validation import require_positive
 
+__all__ = ["butterworth_filtfilt", "velocity_from_acceleration"]
+
 
 def butterworth_filtfilt(signal, sample_rate: float, cutoff: float = 60.0, order: int = 3):
     """Zero-phase Butterworth low-pass of ``signal`` sampled at ``sample_rate`` [Hz].
 
     Parameters
     ----------
-    signal : array; sample_rate : [Hz]; cutoff : [Hz] (default 60, paper 000);
-    order : [-] filter order of each pass (default 3)
+    signal : array [any unit] samples; sample_rate : float [Hz]
+    cutoff : float [Hz] (default 60, paper 000); order : int [-] filter order of each pass (default 3)
 
     Raises
     ------
@@ -36,5 +38,10 @@ def butterworth_filtfilt(signal, sample_rate: float, cutoff: float = 60.0, order
 
 
 def velocity_from_acceleration(time, acceleration, v0: float = 0.0):
-    """Velocity [m/s] by trapezoidal integration of ``acceleration`` [m/s^2] from ``v0``."""
+    """Velocity [m/s] by trapezoidal integration of ``acceleration`` [m/s^2] from ``v0``.
+
+    Parameters
+    ----------
+    time : array [s]; acceleration : array [m/s^2]; v0 : float [m/s] velocity at ``time[0]``
+    """
     return v0 + cumulative_trapezoid(acceleration, time, initial=0.0)

@@ -31,7 +31,7 @@ from lgmodels.sim.crash import CrashResult, RigidCrash
 __all__ = ["SEED", "POINTS", "GROUPS", "FLOOR", "FIG20_TIMES", "Assumptions", "quoted",
            "body_point", "attitude", "crush_force", "nose_force", "crash", "design_drop",
            "design_share", "calibrate_geometry", "right_gear_contact", "velocity_changes",
-           "squared_velocities", "record_values", "plot_fig8", "plot_velocities", "plot_fig20"]
+           "squared_velocities", "text_implied_errors", "record_values", "plot_fig8", "plot_velocities", "plot_fig20"]
 
 SEED = "000"
 
@@ -137,8 +137,9 @@ class Assumptions(AssumptionSet):
         "oleo_stiffness": (1.0e5, 2.5e5, "static stroke 6 to 2.5 in at 45 % of the weight"),
         "oleo_damping": (5.0e3, 4.0e4, "1 g to 3.5 g per gear in a 3 m/s landing; 5,000 N s/m "
                                        "is the value the issue found to give ~120 in/s"),
-        "oleo_stroke": (8.0, 24.0, "a short oleo of a utility gear to one that takes tyre "
-                                   "and gear rotation as well"),
+        "oleo_stroke": (17.0, 24.0, "up to an oleo that takes tyre and gear rotation as well; "
+                                    "at 16 in and less the bottomed gear stops the fuselage "
+                                    "before 0.0975 s and no keel WL gives the test's contact"),
         "pin_to_crush": (1.0, 1.5, "'a predetermined force': at the crush force, or a pin "
                                    "force step of up to 50 %"),
         "oleo_relief": (1.0, math.inf, "a relief valve that holds the oleo's damping force at "
@@ -416,6 +417,27 @@ def squared_velocities(result: CrashResult, t: float) -> dict:
     return {n: result.vertical_velocity_at(n, t) ** 2 for n in POINTS}
 
 
+def text_implied_errors(result: CrashResult, q: QuotedValues | None = None) -> dict:
+    """Fig. 20's error ``(V_test^2 - V_pred^2)/V_test^2`` [-] at fuselage contact, per location.
+
+    Only for the seven locations whose velocity change the text states, with
+    ``V_test = v0 + stated change`` (our ``v0``): a reading of "approximately"
+    and "nearly", not the test's curves, which the paper gives only as figures.
+
+    Parameters
+    ----------
+    result : CrashResult; q : QuotedValues (loaded when None)
+    """
+    q = _indexed(q)
+    t_end = result.fuselage_contact or float(result.time[-1])
+    out = {}
+    for names, key in GROUPS.values():
+        for n in names:
+            v_test = result.vertical_velocity_at(n, 0.0) + q.si(key)
+            out[n] = (v_test**2 - result.vertical_velocity_at(n, t_end) ** 2) / v_test**2
+    return out
+
+
 def _arithmetic(q: QuotedValues) -> dict:
     """Rows that are arithmetic on the paper's own values (kind ``derived``)."""
     s = q.si
@@ -436,6 +458,17 @@ def _arithmetic(q: QuotedValues) -> dict:
         "diff_right": diffs["right"], "diff_nose": diffs["nose"], "diff_fuse": diffs["fuse"],
         "max_timing_error": max(abs(v) for v in diffs.values()),
     }
+
+
+def _crush_only_dv(q, a: Assumptions, res: CrashResult) -> float:
+    """Null model [m/s]: the c.g. velocity change if each gear pushed vertically at exactly its
+    crush force (main gears: the axis's vertical share) from its contact to fuselage contact."""
+    t_end = res.fuselage_contact
+    td = res.touchdown_times()
+    f_main = crush_force(q, a) * math.cos(q.si("text_values/gear_angle"))
+    impulse = sum(f_main * (t_end - td[n]) for n in ("left main", "right main"))
+    impulse += nose_force(q, a) * (t_end - td["nose"])
+    return impulse / res.crash.mass - res.crash.gravity * t_end
 
 
 def record_values(assumptions: Assumptions = Assumptions(), q: QuotedValues | None = None) -> dict:
@@ -469,6 +502,8 @@ def record_values(assumptions: Assumptions = Assumptions(), q: QuotedValues | No
     out.update({f"dv_{n}": v for n, v in dv.items()})
     out.update({f"dv_{g}": float(np.mean([dv[n] for n in names]))
                 for g, (names, _) in GROUPS.items()})
+    out["dv_cg"] = res.cg_vertical_velocity[-1] - res.cg_vertical_velocity[0]
+    out["dv_cg_crush_only"] = _crush_only_dv(q, a, res)
     k = len(res.time) - 1
     absorbed = sum(v[k] for v in res.audit.dissipated.values())
     out.update(energy_removed_at_contact=float(absorbed),
@@ -478,6 +513,9 @@ def record_values(assumptions: Assumptions = Assumptions(), q: QuotedValues | No
                                    res.peaks["right main force"].value))
     for t in FIG20_TIMES:
         out.update({f"v2_{t * 1e3:.0f}ms_{n}": v for n, v in squared_velocities(res, t).items()})
+    err = text_implied_errors(res, q)
+    out.update({f"fig20_text_err_{n}": v for n, v in err.items()})
+    out["fig20_text_err_floor_max"] = max(abs(err[n]) for n in FLOOR)
     out["design_share"] = design_share(design_drop(a, q))
     return out
 
@@ -518,7 +556,7 @@ def plot_velocities(result: CrashResult, q: QuotedValues | None = None):
     """
     import matplotlib.pyplot as plt
 
-    q = q or quoted()
+    q = _indexed(q)
     stated = {n: (g, q.si(key)) for g, (names, key) in GROUPS.items() for n in names}
     fig, axs = plt.subplots(3, 4, figsize=(13, 8), sharex=True, constrained_layout=True)
     t_end = result.fuselage_contact or float(result.time[-1])
@@ -555,7 +593,7 @@ def plot_fig20(result: CrashResult, q: QuotedValues | None = None):
     """
     import matplotlib.pyplot as plt
 
-    q = q or quoted()
+    q = _indexed(q)
     fig, axs = plt.subplots(1, 2, figsize=(13, 4.2), constrained_layout=True)
     x = np.arange(len(POINTS))
     for j, t in enumerate(FIG20_TIMES):
@@ -566,13 +604,8 @@ def plot_fig20(result: CrashResult, q: QuotedValues | None = None):
     axs[0].set(ylabel="vz^2 [in^2/s^2]", title="our squared vertical velocities")
     axs[0].legend(fontsize=7)
     t_end = result.fuselage_contact or float(result.time[-1])
-    names, errs = [], []
-    for g, (group, key) in GROUPS.items():
-        for n in group:
-            v_test = result.vertical_velocity_at(n, 0.0) + q.si(key)
-            v_pred = result.vertical_velocity_at(n, t_end)
-            names.append(n)
-            errs.append(100 * (v_test**2 - v_pred**2) / v_test**2)
+    err = text_implied_errors(result, q)
+    names, errs = list(err), [100 * v for v in err.values()]
     axs[1].bar(np.arange(len(names)), errs)
     for band in (5, 15, 30):
         axs[1].axhspan(-band, band, color="g", alpha=0.07)
@@ -581,7 +614,12 @@ def plot_fig20(result: CrashResult, q: QuotedValues | None = None):
     axs[1].set(ylabel="% error", title=f"% error at {t_end:.4f} s against v0 + the text's change")
     for ax in axs:
         ax.grid(alpha=0.3, axis="y")
-    fig.suptitle("Fig. 20 analogue (paper: 7 of 11 within 5 % at 0.065 s, 3 more within 15 %, "
-                 "23 % at roof BS255; at 0.095 s 5 within 15 %, 3 more within 30 %, floor "
-                 "within 30 %)", fontsize=8)
+    s = q.si
+    fig.suptitle(f"Fig. 20 analogue. The paper: at 0.065 s {s('text_values/fig20_within5_065'):.0f}"
+                 f" of 11 within 5 %, {s('statements/fig20_within15_065'):.0f} more within 15 %, "
+                 f"largest {100 * s('statements/fig20_max_065'):.0f} % (roof BS255); at 0.095 s "
+                 f"{s('statements/fig20_within15_095'):.0f} within 15 %, "
+                 f"{s('statements/fig20_within30_095'):.0f} more within 30 %, "
+                 f"{s('statements/fig20_off_095'):.0f} far off, every floor location within "
+                 f"{100 * s('statements/fig20_floor_095'):.0f} %", fontsize=8)
     return fig

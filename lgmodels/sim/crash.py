@@ -31,7 +31,7 @@ import numpy as np
 from lgmodels import units as u
 from lgmodels.components.crash_gear import GearSpring, GearState
 from lgmodels.laws.rotation import quat_to_matrix
-from lgmodels.sim.result import EnergyAudit, Event, Peak, peak_of
+from lgmodels.sim.result import EnergyAudit, Event, Peak
 from lgmodels.validation import require_in_range, require_positive
 
 __all__ = ["RigidCrash", "CrashResult", "STATE_COLUMNS"]
@@ -256,6 +256,11 @@ def _crossing(time, values, level=0.0):
     return float(time[k - 1] + (time[k] - time[k - 1]) * (level - v0) / (v1 - v0))
 
 
+def _grid_peak(name, time, series, unit) -> Peak:
+    i = int(np.argmax(series))
+    return Peak(name, float(series[i]), float(time[i]), unit)
+
+
 # -- record ------------------------------------------------------------------------------
 def _record(crash, out, forces, strokes, z_low, states, pin_steps) -> "CrashResult":
     h = crash.dt
@@ -386,13 +391,19 @@ class CrashResult:
     # -- the result protocol -----------------------------------------------------------
     @property
     def peaks(self) -> dict[str, Peak]:
-        """Peak force of each gear [N] and the peak c.g. deceleration [m/s^2]."""
-        out = {f"{g.name} force": peak_of(f"{g.name} force", self.time, self.gear_force[:, i], "N")
+        """Peak force of each gear [N] and the peak c.g. vertical acceleration [m/s^2].
+
+        The grid maxima, not :func:`peak_of`'s parabola: these series jump (contact,
+        shear pins, crush onset), and a parabola through a jump overshoots it (the
+        nose gear's 35.6 kN step read 40.0 kN).
+        """
+        out = {f"{g.name} force": _grid_peak(f"{g.name} force", self.time,
+                                             self.gear_force[:, i], "N")
                for i, g in enumerate(self.crash.gears)}
         if len(self.time) > 2:
             acc = np.gradient(self.cg_vertical_velocity, self.time)
-            out["c.g. vertical acceleration"] = peak_of("c.g. vertical acceleration", self.time,
-                                                        acc, "m/s^2")
+            out["c.g. vertical acceleration"] = _grid_peak("c.g. vertical acceleration",
+                                                           self.time, acc, "m/s^2")
         return out
 
     @property

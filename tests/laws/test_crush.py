@@ -1,0 +1,36 @@
+import math
+
+import pytest
+
+from lgmodels import units as u
+from lgmodels.laws.crush import (crush_column_force, crush_force_for_energy, crush_stop_stroke,
+                                 end_stop_force, linear_oleo_force, series_oleo_rate)
+
+
+def test_end_stop_is_zero_inside_and_linear_beyond():
+    assert end_stop_force(0.2, 0.3, 1e6) == 0.0
+    assert end_stop_force(0.31, 0.3, 1e6) == pytest.approx(1e4)
+
+
+def test_series_rate_inverts_the_oleo_law():
+    # at the force the linear oleo makes, the series rate is the rate it was given
+    for s, rate in ((0.1, 2.0), (0.35, 0.5), (0.0, -1.0)):
+        f = linear_oleo_force(s, rate, 1e5, 2e4, math.inf, 0.3, 5e7)
+        assert series_oleo_rate(f, s, 1e5, 2e4, 0.3, 5e7) == pytest.approx(rate)
+
+
+def test_column_energy_and_stop_stroke_close():
+    # 80 % of 0.5 m v^2 over 18 + 20 in (paper 000's sizing) and its inverse, the stop stroke
+    m, v = 7998 * u.lb, 38 * u.ft_s
+    stroke = 38 * u.inch
+    f = crush_force_for_energy(0.8 * 0.5 * m * v**2, stroke)
+    assert crush_stop_stroke(m, v, f) == pytest.approx(stroke / 0.8)
+    assert crush_column_force(0.1, 1.0, f, stroke, 5e7) == f
+    assert crush_column_force(0.1, 0.0, f, stroke, 5e7) == 0.0
+
+
+def test_a_column_weaker_than_the_weight_never_stops_it():
+    with pytest.raises(ValueError, match="must exceed the weight"):
+        crush_stop_stroke(1000.0, 5.0, 5e3, gravity=u.g0)
+    with pytest.raises(ValueError, match=r"stroke = 0.0 \[m\]"):
+        crush_force_for_energy(1e3, 0.0)
