@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import statistics
 import subprocess
+import sys
 import time
 import types
 from pathlib import Path
@@ -42,6 +43,7 @@ def previous_integrator():
     except (OSError, subprocess.CalledProcessError):
         return None
     mod = types.ModuleType("rigid_crash_previous")
+    sys.modules[mod.__name__] = mod           # dataclasses look their module up there
     exec(compile(src, "rigid_crash_previous", "exec"), mod.__dict__)
     return mod
 

@@ -28,7 +28,7 @@ from lgmodels.papers.assumptions import AssumptionSet
 from lgmodels.papers.quoted import QuotedValues
 from lgmodels.sim.crash import CrashResult, RigidCrash
 
-__all__ = ["SEED", "POINTS", "GROUPS", "FLOOR", "FIG20_TIMES", "Assumptions", "quoted",
+__all__ = ["SEED", "POINTS", "GROUPS", "ROWS", "ROW_RANGES", "FLOOR", "FIG20_TIMES", "Assumptions", "quoted",
            "body_point", "attitude", "crush_force", "nose_force", "crash", "design_drop",
            "design_share", "calibrate_geometry", "right_gear_contact", "velocity_changes",
            "squared_velocities", "text_implied_errors", "record_values", "plot_fig8", "plot_velocities", "plot_fig20"]
@@ -57,6 +57,44 @@ FLOOR = ("pilot seat floor", "copilot seat floor", "left troop seat floor",
 
 #: the two instants of Fig. 20 [s]
 FIG20_TIMES = (0.065, 0.095)
+
+
+#: what each :func:`record_values` key is compared with: (row id, paper value's data key, kind);
+#: a row id listed twice compares one model number with two paper values (the second row is
+#: a ``duplicate_of`` the first). Keys not listed (strokes, squared velocities, range ends) are
+#: the figures' and the ranges' inputs.
+ROWS = (
+    ("vz_si", "text_values/vz", "derived"), ("vx_si", "text_values/vx", "derived"),
+    ("design_speed_si", "text_values/design_speed_si", "derived"),
+    ("gear_angle", "text_values/gear_angle", "derived"),
+    ("nose_force_n", "text_values/nose_force_n", "derived"),
+    ("cg_x_si", "statements/cg_x_si", "derived"), ("cg_z_si", "statements/cg_z_si", "derived"),
+    ("test_cg_x_si", "statements/test_cg_x_si", "derived"),
+    ("test_cg_z_si", "statements/test_cg_z_si", "derived"),
+    ("elements_three_types", "statements/n_elements", "derived"),
+    ("elements_with_impact_surface", "statements/n_elements", "derived"),
+    ("cos_pitch", "statements/cos_pitch", "derived"),
+    ("diff_right", "statements/diff_right", "derived"),
+    ("diff_nose", "statements/diff_nose", "derived"),
+    ("diff_fuse", "statements/diff_fuse", "derived"),
+    ("max_timing_error", "statements/max_timing_error", "derived"),
+    ("t_right", "text_values/t_right_test", "predicted"),
+    ("t_right", "text_values/t_right_pred", "predicted"),
+    ("t_nose", "text_values/t_nose_test", "calibrated"),
+    ("t_nose", "text_values/t_nose_pred", "calibrated"),
+    ("t_fuse", "text_values/t_fuse_test", "calibrated"),
+    ("t_fuse", "text_values/t_fuse_pred", "calibrated"),
+    ("t_fuse", "statements/main_force_removed", "calibrated"),
+    ("design_share", "text_values/design_fraction", "calibrated"),
+    ("dv_crew", "text_values/dv_crew", "predicted"),
+    ("dv_troop", "text_values/dv_troop", "predicted"),
+    ("dv_upper", "text_values/dv_upper", "predicted"),
+    ("fig20_text_err_floor_max", "statements/fig20_floor_095", "predicted"),
+)
+
+#: per row id, the range ends :func:`record_values` computes beside it (issue 14: the
+#: right-gear time is a range over the assumed track, not one prediction)
+ROW_RANGES = {"t_right": ("t_right_track_low", "t_right_track_high")}
 
 
 @dataclass(frozen=True)

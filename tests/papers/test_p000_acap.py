@@ -118,3 +118,12 @@ def test_plot_helpers_draw_every_figure(q, test_run):
                         (p.plot_fig20(test_run, q), 2)):
         assert len(fig.axes) == n_axes
         plt.close(fig)
+
+
+def test_every_row_has_its_model_value_and_its_paper_value(q, nominal):
+    for row, ref, kind in p.ROWS:
+        assert row in nominal, row
+        assert math.isfinite(q.si(ref)), ref
+        assert kind in ("predicted", "calibrated", "derived", "assumed")
+    for row, ends in p.ROW_RANGES.items():
+        assert all(e in nominal for e in ends), row
