@@ -12,6 +12,8 @@ Runge-Kutta stage, where a Python float is faster than a one-element array.
 
 from __future__ import annotations
 
+import math
+
 __all__ = ["end_stop_force", "crush_column_force", "linear_oleo_force", "series_oleo_rate",
            "crush_stop_stroke", "crush_force_for_energy"]
 
@@ -96,7 +98,7 @@ def series_oleo_rate(force: float, stroke: float, stiffness: float, damping: flo
 
 
 def crush_stop_stroke(mass: float, speed: float, force: float, gravity: float = 0.0) -> float:
-    """Stroke [m] a constant-force column takes to stop a mass: ``m v² / (2 (F - m g))``.
+    """Stroke [m] a constant-force column takes to stop a mass: ``m v² / (2 (F - m g))`` (inf if never).
 
     Work-energy balance of a body landing at ``speed`` on a column of constant
     crush ``force`` (the closed form the crash simulation is tested against).
@@ -107,10 +109,8 @@ def crush_stop_stroke(mass: float, speed: float, force: float, gravity: float = 
     force : float [N] crush force; gravity : float [m/s^2] (0: no gravity)
     """
     net = force - mass * gravity
-    if net <= 0.0:
-        raise ValueError(f"force = {force!r} [N] must exceed the weight "
-                         f"{mass * gravity!r} [N] to stop the mass")
-    return mass * speed**2 / (2.0 * net)
+    # a column no stronger than the weight never stops the mass (laws do not validate)
+    return mass * speed**2 / (2.0 * net) if net > 0.0 else math.inf
 
 
 def crush_force_for_energy(energy: float, stroke: float) -> float:
@@ -120,6 +120,4 @@ def crush_force_for_energy(energy: float, stroke: float) -> float:
     ----------
     energy : float [J] energy to absorb; stroke : float [m] stroke it is absorbed over
     """
-    if stroke <= 0.0:
-        raise ValueError(f"stroke = {stroke!r} [m] must be > 0")
     return energy / stroke

@@ -186,6 +186,16 @@ class Assumptions(AssumptionSet):
         "dt": (5e-5, 1e-4, "halving the step"),
     }
 
+    def table(self):
+        """The assumptions as a DataFrame: value, reason, ``low``, ``high``, ``source``."""
+        df = super().table()
+        ranges = [self.RANGES[name] for name in df["assumption"]]
+        df["low"] = [r[0] for r in ranges]
+        df["high"] = [r[1] for r in ranges]
+        df["source"] = [r[2] for r in ranges]
+        df["calibrated"] = [name in self.CALIBRATED for name in df["assumption"]]
+        return df
+
 
 def quoted() -> QuotedValues:
     """Paper 000's quoted values."""
@@ -252,6 +262,11 @@ def crush_force(q: QuotedValues, a: Assumptions) -> float:
     goal = q.si("text_values/design_fraction") * 0.5 * m * q.si("text_values/design_speed") ** 2
     nose = nose_force(q, a) * a.nose_crush_stroke * u.inch
     stroke = q.si("text_values/crush_stroke") + a.oleo_stroke * u.inch
+    if not stroke > 0.0:
+        raise ValueError(f"oleo_stroke = {a.oleo_stroke!r} [in] leaves no main-gear stroke")
+    if not goal > nose:
+        raise ValueError(f"nose_crush_stroke = {a.nose_crush_stroke!r} [in]: the nose gear alone "
+                         f"absorbs the design goal ({goal:.0f} J)")
     return crush_force_for_energy(goal - nose, 2.0 * stroke)
 
 

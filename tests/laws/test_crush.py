@@ -30,7 +30,6 @@ def test_column_energy_and_stop_stroke_close():
 
 
 def test_a_column_weaker_than_the_weight_never_stops_it():
-    with pytest.raises(ValueError, match="must exceed the weight"):
-        crush_stop_stroke(1000.0, 5.0, 5e3, gravity=u.g0)
-    with pytest.raises(ValueError, match=r"stroke = 0.0 \[m\]"):
-        crush_force_for_energy(1e3, 0.0)
+    assert crush_stop_stroke(1000.0, 5.0, 5e3, gravity=u.g0) == math.inf
+    assert crush_stop_stroke(1000.0, 5.0, 20e3, gravity=u.g0) == pytest.approx(
+        1000.0 * 25.0 / (2 * (20e3 - 1000.0 * u.g0)))

@@ -64,6 +64,9 @@ def test_every_assumption_has_a_reason_and_a_range_around_its_nominal():
         if isinstance(value, float) and f.name not in p.Assumptions.CALIBRATED:
             assert low <= value <= high, f.name
     assert set(p.Assumptions.CALIBRATED) <= set(p.Assumptions.RANGES)
+    table = a.table()
+    assert {"low", "high", "source", "calibrated"} <= set(table.columns)
+    assert len(table) == len(dataclasses.fields(a))
 
 
 def test_calibration_closes_on_the_test_times(q, nominal):
