@@ -28,10 +28,11 @@ from lgmodels.papers.assumptions import AssumptionSet
 from lgmodels.papers.quoted import QuotedValues
 from lgmodels.sim.crash import CrashResult, RigidCrash
 
-__all__ = ["SEED", "POINTS", "GROUPS", "ROWS", "ROW_RANGES", "FLOOR", "FIG20_TIMES", "Assumptions", "quoted",
-           "body_point", "attitude", "crush_force", "nose_force", "crash", "design_drop",
-           "design_share", "calibrate_geometry", "right_gear_contact", "velocity_changes",
-           "squared_velocities", "text_implied_errors", "record_values", "plot_fig8", "plot_velocities", "plot_fig20"]
+__all__ = ["SEED", "POINTS", "GROUPS", "ROWS", "ROW_RANGES", "FLOOR", "FIG20_TIMES",
+           "Assumptions", "quoted", "body_point", "attitude", "crush_force", "nose_force",
+           "crash", "design_drop", "design_share", "calibrate_geometry", "right_gear_contact",
+           "range_scenarios", "velocity_changes", "squared_velocities", "text_implied_errors",
+           "record_values", "plot_fig8", "plot_velocities", "plot_fig20"]
 
 SEED = "000"
 
@@ -441,6 +442,28 @@ def right_gear_contact(q: QuotedValues, a: Assumptions, track: float | None = No
     if t is None:
         raise ValueError(f"the right gear does not touch within 0.03 s at track = {track!r} [in]")
     return t
+
+
+def range_scenarios(base: Assumptions = Assumptions()) -> list[tuple[str, str, Assumptions]]:
+    """One-at-a-time scenarios: ``(assumption, "low" or "high", assumptions)`` at each range end.
+
+    Calibrated fields are left out (:func:`record_values` re-fits them in every
+    scenario), and so are ends equal to the nominal. Feed them to the sweep
+    tool (or a loop) with :func:`record_values` to find each row's
+    deciding assumption.
+
+    Parameters
+    ----------
+    base : Assumptions  the nominal set
+    """
+    out = []
+    for name, (low, high, _) in Assumptions.RANGES.items():
+        if name in Assumptions.CALIBRATED:
+            continue
+        for end, value in (("low", low), ("high", high)):
+            if value != getattr(base, name):
+                out.append((name, end, dataclasses.replace(base, **{name: value})))
+    return out
 
 
 # -- what the record compares ------------------------------------------------------------------

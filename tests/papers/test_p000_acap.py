@@ -130,3 +130,14 @@ def test_every_row_has_its_model_value_and_its_paper_value(q, nominal):
         assert kind in ("predicted", "calibrated", "derived", "assumed")
     for row, ends in p.ROW_RANGES.items():
         assert all(e in nominal for e in ends), row
+
+
+def test_range_scenarios_move_one_assumption_each():
+    base = p.Assumptions()
+    scenarios = p.range_scenarios(base)
+    names = {name for name, _, _ in scenarios}
+    assert "oleo_damping" in names and not names & set(p.Assumptions.CALIBRATED)
+    for name, end, a in scenarios:
+        changed = [f.name for f in dataclasses.fields(a) if getattr(a, f.name) != getattr(base, f.name)]
+        assert changed == [name]
+        assert getattr(a, name) == p.Assumptions.RANGES[name][0 if end == "low" else 1]
