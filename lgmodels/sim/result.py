@@ -29,25 +29,29 @@ class Peak:
         return f"{self.name:<22s} {self.value:12.5g} {self.unit:<6s} at t = {self.time:.4f} s"
 
 
-def peak_of(name: str, time, series, unit: str, *, absolute: bool = False) -> Peak:
+def peak_of(name: str, time, series, unit: str, *, absolute: bool = False,
+            refine: bool = True) -> Peak:
     """The peak of ``series`` over ``time`` [s], refined between samples.
 
     The grid maximum is refined by the parabola through it and its two
     neighbours (exact for a smooth maximum to third order in the step), so the
-    peak time is not quantised to the output step.
+    peak time is not quantised to the output step. A series with a jump at its
+    maximum (a force that steps on at contact) is not smooth there: the parabola
+    would overshoot the step, so pass ``refine=False`` for it.
 
     Parameters
     ----------
     name : str  what the peak is; time : array [s]; series : array [unit]
     unit : str  unit of ``series``
     absolute : bool  peak of ``|series|`` instead of ``series``
+    refine : bool  refine between samples (smooth maxima only)
     """
     t = np.asarray(time, dtype=float)
     y = np.abs(np.asarray(series, dtype=float)) if absolute else np.asarray(series, dtype=float)
     if t.shape != y.shape or t.size == 0:
         raise ValueError(f"peak_of({name!r}): time and series must be equal, non-empty arrays")
     i = int(np.argmax(y))
-    if 0 < i < y.size - 1:
+    if refine and 0 < i < y.size - 1:
         t0, t1, t2 = t[i - 1:i + 2]
         y0, y1, y2 = y[i - 1:i + 2]
         denom = (t0 - t1) * (t0 - t2) * (t1 - t2)
