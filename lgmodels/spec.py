@@ -19,7 +19,8 @@ from pathlib import Path
 from lgmodels import units as u
 from lgmodels.components import GasSpring, LinearStrut, OleoStrut, Orifice, Tyre, TwoStageGasSpring
 from lgmodels.laws.energy import sink_speed_from_height
-from lgmodels.sim.drop import DropTest, Lift
+from lgmodels.components.lift import Lift
+from lgmodels.sim.drop import DropTest
 
 
 class SpecError(ValueError):
@@ -200,6 +201,5 @@ def run_spec(path) -> tuple[str, object]:
         raise SpecError(f"{path} is not UTF-8 text") from None
     name, test = parse(text)
     if isinstance(test, tuple):
-        _, res = DropTest.with_equivalent_mass(**test[1])
-        return name, res
+        return name, DropTest.with_equivalent_mass(**test[1])
     return name, test.run()

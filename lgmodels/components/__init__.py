@@ -1,9 +1,15 @@
 """Components: frozen dataclasses holding one parameter set and calling the laws."""
 
-from lgmodels.components.gas_spring import GasSpring, TwoStageGasSpring
+from lgmodels.components.gas_spring import GasSpring, TwoStageGasSpring, gas_force_curve
+from lgmodels.components.leg import GearLeg, LegForces
+from lgmodels.components.lift import Lift
 from lgmodels.components.orifice import Orifice
-from lgmodels.components.strut import LinearStrut, OleoStrut, StrutForces
+from lgmodels.components.strut import LinearStrut, OleoStrut, Strut, StrutForces
 from lgmodels.components.tyre import Tyre
+from lgmodels.components.wheel import SpinUp, Wheel
 
-__all__ = ["GasSpring", "TwoStageGasSpring", "Orifice", "OleoStrut",
-           "LinearStrut", "StrutForces", "Tyre"]
+__all__ = [
+    "GasSpring", "TwoStageGasSpring", "gas_force_curve",
+    "Orifice", "Strut", "StrutForces", "OleoStrut", "LinearStrut",
+    "Tyre", "Wheel", "SpinUp", "Lift", "GearLeg", "LegForces",
+]

@@ -11,6 +11,8 @@ from scipy.optimize import brentq
 from lgmodels.laws import gas
 from lgmodels.validation import require_in_range, require_positive
 
+__all__ = ["GasSpring", "TwoStageGasSpring", "gas_force_curve"]
+
 
 @dataclass(frozen=True)
 class GasSpring:
@@ -48,6 +50,12 @@ class GasSpring:
     def pressure(self, stroke):
         """Gas pressure at ``stroke`` [m] -> [Pa]."""
         return self.pressures(stroke)[0]
+
+    def scalar_pressure(self):
+        """A float-only ``stroke [m] -> pressure [Pa]`` for an integrator (same law)."""
+        p0, v0, area, n = self.p0, self.v0, self.area, self.n
+        law = gas.polytropic_pressure
+        return lambda stroke: law(p0, v0, v0 - area * stroke, n)
 
     def force(self, stroke):
         """Gas force ``P A`` at ``stroke`` [m] -> [N]."""
@@ -171,6 +179,25 @@ class TwoStageGasSpring:
     def pressure(self, stroke):
         """Pressure acting on the pneumatic area (the low chamber's) [Pa]."""
         return self.pressures(stroke)[0]
+
+    def scalar_pressure(self):
+        """A float-only ``stroke [m] -> low-chamber pressure [Pa]`` for an integrator.
+
+        The branch of :func:`lgmodels.laws.gas.two_stage_pressures` taken with
+        an ``if`` instead of evaluating both stages (tested equal to it).
+        """
+        p_low0, v_low0, p_high0, v_high0, area, n = (self.p_low0, self.v_low0, self.p_high0,
+                                                     self.v_high0, self.area, self.n)
+        v_e = gas.two_stage_engagement_volume(p_low0, v_low0, p_high0, n)
+        law = gas.polytropic_pressure
+
+        def pressure(stroke):
+            v_low = v_low0 - area * stroke
+            if v_low < v_e:
+                return law(p_high0, v_e + v_high0, v_low + v_high0, n)
+            return law(p_low0, v_low0, v_low, n)
+
+        return pressure
 
     def force(self, stroke):
         """Gas force at ``stroke`` [m] -> [N]."""

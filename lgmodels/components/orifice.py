@@ -11,6 +11,8 @@ from lgmodels.laws import _xp as xp
 from lgmodels.laws.hydraulics import orifice_pressure_drop, pressure_drop_coefficient
 from lgmodels.validation import require_in_range, require_positive
 
+__all__ = ["Orifice"]
+
 
 @dataclass(frozen=True)
 class Orifice:
@@ -63,3 +65,22 @@ class Orifice:
     def pressure_drop(self, flow, stroke, density):
         """Pressure drop [Pa] for ``flow`` [m^3/s] at ``stroke`` [m], oil ``density`` [kg/m^3]."""
         return orifice_pressure_drop(flow, self.area(stroke, flow), density, self.k_s)
+
+    def scalar_pressure_drop(self, density: float):
+        """A float-only ``(flow [m^3/s], stroke [m]) -> pressure drop [Pa]`` for an integrator.
+
+        Same law as :meth:`pressure_drop` with the oil ``density`` [kg/m^3] bound.
+        """
+        a_c = self.area_compression
+        a_r = a_c if self.area_recoil is None else self.area_recoil
+        k_s = self.k_s
+        pin_s, pin_f = np.asarray(self.pin_stroke, float), np.asarray(self.pin_factor, float)
+        law = orifice_pressure_drop
+        if not self.pin_stroke:
+            return lambda flow, stroke: law(flow, a_c if flow >= 0.0 else a_r, density, k_s)
+
+        def drop(flow, stroke):
+            a = (a_c if flow >= 0.0 else a_r) * float(np.interp(stroke, pin_s, pin_f))
+            return law(flow, a, density, k_s)
+
+        return drop

@@ -1,15 +1,14 @@
 """Shock struts: the two-chamber oleo-pneumatic strut and a linear strut.
 
-Both share the end stops and the seal friction, and expose one interface to
-the simulations: ``force``, ``forces``, ``stored_energy``,
-``conservative_force`` and ``stroke_max``. Stroke is positive in compression;
-force is positive when it resists compression.
+Both share the end stops and the seal friction, and satisfy one interface,
+the :class:`Strut` protocol, which is what the simulations call. Stroke is
+positive in compression; force is positive when it resists compression.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import NamedTuple
+from typing import Callable, NamedTuple, Protocol, runtime_checkable
 
 from lgmodels.laws import _xp as xp
 
@@ -18,6 +17,11 @@ from lgmodels.components.orifice import Orifice
 from lgmodels.laws.strut import (coulomb_friction, end_stop_energy, end_stop_force,
                                  two_chamber_strut_force)
 from lgmodels.validation import require_non_negative, require_positive
+
+__all__ = ["Strut", "StrutForces", "OleoStrut", "LinearStrut"]
+
+#: ``(stroke [m], rate [m/s]) -> (force [N], dissipated power [W])`` on floats
+ScalarStrutLaw = Callable[[float, float], tuple[float, float]]
 
 
 class StrutForces(NamedTuple):
@@ -30,6 +34,38 @@ class StrutForces(NamedTuple):
     total: object
     p_low: object
     p_high: object
+
+
+@runtime_checkable
+class Strut(Protocol):
+    """What a simulation needs of a shock strut (``OleoStrut``, ``LinearStrut``...).
+
+    Stroke ``s`` [m] is positive in compression, the rate ``ṡ`` [m/s] too;
+    forces [N] are positive when they resist compression.
+    """
+
+    stroke_max: float
+
+    def force(self, stroke, rate):
+        """Total force [N] at ``stroke`` [m] and ``rate`` [m/s] (floats or arrays)."""
+
+    def forces(self, stroke, rate) -> StrutForces:
+        """Force breakdown [N] and gas pressures [Pa]."""
+
+    def force_and_dissipation(self, stroke, rate):
+        """Total force [N] and dissipated power [W]."""
+
+    def spring_force(self, stroke):
+        """Static spring force [N] at ``stroke`` [m]."""
+
+    def conservative_force(self, stroke):
+        """Force derived from :meth:`stored_energy` [N]."""
+
+    def stored_energy(self, stroke):
+        """Elastic energy stored from zero stroke [J]."""
+
+    def scalar_force_and_dissipation(self) -> ScalarStrutLaw:
+        """A float-only :meth:`force_and_dissipation` for an integrator's right-hand side."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -63,6 +99,34 @@ class _EndStops:
         if self.seal_friction == 0.0:
             return 0.0
         return coulomb_friction(rate, self.seal_friction, self.friction_speed)
+
+    def _scalar_stops(self):
+        """Float-only ``(stroke, rate) -> (stop force, its elastic part)`` [N].
+
+        :func:`lgmodels.laws.strut.end_stop_force` with the inactive stop
+        skipped by an ``if`` (tested equal to the law).
+        """
+        smax, k, c = self.stroke_max, self.stop_stiffness, self.stop_damping
+
+        def stops(stroke, rate):
+            if stroke > smax:
+                pen = stroke - smax
+                f = k * pen + c * rate
+                return (f if f > 0.0 else 0.0), k * pen
+            if stroke < 0.0:
+                pen = -stroke
+                f = k * pen - c * rate
+                return -(f if f > 0.0 else 0.0), -(k * pen)
+            return 0.0, 0.0
+
+        return stops
+
+    def _scalar_friction(self):
+        """Float-only seal friction ``rate [m/s] -> force [N]`` (the same law)."""
+        if self.seal_friction == 0.0:
+            return lambda rate: 0.0
+        level, speed = self.seal_friction, self.friction_speed
+        return lambda rate: coulomb_friction(rate, level, speed)
 
     def stop_elastic_force(self, stroke):
         """Elastic part of the end-stop force at ``stroke`` [m] -> [N]."""
@@ -175,6 +239,32 @@ class OleoStrut(_EndStops):
         return StrutForces(spring, damping, friction, stops,
                            total_hydro + friction + stops, p_low, p_high)
 
+    def scalar_force_and_dissipation(self) -> ScalarStrutLaw:
+        """:meth:`force_and_dissipation` on floats, its constants bound once.
+
+        The same laws in the same order (tested equal to :meth:`forces` on
+        random states); an ODE right-hand side calls it about a thousand times
+        per drop, where the dataclass and NamedTuple layers would dominate.
+        """
+        pressure = self.gas.scalar_pressure()
+        main = self.main_orifice.scalar_pressure_drop(self.oil_density)
+        recoil = None if self.recoil_orifice is None \
+            else self.recoil_orifice.scalar_pressure_drop(self.oil_density)
+        stops, friction = self._scalar_stops(), self._scalar_friction()
+        smax, a_p, a_low, a_i, a_e = (self.stroke_max, self.gas.area, self.area_low,
+                                      self.area_inner, self.area_recoil)
+        law = two_chamber_strut_force
+
+        def force_and_dissipation(stroke, rate):
+            p = pressure(stroke if stroke < smax else smax)
+            dp_i = main(a_i * rate, stroke)
+            dp_e = 0.0 if recoil is None else -recoil(a_e * rate, stroke)
+            stop, elastic = stops(stroke, rate)
+            total = law(p, p, dp_i, dp_e, a_low, a_i, a_e) + friction(rate) + stop
+            return total, (total - p * a_p - elastic) * rate
+
+        return force_and_dissipation
+
 
 @dataclass(frozen=True)
 class LinearStrut(_EndStops):
@@ -216,3 +306,16 @@ class LinearStrut(_EndStops):
         zero = 0.0 * stroke
         return StrutForces(spring, damping, friction, stops,
                            spring + damping + friction + stops, zero, zero)
+
+    def scalar_force_and_dissipation(self) -> ScalarStrutLaw:
+        """:meth:`force_and_dissipation` on floats, its constants bound once (tested equal)."""
+        stops, friction = self._scalar_stops(), self._scalar_friction()
+        f0, k, c = self.preload, self.stiffness, self.damping
+
+        def force_and_dissipation(stroke, rate):
+            spring = f0 + k * stroke
+            stop, elastic = stops(stroke, rate)
+            total = spring + c * rate + friction(rate) + stop
+            return total, (total - spring - elastic) * rate
+
+        return force_and_dissipation

@@ -7,6 +7,8 @@ from dataclasses import dataclass
 from lgmodels.laws.tyre import power_law_tyre_energy, power_law_tyre_force
 from lgmodels.validation import require_in_range, require_positive
 
+__all__ = ["Tyre"]
+
 
 @dataclass(frozen=True)
 class Tyre:
@@ -55,3 +57,9 @@ class Tyre:
         """Elastic energy [J] stored at ``deflection`` [m]."""
         return self.count * power_law_tyre_energy(deflection, self.rated_load,
                                                   self.rated_deflection, self.exponent)
+
+    def scalar_force(self):
+        """A float-only ``deflection [m] -> force [N]`` for an integrator (same law)."""
+        count, load, ref, m = self.count, self.rated_load, self.rated_deflection, self.exponent
+        law = power_law_tyre_force
+        return lambda deflection: count * law(deflection, load, ref, m)

@@ -12,6 +12,8 @@ import math
 
 import numpy as np
 
+__all__ = ["where", "maximum", "minimum", "tanh", "log", "sin", "cos", "arctan"]
+
 
 def where(cond, a, b):
     """``a`` where ``cond`` else ``b``."""
@@ -52,3 +54,8 @@ def sin(x):
 def arctan(x):
     """Arc tangent."""
     return math.atan(x) if isinstance(x, float) else np.arctan(x)
+
+
+def cos(x):
+    """Cosine."""
+    return math.cos(x) if isinstance(x, float) else np.cos(x)

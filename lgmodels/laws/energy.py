@@ -4,6 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
+__all__ = ["free_drop_height", "sink_speed_from_height", "required_stroke",
+           "reaction_factor_from_stroke", "equivalent_drop_mass", "shock_absorber_efficiency",
+           "reaction_factor"]
+
 
 def free_drop_height(sink_speed, gravity):
     """Free-drop height giving a sink speed, ``h = V^2 / 2g``.

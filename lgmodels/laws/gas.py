@@ -4,6 +4,9 @@ from __future__ import annotations
 
 from lgmodels.laws import _xp as xp
 
+__all__ = ["polytropic_pressure", "polytropic_work", "two_stage_engagement_volume",
+           "two_stage_pressures", "two_stage_energy"]
+
 
 def polytropic_pressure(p0, v0, v, n):
     """Pressure after a polytropic change ``P V^n = P0 V0^n``.

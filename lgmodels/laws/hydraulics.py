@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import math
 
+__all__ = ["pressure_drop_coefficient", "orifice_pressure_drop", "poiseuille_pressure_drop",
+           "nozzle_velocity", "poiseuille_damping", "annular_shear_damping"]
+
 
 def pressure_drop_coefficient(discharge_coefficient):
     """Orifice pressure-drop coefficient ``k_s = 1 / Cd^2`` [-]."""

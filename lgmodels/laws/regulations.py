@@ -9,6 +9,9 @@ import math
 
 from lgmodels import units as u
 
+__all__ = ["transport_sink_speed", "small_aeroplane_drop_height", "rotorcraft_drop_height",
+           "effective_drop_weight_ratio"]
+
 #: 14 CFR 25.473(a)(2) limit descent velocities and 25.723(b) reserve energy, [m/s]
 TRANSPORT_SINK_SPEED = {"landing": 10.0 * u.ft_s, "takeoff": 6.0 * u.ft_s,
                         "reserve": 12.0 * u.ft_s}

@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
+__all__ = ["quat_multiply", "quat_to_matrix", "quat_from_axis_angle", "quat_derivative", "cross",
+           "euler_rigid_body"]
+
 
 def quat_multiply(a, b):
     """Hamilton product ``a ⊗ b``."""

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from lgmodels.laws import _xp as xp
 
+__all__ = ["two_chamber_strut_force", "end_stop_force", "end_stop_energy", "coulomb_friction"]
+
 
 def two_chamber_strut_force(p_low, p_inner, dp_inner, dp_recoil,
                             area_low, area_inner, area_recoil):

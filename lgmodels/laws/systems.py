@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import math
 
+__all__ = ["brake_energy", "heat_pack_mass", "screw_motor_torque", "screw_motor_speed",
+           "motor_corner_power"]
+
 
 def brake_energy(mass, speed, braked_wheels, kinetic_fraction):
     """Energy absorbed by each brake, ``E = γ W V^2 / (2 g N_w)``.

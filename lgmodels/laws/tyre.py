@@ -4,6 +4,9 @@ from __future__ import annotations
 
 from lgmodels.laws import _xp as xp
 
+__all__ = ["power_law_tyre_force", "power_law_tyre_energy", "magic_formula_friction",
+           "slip_ratio"]
+
 
 def power_law_tyre_force(deflection, rated_load, rated_deflection, exponent):
     """Tyre force ``F = F_r (δ/δ_r)^m`` for ``δ > 0``, zero in the air.
@@ -47,3 +50,23 @@ def magic_formula_friction(slip, mu_peak, shape, stiffness):
     float or array [-]
     """
     return mu_peak * xp.sin(shape * xp.arctan(stiffness * slip))
+
+
+def slip_ratio(ground_speed, wheel_speed, radius, min_speed=1e-3):
+    """Longitudinal slip ratio ``κ = (V - ω R) / max(|V|, V_min)``.
+
+    Pacejka, *Tire and Vehicle Dynamics*, ch. 2 (the practical slip with the
+    speed floored so the ratio stays finite near standstill).
+
+    Parameters
+    ----------
+    ground_speed : float or array [m/s]  ``V``, speed of the wheel centre over the ground
+    wheel_speed : float or array [rad/s] ``ω``
+    radius : float [m]                   rolling radius ``R``
+    min_speed : float [m/s]              ``V_min``, floor of the denominator
+
+    Returns
+    -------
+    float or array [-]
+    """
+    return (ground_speed - wheel_speed * radius) / xp.maximum(abs(ground_speed), min_speed)

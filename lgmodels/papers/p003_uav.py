@@ -1,6 +1,6 @@
 """Paper 003: UAV nose landing gear optimised by response surface and SLSQP.
 
-The landing model is :class:`lgmodels.sim.planar_landing.PlanarLanding`: a
+The landing model is :class:`lgmodels.sim.landing.PlanarLanding`: a
 300 kg airframe in the vertical plane, the two main legs lumped into one, the
 nose leg with the design variables (stiffness, damping, inclination). The
 response is the nose strut's peak axial load and the root stress of a stated
@@ -16,10 +16,10 @@ import numpy as np
 import pandas as pd
 
 from lgmodels import units as u
-from lgmodels.components import LinearStrut, Tyre
+from lgmodels.components import GearLeg, LinearStrut, Tyre, Wheel
 from lgmodels.papers.assumptions import AssumptionSet
 from lgmodels.papers.quoted import QuotedValues
-from lgmodels.sim.planar_landing import GearLeg, PlanarLanding, Wheel
+from lgmodels.sim.landing import PlanarLanding
 from lgmodels.validation import require_positive
 
 SEED = "003"

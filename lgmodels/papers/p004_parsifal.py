@@ -15,14 +15,14 @@ from scipy.optimize import brentq
 
 from lgmodels import units as u
 from lgmodels.calibrate import Calibration, calibrate_scalar
-from lgmodels.components import OleoStrut, Orifice, Tyre, TwoStageGasSpring
+from lgmodels.components import Lift, OleoStrut, Orifice, SpinUp, Tyre, TwoStageGasSpring
 from lgmodels.laws.energy import (equivalent_drop_mass, free_drop_height,
                                   reaction_factor_from_stroke)
 from lgmodels.laws.systems import (brake_energy, heat_pack_mass, motor_corner_power,
                                    screw_motor_speed, screw_motor_torque)
 from lgmodels.papers.assumptions import AssumptionSet
 from lgmodels.papers.quoted import QuotedValues
-from lgmodels.sim.drop import DropResult, DropTest, Lift, SpinUp
+from lgmodels.sim.drop import DropResult, DropTest
 from lgmodels.validation import require_in_range, require_positive
 
 SEED = "004"
@@ -179,13 +179,25 @@ class Gear:
         radius = 0.5 * q.si("table2_tyres/main_tyre_diameter") - self.tyre.rated_deflection
         return SpinUp(inertia=inertia, radius=radius, forward_speed=a.v_ref)
 
-    def drop_test(self, orifice_area: float, weight: str, sink_speed: float,
-                  spin_up: bool = False) -> tuple[DropTest, DropResult]:
-        """Drop test with the equivalent reduced mass (sec. 6.6.1, ``L/W = 1``)."""
+    def drop(self, orifice_area: float, weight: str, sink_speed: float,
+             spin_up: bool = False) -> DropResult:
+        """Drop test with the equivalent reduced mass (sec. 6.6.1, ``L/W = 1``), run.
+
+        Parameters
+        ----------
+        orifice_area : float [m^2]; weight : ``"mtow"`` or ``"mlw"``; sink_speed : float [m/s]
+        spin_up : bool  spin the wheels up at touchdown
+        """
         return DropTest.with_equivalent_mass(
             self.strut(orifice_area), self.tyre, self.aircraft_mass(weight),
             self.mass_unsprung, sink_speed, lift_ratio=1.0,
             spin_up=self.spin_up() if spin_up else None)
+
+    def drop_test(self, orifice_area: float, weight: str, sink_speed: float,
+                  spin_up: bool = False) -> tuple[DropTest, DropResult]:
+        """``(result.test, result)`` of :meth:`drop`: the pair the committed notebook unpacks."""
+        res = self.drop(orifice_area, weight, sink_speed, spin_up)
+        return res.test, res
 
     def landing(self, orifice_area: float, weight: str, sink_speed: float,
                 lift_dumping: bool, duration: float = 3.0) -> DropResult:
@@ -205,7 +217,7 @@ class Gear:
         the returned calibration is the closest approach, flagged unreachable.
         """
         def response(area):
-            return self.drop_test(area, "mlw", sink_speed)[1].reaction_factor
+            return self.drop(area, "mlw", sink_speed).reaction_factor
 
         return calibrate_scalar(response, target_n, self.assumptions.orifice_bounds,
                                 "main orifice area", "m^2", points=7)

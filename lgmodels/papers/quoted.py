@@ -2,17 +2,16 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from pathlib import Path
+from dataclasses import dataclass, field
 
 import pandas as pd
 
 from lgmodels.paths import data_dir
 from lgmodels.units import SI_UNIT, to_si
 
+__all__ = ["REQUIRED", "load_table", "QuotedValues"]
+
 REQUIRED = ("key", "item", "quantity", "value", "unit")
-
-
 
 
 def load_table(seed: str, name: str) -> pd.DataFrame:
@@ -39,6 +38,21 @@ class QuotedValues:
 
     seed: str
     frame: pd.DataFrame
+    #: ``table/key`` -> row as a dict, built once: a look-up is a dictionary access, not a
+    #: pandas filter (a model evaluated in a sweep or an optimiser asks thousands of times)
+    _rows: dict = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self):
+        rows: dict[str, dict] = {}
+        duplicated: set[str] = set()
+        for row in self.frame.to_dict("records"):
+            ref = f"{row['table']}/{row['key']}"
+            if ref in rows:
+                duplicated.add(ref)
+            rows[ref] = row
+        for ref in duplicated:       # an ambiguous reference must still fail on use
+            rows[ref] = None
+        object.__setattr__(self, "_rows", rows)
 
     @classmethod
     def load(cls, seed: str) -> "QuotedValues":
@@ -52,12 +66,11 @@ class QuotedValues:
             raise FileNotFoundError(f"no CSV files in {data_dir() / seed}")
         return cls(seed, pd.concat(frames, ignore_index=True))
 
-    def _row(self, ref: str):
-        table, key = ref.split("/")
-        hit = self.frame[(self.frame["table"] == table) & (self.frame["key"] == key)]
-        if len(hit) != 1:
+    def _row(self, ref: str) -> dict:
+        row = self._rows.get(ref)
+        if row is None:
             raise KeyError(f"paper {self.seed}: no unique quoted value {ref!r}")
-        return hit.iloc[0]
+        return row
 
     def si(self, ref: str) -> float:
         """The value of ``table/key`` in SI."""

@@ -1,7 +1,22 @@
-"""Simulations: each returns a result object with time series, peaks, events and an energy audit."""
+"""Simulations: each returns a result object with time series, peaks, events and an energy audit.
 
-from lgmodels.sim.drop import DropResult, DropTest, Lift, SpinUp, TouchdownReport
-from lgmodels.sim.result import EnergyAudit, Event
+One module per model: ``drop`` (a gear's drop test or vertical landing),
+``landing`` (planar landing of an airframe on gear legs); the result protocol
+and shared peak/event code are in ``result``.
+"""
 
-__all__ = ["DropTest", "DropResult", "Lift", "SpinUp", "TouchdownReport",
-           "EnergyAudit", "Event"]
+from lgmodels.components.lift import Lift
+from lgmodels.components.wheel import SpinUp
+from lgmodels.sim.drop import DropResult, DropTest
+from lgmodels.sim.landing import LandingResult, LegSeries, PlanarLanding
+from lgmodels.sim.result import (EnergyAudit, Event, Peak, SimulationResult, TouchdownReport,
+                                 first_crossing, peak_of)
+
+__all__ = [
+    # drop test
+    "DropTest", "DropResult", "TouchdownReport", "Lift", "SpinUp",
+    # planar landing
+    "PlanarLanding", "LandingResult", "LegSeries",
+    # shared result pieces
+    "SimulationResult", "EnergyAudit", "Event", "Peak", "peak_of", "first_crossing",
+]

@@ -8,101 +8,39 @@ the tyre deflection is ``δ = -z2`` (the tyre touches the ground at ``t = 0``)::
     m1 z1'' = F_strut(s, ṡ) - m1 g + L(t)
     m2 z2'' = F_tyre(δ) - F_strut(s, ṡ) - m2 g
 
-Lift ``L(t)`` acts on the sprung mass: a constant fraction of the weight, or a
-fraction that drops after touchdown (lift dumping by ground spoilers, paper
-004 section 6.5). An optional wheel spin-up adds the drag ``μ(κ) F_tyre``
-from the slip ratio ``κ``; it does not feed back into the vertical motion
-(the strut is vertical and rigid fore and aft: an assumption of this model).
+Lift ``L(t)`` acts on the sprung mass (:class:`~lgmodels.components.lift.Lift`:
+constant, or dumped after touchdown, paper 004 section 6.5). An optional wheel
+spin-up (:class:`~lgmodels.components.wheel.SpinUp`) adds the drag
+``μ(κ) F_tyre``; it does not feed back into the vertical motion (the strut is
+vertical and rigid fore and aft: an assumption of this model).
+
+Read top to bottom: build (:class:`DropTest`, its initial stroke), forces (one
+float closure assembled from the components' float laws), integrate (LSODA),
+record (:class:`DropResult`, vectorised over the samples).
 """
 
 from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 from scipy.integrate import odeint
 from scipy.optimize import brentq
 
+from lgmodels import units as u
+from lgmodels.components.lift import Lift
+from lgmodels.components.strut import Strut
 from lgmodels.components.tyre import Tyre
-from lgmodels.laws import _xp as xp
-from lgmodels.laws.tyre import magic_formula_friction
+from lgmodels.components.wheel import SpinUp
 from lgmodels.laws.energy import (equivalent_drop_mass, free_drop_height, reaction_factor,
                                   shock_absorber_efficiency)
-from lgmodels.sim.result import EnergyAudit, Event
+from lgmodels.sim.result import (EnergyAudit, Event, Peak, TouchdownReport, first_crossing,
+                                 refined_peak)
 from lgmodels.validation import require_in_range, require_non_negative, require_positive
 
-
-@dataclass(frozen=True)
-class Lift:
-    """Lift on the sprung mass as a fraction of a supported weight.
-
-    ``ratio`` holds until ``dump_delay`` [s] after touchdown, then falls
-    linearly to ``dump_ratio`` over ``dump_time`` [s] (``dump_ratio = None``:
-    no lift dumping).
-
-    Parameters
-    ----------
-    ratio : float [-]             ``L/W`` at touchdown
-    dump_ratio : float or None [-]  ``L/W`` after the ground spoilers deploy
-    dump_delay : float [s]; dump_time : float [s]
-    """
-
-    ratio: float = 0.0
-    dump_ratio: float | None = None
-    dump_delay: float = 0.0
-    dump_time: float = 0.5
-
-    def __post_init__(self):
-        require_in_range("ratio", self.ratio, "-", 0.0, 1.5)
-        if self.dump_ratio is not None:
-            require_in_range("dump_ratio", self.dump_ratio, "-", 0.0, 1.5)
-        require_non_negative("dump_delay", self.dump_delay, "s")
-        require_positive("dump_time", self.dump_time, "s")
-
-    def fraction(self, t):
-        """``L/W`` at time ``t`` [s] after touchdown [-]."""
-        if self.dump_ratio is None:
-            return self.ratio + 0.0 * t
-        ramp = xp.minimum(xp.maximum((t - self.dump_delay) / self.dump_time, 0.0), 1.0)
-        return self.ratio + (self.dump_ratio - self.ratio) * ramp
-
-
-@dataclass(frozen=True)
-class SpinUp:
-    """Wheel spin-up at touchdown: rotating inertia, rolling radius, forward speed.
-
-    Friction follows the simplified Magic Formula ``μ = D sin(C atan(B κ))``
-    of the slip ratio ``κ = (V - ω R)/V`` (Pacejka, *Tire and Vehicle
-    Dynamics*, ch. 4; the paper 004 uses the MF-Tyre, section 6.3).
-
-    Parameters
-    ----------
-    inertia : float [kg m^2]   rotating inertia of all wheels of the gear
-    radius : float [m]         rolling radius
-    forward_speed : float [m/s]  ground speed at touchdown
-    mu_peak, shape, stiffness : float [-]  ``D``, ``C``, ``B``
-    """
-
-    inertia: float
-    radius: float
-    forward_speed: float
-    mu_peak: float = 0.8
-    shape: float = 1.9
-    stiffness: float = 10.0
-
-    def __post_init__(self):
-        require_positive("inertia", self.inertia, "kg m^2")
-        require_positive("radius", self.radius, "m")
-        require_positive("forward_speed", self.forward_speed, "m/s")
-        require_in_range("mu_peak", self.mu_peak, "-", 0.0, 2.0, low_open=True)
-        require_positive("shape", self.shape, "-")
-        require_positive("stiffness", self.stiffness, "-")
-
-    def mu(self, omega):
-        """Friction coefficient at wheel speed ``omega`` [rad/s] [-]."""
-        slip = (self.forward_speed - omega * self.radius) / self.forward_speed
-        return magic_formula_friction(slip, self.mu_peak, self.shape, self.stiffness)
+__all__ = ["DropTest", "DropResult", "TouchdownReport", "Lift", "SpinUp"]
 
 
 @dataclass(frozen=True)
@@ -111,7 +49,8 @@ class DropTest:
 
     Parameters
     ----------
-    strut : OleoStrut or LinearStrut
+    strut : Strut                an :class:`~lgmodels.components.strut.OleoStrut`,
+                                 :class:`~lgmodels.components.strut.LinearStrut`...
     tyre : Tyre
     mass_sprung : float [kg]     mass above the strut
     mass_unsprung : float [kg]   mass below the strut
@@ -121,12 +60,14 @@ class DropTest:
                                  (default: the weight of both masses)
     reference_weight : float [N] weight for the reaction factor ``N = F/W``
                                  (default: the weight of both masses)
-    duration : float [s]; rtol : float [-]; output_step : float [s]
+    duration : float [s]         simulated time
+    rtol : float [-]             relative tolerance of the integrator
+    output_step : float [s]      sampling step of the result
     gravity : float [m/s^2]
-    spin_up : SpinUp or None
+    spin_up : SpinUp or None     wheel spin-up (default none)
     """
 
-    strut: object
+    strut: Strut
     tyre: Tyre
     mass_sprung: float
     mass_unsprung: float
@@ -137,7 +78,7 @@ class DropTest:
     duration: float = 0.8
     rtol: float = 1e-6
     output_step: float = 2e-4
-    gravity: float = 9.80665
+    gravity: float = u.g0
     spin_up: SpinUp | None = None
 
     def __post_init__(self):
@@ -157,12 +98,12 @@ class DropTest:
             raise ValueError(f"duration / output_step = {self.duration / self.output_step:.3g}"
                              " points: choose a larger output_step [s]")
 
-    # -- alternative constructor ------------------------------------------------------
+    # -- build ------------------------------------------------------------------------
     @classmethod
-    def with_equivalent_mass(cls, strut, tyre, aircraft_mass: float, mass_unsprung: float,
-                             sink_speed: float, lift_ratio: float = 1.0, tol: float = 1e-4,
-                             **kw):
-        """Drop test whose total mass is the equivalent reduced mass.
+    def with_equivalent_mass(cls, strut: Strut, tyre: Tyre, aircraft_mass: float,
+                             mass_unsprung: float, sink_speed: float, lift_ratio: float = 1.0,
+                             tol: float = 1e-4, **kw) -> "DropResult":
+        """The drop whose total mass is the equivalent reduced mass, run.
 
         ``W_e = W (h + (1 - L/W) d)/(h + d)`` (paper 004, section 6.6.1) with
         ``h = V^2/2g`` and ``d`` the tyre deflection plus stroke at maximum
@@ -172,13 +113,16 @@ class DropTest:
 
         Parameters
         ----------
-        aircraft_mass : [kg] ``W/g`` on this gear (``reference_weight`` defaults to its weight)
-        mass_unsprung : [kg]; sink_speed : [m/s]; lift_ratio : [-] ``L/W``
-        tol : [m] tolerance on ``d``
+        strut : Strut; tyre : Tyre
+        aircraft_mass : float [kg]  ``W/g`` on this gear (``reference_weight`` defaults to its weight)
+        mass_unsprung : float [kg]; sink_speed : float [m/s]
+        lift_ratio : float [-]      ``L/W``
+        tol : float [m]             tolerance on ``d``
+        **kw                        further :class:`DropTest` fields
 
         Returns
         -------
-        (DropTest, DropResult)  the converged test and its result
+        DropResult  of the converged test (``result.test`` is the test)
 
         Raises
         ------
@@ -187,19 +131,19 @@ class DropTest:
         """
         require_positive("aircraft_mass", aircraft_mass, "kg")
         require_positive("sink_speed", sink_speed, "m/s")
-        gravity = kw.get("gravity", 9.80665)
+        gravity = kw.get("gravity", u.g0)
         kw.setdefault("reference_weight", aircraft_mass * gravity)
         h = free_drop_height(sink_speed, gravity)
-        runs = {}
+        runs: dict[float, DropResult] = {}
 
         def gap(travel):
             mass_e = equivalent_drop_mass(aircraft_mass, h, travel, lift_ratio)
             if mass_e <= mass_unsprung:
                 raise ValueError(f"equivalent mass {mass_e:.1f} kg (travel {travel:.3f} m) is "
                                  f"not above mass_unsprung = {mass_unsprung!r} [kg]")
-            test = cls(strut, tyre, mass_e - mass_unsprung, mass_unsprung, sink_speed, **kw)
-            runs[travel] = (test, test.run())
-            return runs[travel][1].max_travel - travel
+            runs[travel] = cls(strut, tyre, mass_e - mass_unsprung, mass_unsprung, sink_speed,
+                               **kw).run()
+            return runs[travel].max_travel - travel
 
         lo, hi = 1e-3, 3.0 * strut.stroke_max
         if gap(lo) < 0 or gap(hi) > 0:
@@ -208,7 +152,6 @@ class DropTest:
         d = brentq(gap, lo, hi, xtol=tol)
         return runs[d] if d in runs else runs[min(runs, key=lambda x: abs(x - d))]
 
-    # -- model -----------------------------------------------------------------------
     @property
     def total_mass(self) -> float:
         """Both masses [kg]."""
@@ -235,51 +178,73 @@ class DropTest:
             return brentq(f, 0.0, self.strut.stroke_max, xtol=1e-12)
         return brentq(f, -0.05, 0.0, xtol=1e-12)
 
-    def _rhs(self, t, y, s0):
-        """Derivatives of the state (plain floats: the laws' fast path).
+    # -- forces -----------------------------------------------------------------------
+    def rhs_function(self, s0: float):
+        """The right-hand side ``f(t, y) -> dy/dt`` on floats, for an integrator.
 
-        Rows: z1, v1, z2, v2, strut energy dissipated, lift work, wheel speed,
-        slip energy.
+        State rows: z1 [m], v1 [m/s], z2 [m], v2 [m/s], strut energy dissipated
+        [J], lift work [J], wheel speed [rad/s], slip energy [J]. Assembled once
+        from the components' float laws (``scalar_*`` methods, each tested equal
+        to the component's array law), so a call is a few float operations.
+
+        Parameters
+        ----------
+        s0 : float [m]  stroke at touchdown (:meth:`initial_stroke`)
         """
-        z1, v1, z2, v2, _, _, omega, _ = y
-        s = s0 + z2 - z1
-        rate = v2 - v1
-        f_strut, p_diss = self.strut.force_and_dissipation(s, rate)
-        f_tyre = self.tyre.force(-z2)
-        lift = self.lift.fraction(t) * self._lift_weight()
-        g = self.gravity
-        if self.spin_up is None:
-            d_omega = p_slip = 0.0
-        else:
-            su = self.spin_up
-            f_x = su.mu(omega) * f_tyre
-            d_omega = f_x * su.radius / su.inertia
-            p_slip = f_x * (su.forward_speed - omega * su.radius)
-        return [v1, (f_strut + lift) / self.mass_sprung - g,
-                v2, (f_tyre - f_strut) / self.mass_unsprung - g,
-                p_diss, lift * v1, d_omega, p_slip]
+        strut = self.strut.scalar_force_and_dissipation()
+        tyre = self.tyre.scalar_force()
+        lift_fraction = self.lift.scalar_fraction()
+        w_lift, m1, m2, g = self._lift_weight(), self.mass_sprung, self.mass_unsprung, \
+            self.gravity
+        su = self.spin_up
+        if su is not None:
+            mu, radius, inertia, speed = su.mu, su.radius, su.inertia, su.forward_speed
 
-    def _integrate(self):
-        """Integrate the drop with LSODA (scipy ``odeint``: its Fortran loop keeps the
-        per-step cost low; it switches to a stiff method in the end stops)."""
-        s0 = self.initial_stroke()
-        y0 = [0.0, -self.sink_speed, 0.0, -self.sink_speed, 0.0, 0.0, 0.0, 0.0]
-        t_eval = np.arange(0.0, self.duration + 0.5 * self.output_step, self.output_step)
+        def rhs(t, y):
+            z1, v1, z2, v2, _, _, omega, _ = y
+            f_strut, p_diss = strut(s0 + z2 - z1, v2 - v1)
+            f_tyre = tyre(-z2)
+            lift = lift_fraction(t) * w_lift
+            if su is None:
+                d_omega = p_slip = 0.0
+            else:
+                f_x = mu(omega) * f_tyre
+                d_omega = f_x * radius / inertia
+                p_slip = f_x * (speed - omega * radius)
+            return [v1, (f_strut + lift) / m1 - g, v2, (f_tyre - f_strut) / m2 - g,
+                    p_diss, lift * v1, d_omega, p_slip]
+
+        return rhs
+
+    # -- integrate --------------------------------------------------------------------
+    def integrate(self, y0, t_eval, s0: float) -> np.ndarray:
+        """States (rows as :meth:`rhs_function`) at ``t_eval`` [s] from ``y0`` at ``t_eval[0]``.
+
+        LSODA (scipy ``odeint``: its Fortran loop keeps the per-step cost low;
+        it switches to a stiff method in the end stops).
+
+        Parameters
+        ----------
+        y0 : sequence of 8 floats [SI]; t_eval : array [s]; s0 : float [m] stroke at touchdown
+        """
+        rhs = self.rhs_function(s0)
         # absolute tolerances at rtol 1e-6: 1 µm, 1 µm/s, 1 mJ, 0.01 rad/s
         atol = np.array([1e-3, 1e-3, 1e-3, 1e-3, 1.0, 1.0, 1e-2, 1.0]) * self.rtol * 1e3
-        y, info = odeint(lambda t, yy: self._rhs(t, yy.tolist(), s0), y0, t_eval,
+        y, info = odeint(lambda t, yy: rhs(t, yy.tolist()), y0, t_eval,
                          rtol=self.rtol, atol=atol, tfirst=True, full_output=True,
                          mxstep=200_000)
         if info["message"] != "Integration successful." or not np.all(np.isfinite(y)):
             last = t_eval[min(len(info["tcur"]) - 1, len(t_eval) - 1)]
             raise RuntimeError(f"drop test integration failed near t = {last:.4g} s: "
                                f"{info['message']}")
-        return t_eval, y.T, s0
+        return y.T
 
     def run(self) -> "DropResult":
         """Simulate the drop; returns a :class:`DropResult`."""
-        t, y, s0 = self._integrate()
-        return DropResult._from_states(self, t, y, s0)
+        s0 = self.initial_stroke()
+        y0 = [0.0, -self.sink_speed, 0.0, -self.sink_speed, 0.0, 0.0, 0.0, 0.0]
+        t = np.arange(0.0, self.duration + 0.5 * self.output_step, self.output_step)
+        return DropResult.from_states(self, t, self.integrate(y0, t, s0), s0)
 
     def run_many(self, sink_speeds) -> list["DropResult"]:
         """The same gear dropped at each of ``sink_speeds`` [m/s]."""
@@ -295,53 +260,6 @@ class DropTest:
 
 
 @dataclass(frozen=True)
-class TouchdownReport:
-    """The numbers an engineer reads first after a drop."""
-
-    sink_speed: float
-    peak_ground_load: float
-    peak_strut_force: float
-    reaction_factor: float
-    max_stroke: float
-    stroke_max: float
-    max_tyre_deflection: float
-    efficiency: float
-    energy_error: float
-    bottomed: bool
-    peak_drag: float | None
-    drag_ratio: float | None
-
-    def as_dict(self) -> dict:
-        """Values with unit-suffixed keys."""
-        return {"sink_speed_m_s": self.sink_speed, "peak_ground_load_N": self.peak_ground_load,
-                "peak_strut_force_N": self.peak_strut_force,
-                "reaction_factor": self.reaction_factor, "max_stroke_m": self.max_stroke,
-                "max_tyre_deflection_m": self.max_tyre_deflection,
-                "efficiency": self.efficiency, "energy_error": self.energy_error,
-                "bottomed": self.bottomed, "peak_drag_N": self.peak_drag,
-                "drag_ratio": self.drag_ratio}
-
-    def __str__(self) -> str:
-        lines = [
-            "touchdown report",
-            f"  sink speed               {self.sink_speed:10.3f} m/s",
-            f"  peak ground load         {self.peak_ground_load / 1e3:10.1f} kN",
-            f"  peak strut force         {self.peak_strut_force / 1e3:10.1f} kN",
-            f"  reaction factor N        {self.reaction_factor:10.3f}",
-            f"  maximum stroke           {self.max_stroke * 1e3:10.1f} mm of "
-            f"{self.stroke_max * 1e3:.0f} mm",
-            f"  maximum tyre deflection  {self.max_tyre_deflection * 1e3:10.1f} mm",
-            f"  shock-absorber efficiency{self.efficiency:10.3f}",
-            f"  energy audit error       {self.energy_error:10.2e}",
-            f"  bottomed                 {'YES' if self.bottomed else 'no':>10s}",
-        ]
-        if self.peak_drag is not None:
-            lines.append(f"  peak spin-up drag        {self.peak_drag / 1e3:10.1f} kN "
-                         f"({self.drag_ratio:.2f} of peak vertical)")
-        return "\n".join(lines)
-
-
-@dataclass(frozen=True)
 class DropResult:
     """Time series, peaks, events and energy audit of a :class:`DropTest` run.
 
@@ -350,6 +268,7 @@ class DropResult:
     ``wheel_speed`` [rad/s], ``slip_energy`` [J]. The vertical energy audit is
     ``audit``; the wheel's spin-up is horizontal and balances separately
     (friction work at the contact = wheel kinetic energy + ``slip_energy``).
+    Peaks are refined between samples (:func:`~lgmodels.sim.result.peak_of`).
     """
 
     test: DropTest
@@ -374,9 +293,15 @@ class DropResult:
     wheel_speed: np.ndarray
     slip_energy: np.ndarray
     audit: EnergyAudit
+    states: np.ndarray = field(repr=False)
+    #: fine re-integrations between samples, by sample window (see :meth:`_window`)
+    _windows: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
+    # -- record -----------------------------------------------------------------------
     @classmethod
-    def _from_states(cls, test: DropTest, t, y, s0: float) -> "DropResult":
+    def from_states(cls, test: DropTest, t, y, s0: float) -> "DropResult":
+        """The result of the state history ``y`` (rows as :meth:`DropTest.rhs_function`)
+        at times ``t`` [s], stroke at touchdown ``s0`` [m]; every series vectorised."""
         z1, v1, z2, v2, e_diss, w_lift, omega, e_slip = y
         s = s0 + z2 - z1
         rate = v2 - v1
@@ -394,31 +319,70 @@ class DropResult:
                     "tyre": test.tyre.energy(-z2)},
             dissipated={"strut": e_diss},
         )
-        return cls(test, t, z1, v1, z2, v2, s, rate, fs.total + 0.0 * t, fs.spring + 0.0 * t,
-                   fs.damping + 0.0 * t, f_tyre, -z2, fs.p_low + 0.0 * t, fs.p_high + 0.0 * t,
+        full = lambda x: x + 0.0 * t  # noqa: E731  (a force constant in time, as a series)
+        return cls(test, t, z1, v1, z2, v2, s, rate, full(fs.total), full(fs.spring),
+                   full(fs.damping), f_tyre, -z2, full(fs.p_low), full(fs.p_high),
                    lift, (fs.total + lift) / m1 - g, (f_tyre - fs.total) / m2 - g, drag, omega,
-                   e_slip, audit)
+                   e_slip, audit, y)
 
-    # -- peaks and events ------------------------------------------------------------
+    #: samples of a fine window between two output samples' neighbours
+    _WINDOW_POINTS = 17
+
+    def _window(self, lo: int, hi: int) -> "DropResult":
+        """The run re-integrated from sample ``lo`` to ``hi`` on a fine grid (cached)."""
+        if (lo, hi) not in self._windows:
+            t = np.linspace(self.time[lo], self.time[hi], self._WINDOW_POINTS)
+            s0 = float(self.stroke[0])
+            y = self.test.integrate(self.states[:, lo], t, s0)
+            self._windows[lo, hi] = DropResult.from_states(self.test, t, y, s0)
+        return self._windows[lo, hi]
+
+    def _peak(self, name: str, series, unit: str) -> Peak:
+        """Peak of ``series(result)`` resolved between samples from the solution."""
+        def window(lo, hi):
+            fine = self._window(lo, hi)
+            return fine.time, series(fine)
+
+        return refined_peak(name, self.time, series(self), unit, window)
+
+    # -- peaks and events -------------------------------------------------------------
+    @cached_property
+    def peaks(self) -> dict[str, Peak]:
+        """Named peaks, refined between samples: ground load, strut force, stroke,
+        tyre deflection, travel (and spin-up drag with a spin-up)."""
+        s0 = float(self.stroke[0])
+        out = {
+            "ground_load": self._peak("peak ground load", lambda r: r.tyre_force, "N"),
+            "strut_force": self._peak("peak strut force", lambda r: r.strut_force, "N"),
+            "stroke": self._peak("maximum stroke", lambda r: r.stroke, "m"),
+            "tyre_deflection": self._peak("maximum tyre deflection",
+                                          lambda r: r.tyre_deflection, "m"),
+            "travel": self._peak("maximum travel",
+                                 lambda r: r.stroke - s0 + r.tyre_deflection, "m"),
+        }
+        if self.test.spin_up is not None:
+            out["drag"] = self._peak("peak spin-up drag", lambda r: r.drag, "N")
+        return out
+
     @property
     def max_stroke(self) -> float:
         """Largest stroke [m]."""
-        return float(np.max(self.stroke))
+        return self.peaks["stroke"].value
 
     @property
     def max_travel(self) -> float:
         """Largest stroke plus tyre deflection at that instant [m] (``d`` of the equivalent mass)."""
-        return float(np.max(self.stroke - self.stroke[0] + self.tyre_deflection))
+        return self.peaks["travel"].value
 
     @property
     def peak_ground_load(self) -> float:
         """Largest tyre (ground) vertical force [N]."""
-        return float(np.max(self.tyre_force))
+        return self.peaks["ground_load"].value
 
     @property
     def peak_strut_force(self) -> float:
         """Largest strut force [N]."""
-        return float(np.max(self.strut_force))
+        return self.peaks["strut_force"].value
 
     @property
     def bottomed(self) -> bool:
@@ -440,41 +404,43 @@ class DropResult:
 
     @property
     def events(self) -> list[Event]:
-        """Touchdown, peaks, maximum stroke, bottoming, lift-off, as they happened."""
-        t = self.time
+        """Touchdown, peaks, maximum stroke, bottoming, lift-off, as they happened
+        (times refined between samples)."""
+        t, peaks = self.time, self.peaks
         ev = [Event("touchdown", 0.0, self.test.sink_speed, "m/s", "sink speed")]
-        i = int(np.argmax(self.tyre_force))
-        ev.append(Event("peak ground load", float(t[i]), float(self.tyre_force[i]), "N"))
-        i = int(np.argmax(self.stroke))
-        ev.append(Event("maximum stroke", float(t[i]), float(self.stroke[i]), "m"))
-        over = np.nonzero(self.stroke > self.test.strut.stroke_max)[0]
-        if over.size:
-            ev.append(Event("bottoming", float(t[over[0]]), float(self.stroke[over[0]]), "m",
-                            "strut reached its bump stop"))
+        for key in ("ground_load", "stroke"):
+            p = peaks[key]
+            ev.append(Event(p.name, p.time, p.value, p.unit))
+        smax = self.test.strut.stroke_max
+        hit = first_crossing(t, self.stroke, smax)
+        if hit is not None:
+            ev.append(Event("bottoming", hit, smax, "m", "strut reached its bump stop"))
         tmax = self.test.tyre.max_deflection
         if tmax is not None:
-            over = np.nonzero(self.tyre_deflection > tmax)[0]
-            if over.size:
-                ev.append(Event("tyre bottoming", float(t[over[0]]),
-                                float(self.tyre_deflection[over[0]]), "m"))
-        contact = self.tyre_force > 0.0
-        off = np.nonzero(np.diff(contact.astype(int)) < 0)[0]
-        if off.size:
-            ev.append(Event("lift-off", float(t[off[0] + 1]), 0.0, "N", "tyre leaves the ground"))
+            hit = first_crossing(t, self.tyre_deflection, tmax)
+            if hit is not None:
+                ev.append(Event("tyre bottoming", hit, tmax, "m"))
+        loaded = np.flatnonzero(self.tyre_force > 0.0)
+        if loaded.size:
+            i = int(loaded[0])
+            off = first_crossing(t[i:], self.tyre_deflection[i:], 0.0, downward=True)
+            if off is not None:
+                ev.append(Event("lift-off", off, 0.0, "N", "tyre leaves the ground"))
         return sorted(ev, key=lambda e: e.time)
 
     def report(self) -> TouchdownReport:
         """The :class:`TouchdownReport` of this run."""
-        drag = self.test.spin_up is not None
+        peaks = self.peaks
+        drag = peaks.get("drag")
         return TouchdownReport(
             sink_speed=self.test.sink_speed, peak_ground_load=self.peak_ground_load,
             peak_strut_force=self.peak_strut_force, reaction_factor=self.reaction_factor,
             max_stroke=self.max_stroke, stroke_max=self.test.strut.stroke_max,
-            max_tyre_deflection=float(np.max(self.tyre_deflection)),
+            max_tyre_deflection=peaks["tyre_deflection"].value,
             efficiency=self.efficiency, energy_error=self.audit.rel_error,
             bottomed=self.bottomed,
-            peak_drag=float(np.max(self.drag)) if drag else None,
-            drag_ratio=float(np.max(self.drag) / self.peak_ground_load) if drag else None)
+            peak_drag=None if drag is None else drag.value,
+            drag_ratio=None if drag is None else drag.value / self.peak_ground_load)
 
     def to_dataframe(self):
         """Time series as a pandas DataFrame with unit-suffixed columns."""

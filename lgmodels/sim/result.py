@@ -13,7 +13,8 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-__all__ = ["Event", "Peak", "EnergyAudit", "SimulationResult", "peak_of"]
+__all__ = ["Event", "Peak", "EnergyAudit", "SimulationResult", "peak_of", "first_crossing",
+           "refined_peak", "TouchdownReport"]
 
 
 @dataclass(frozen=True)
@@ -60,6 +61,63 @@ def peak_of(name: str, time, series, unit: str, *, absolute: bool = False) -> Pe
                     c = y1 - a * t1**2 - b * t1
                     return Peak(name, float(max(y1, a * tv**2 + b * tv + c)), float(tv), unit)
     return Peak(name, float(y[i]), float(t[i]), unit)
+
+
+def first_crossing(time, series, level: float, *, downward: bool = False) -> float | None:
+    """First time [s] ``series`` reaches ``level`` from below, interpolated between samples.
+
+    Linear interpolation between the two samples that bracket the crossing
+    (exact for a smooth series to second order in the step), so event times
+    are not quantised to the output step. A series that starts at or beyond
+    ``level`` crosses at ``time[0]``.
+
+    Parameters
+    ----------
+    time : array [s]; series : array [unit]; level : float [unit]
+    downward : bool  the first time ``series`` falls to ``level`` instead
+
+    Returns
+    -------
+    float [s] or None if the series never reaches ``level``
+    """
+    t = np.asarray(time, dtype=float)
+    y = np.asarray(series, dtype=float)
+    if t.shape != y.shape or t.size == 0:
+        raise ValueError("first_crossing: time and series must be equal, non-empty arrays")
+    if downward:
+        y, level = -y, -level
+    hit = np.flatnonzero(y >= level)
+    if hit.size == 0:
+        return None
+    i = int(hit[0])
+    if i == 0:
+        return float(t[0])
+    frac = (level - y[i - 1]) / (y[i] - y[i - 1])
+    return float(t[i - 1] + frac * (t[i] - t[i - 1]))
+
+
+def refined_peak(name: str, time, series, unit: str, window, *, absolute: bool = False) -> Peak:
+    """The peak of ``series`` from the solution itself, not from the output grid.
+
+    The grid maximum at sample ``i`` is re-resolved by ``window(lo, hi)``, which
+    re-integrates the run between samples ``lo = i - 1`` and ``hi = i + 1`` on
+    a fine grid and returns ``(fine_time, fine_series)``; the peak is then
+    :func:`peak_of` on that fine series. A sharp peak (an end stop, a wheel
+    spin-up) is found to the solver's accuracy instead of being cut by the
+    grid or overshot by a parabola through a kink.
+
+    Parameters
+    ----------
+    name : str; time : array [s]; series : array [unit]; unit : str
+    window : callable ``(lo, hi) -> (fine_time [s], fine_series [unit])``
+    absolute : bool  peak of ``|series|``
+    """
+    y = np.abs(np.asarray(series, dtype=float)) if absolute else np.asarray(series, dtype=float)
+    if y.size < 2:
+        return peak_of(name, time, series, unit, absolute=absolute)
+    i = int(np.argmax(y))
+    fine_t, fine_y = window(max(i - 1, 0), min(i + 1, y.size - 1))
+    return peak_of(name, fine_t, fine_y, unit, absolute=absolute)
 
 
 @runtime_checkable
@@ -152,3 +210,58 @@ class EnergyAudit:
         rows = [f"  {k:<26s} {v:14.1f} J" for k, v in self.final().items()]
         return "\n".join(["energy audit (end of run)"] + rows
                          + [f"  {'max |residual| / input':<26s} {self.rel_error:14.2e}"])
+
+
+@dataclass(frozen=True)
+class TouchdownReport:
+    """The numbers an engineer reads first after a drop.
+
+    Parameters
+    ----------
+    sink_speed : float [m/s]; peak_ground_load, peak_strut_force : float [N]
+    reaction_factor : float [-]; max_stroke, stroke_max, max_tyre_deflection : float [m]
+    efficiency : float [-]; energy_error : float [-]; bottomed : bool
+    peak_drag : float or None [N]; drag_ratio : float or None [-]
+    """
+
+    sink_speed: float
+    peak_ground_load: float
+    peak_strut_force: float
+    reaction_factor: float
+    max_stroke: float
+    stroke_max: float
+    max_tyre_deflection: float
+    efficiency: float
+    energy_error: float
+    bottomed: bool
+    peak_drag: float | None
+    drag_ratio: float | None
+
+    def as_dict(self) -> dict:
+        """Values with unit-suffixed keys."""
+        return {"sink_speed_m_s": self.sink_speed, "peak_ground_load_N": self.peak_ground_load,
+                "peak_strut_force_N": self.peak_strut_force,
+                "reaction_factor": self.reaction_factor, "max_stroke_m": self.max_stroke,
+                "max_tyre_deflection_m": self.max_tyre_deflection,
+                "efficiency": self.efficiency, "energy_error": self.energy_error,
+                "bottomed": self.bottomed, "peak_drag_N": self.peak_drag,
+                "drag_ratio": self.drag_ratio}
+
+    def __str__(self) -> str:
+        lines = [
+            "touchdown report",
+            f"  sink speed               {self.sink_speed:10.3f} m/s",
+            f"  peak ground load         {self.peak_ground_load / 1e3:10.1f} kN",
+            f"  peak strut force         {self.peak_strut_force / 1e3:10.1f} kN",
+            f"  reaction factor N        {self.reaction_factor:10.3f}",
+            f"  maximum stroke           {self.max_stroke * 1e3:10.1f} mm of "
+            f"{self.stroke_max * 1e3:.0f} mm",
+            f"  maximum tyre deflection  {self.max_tyre_deflection * 1e3:10.1f} mm",
+            f"  shock-absorber efficiency{self.efficiency:10.3f}",
+            f"  energy audit error       {self.energy_error:10.2e}",
+            f"  bottomed                 {'YES' if self.bottomed else 'no':>10s}",
+        ]
+        if self.peak_drag is not None:
+            lines.append(f"  peak spin-up drag        {self.peak_drag / 1e3:10.1f} kN "
+                         f"({self.drag_ratio:.2f} of peak vertical)")
+        return "\n".join(lines)

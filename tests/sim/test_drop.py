@@ -5,9 +5,8 @@ from scipy.linalg import expm
 
 from lgmodels.components import GasSpring, LinearStrut, OleoStrut, Orifice, Tyre
 from lgmodels.laws.energy import free_drop_height
-from lgmodels.sim import DropTest, Lift, SpinUp
-
-G = 9.80665
+from lgmodels.sim import DropTest, Lift, SimulationResult, SpinUp
+from lgmodels.units import g0 as G
 
 
 @pytest.fixture
@@ -84,7 +83,8 @@ def test_bottoming_is_flagged_not_nan(oleo, tyre):
 
 def test_equivalent_mass_drop_absorbs_the_landing_energy(oleo, tyre):
     m, v = 1500.0, 2.0
-    test, res = DropTest.with_equivalent_mass(oleo, tyre, m, 80.0, v, lift_ratio=1.0)
+    res = DropTest.with_equivalent_mass(oleo, tyre, m, 80.0, v, lift_ratio=1.0)
+    test = res.test
     h = free_drop_height(v, G)
     # W_e (h + d) = W h with d the simulated travel
     assert test.total_mass * (h + res.max_travel) == pytest.approx(m * h, rel=1e-3)

@@ -3,8 +3,10 @@ import math
 import numpy as np
 import pytest
 
-from lgmodels.components import LinearStrut, Tyre
-from lgmodels.sim.planar_landing import GearLeg, PlanarLanding, Wheel
+from lgmodels.components import GearLeg, LinearStrut, Tyre, Wheel
+from lgmodels.sim.landing import PlanarLanding
+from lgmodels.sim.result import SimulationResult
+from lgmodels.units import g0
 
 
 def leg(x, angle=0.0, k=5e4, c=2e3):
@@ -31,7 +33,7 @@ def test_level_drop_of_one_vertical_leg_matches_the_single_mass_balance():
                   forward_speed=1e-3 + 0.0)
     res = one.run()
     s_end = res.legs["main"].stroke[-1]
-    w = 300.0 * 9.80665
+    w = 300.0 * g0
     assert res.legs["main"].axial_force[-1] == pytest.approx(w, rel=1e-3)
     assert s_end == pytest.approx(w / 5e4, rel=1e-3)
     assert res.audit.rel_error < 1e-4

@@ -1,0 +1,321 @@
+"""Planar landing of a tricycle aircraft: a rigid airframe on gear legs.
+
+The airframe moves in the vertical plane (``x`` forward, ``z`` up, pitch
+``θ`` nose-up). Each :class:`~lgmodels.components.leg.GearLeg` is a strut
+fixed in the airframe, with a wheel that spins up by tyre friction and a tyre
+in contact with the ground: the degrees of freedom of paper 003's eqs.
+(2)-(11) (longitudinal, heave, pitch, wheel spin-up, strut travel) with the
+unsprung mass neglected (see the leg's docstring). Bending (the ground force
+across the axis) is carried by the strut into the airframe.
+
+Read top to bottom: build (initial state), forces (the right-hand side),
+integrate, record (the result, its series vectorised over the samples).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+from typing import Callable
+
+import numpy as np
+from scipy.integrate import odeint
+
+from lgmodels import units as u
+from lgmodels.components.leg import GearLeg
+from lgmodels.sim.result import EnergyAudit, Event, Peak, first_crossing, refined_peak
+from lgmodels.validation import require_in_range, require_positive
+
+__all__ = ["PlanarLanding", "LandingResult", "LegSeries"]
+
+#: state rows before the per-leg strokes and wheel speeds: x, z, θ, vx, vz, q
+_BODY = 6
+
+
+@dataclass(frozen=True)
+class PlanarLanding:
+    """A landing: airframe mass and pitch inertia, legs, initial state, lift.
+
+    The first leg touches at ``t = 0`` (the initial height is set so); lift is a
+    constant vertical force at the c.g.
+
+    Parameters
+    ----------
+    mass : float [kg]             airframe mass
+    pitch_inertia : float [kg m^2]
+    legs : tuple of (str, GearLeg)  named legs, the first touching first
+    pitch : float [rad]           pitch at touchdown (nose-up positive)
+    forward_speed : float [m/s]   ground speed at touchdown
+    sink_speed : float [m/s]      vertical speed at touchdown
+    lift : float [N]              constant lift at the c.g.
+    duration : float [s]          simulated time
+    output_step : float [s]       sampling step of the result
+    rtol : float [-]              relative tolerance of the integrator
+    gravity : float [m/s^2]
+    """
+
+    mass: float
+    pitch_inertia: float
+    legs: tuple[tuple[str, GearLeg], ...]
+    pitch: float
+    forward_speed: float
+    sink_speed: float
+    lift: float
+    duration: float = 0.6
+    output_step: float = 5e-4
+    rtol: float = 1e-6
+    gravity: float = u.g0
+
+    def __post_init__(self):
+        require_positive("mass", self.mass, "kg")
+        require_positive("pitch_inertia", self.pitch_inertia, "kg m^2")
+        require_positive("forward_speed", self.forward_speed, "m/s")
+        require_in_range("sink_speed", self.sink_speed, "m/s", 0.0, 20.0)
+        require_in_range("pitch", self.pitch, "rad", -0.5, 0.5)
+        require_positive("duration", self.duration, "s")
+        require_positive("output_step", self.output_step, "s")
+        if not self.legs:
+            raise ValueError("legs: at least one gear leg is needed")
+
+    # -- build ------------------------------------------------------------------------
+    def _initial_state(self) -> list[float]:
+        """Rows: x, z, θ, vx, vz, q, strokes, wheel speeds, damper and slip energy, lift work."""
+        first = self.legs[0][1]
+        _, rz, _, _ = first.axle(self.pitch, 0.0)
+        z0 = first.wheel.radius - rz          # first tyre just touching
+        for name, leg in self.legs[1:]:
+            if z0 + leg.axle(self.pitch, 0.0)[1] < leg.wheel.radius:
+                raise ValueError(f"leg {name!r} is below the ground at touchdown of the first leg")
+        n = len(self.legs)
+        y0 = [0.0, z0, self.pitch, self.forward_speed, -self.sink_speed, 0.0]
+        return y0 + [0.0] * n + [0.0] * n + [0.0, 0.0, 0.0]
+
+    # -- forces -----------------------------------------------------------------------
+    def _rhs(self, t, y):
+        """Derivatives of the state (floats: the legs' laws take their float path)."""
+        _, z, th, vx, vz, q = y[:_BODY]
+        n = len(self.legs)
+        fx = fz = moment = p_damp = p_slip = 0.0
+        d_s, d_w = [], []
+        for i, (_, leg) in enumerate(self.legs):
+            lf = leg.forces(z, th, vx, q, y[_BODY + i], y[_BODY + n + i])
+            fx -= lf.drag
+            fz += lf.tyre_force
+            moment += lf.axle_x * lf.tyre_force + lf.axle_z * lf.drag
+            d_s.append(lf.stroke_rate)
+            d_w.append(lf.drag * leg.wheel.radius / leg.wheel.inertia)
+            p_damp += (lf.axial_force - lf.conservative) * lf.stroke_rate
+            p_slip += lf.drag * lf.slip_speed
+        m, g = self.mass, self.gravity
+        return ([vx, vz, q, fx / m, (fz + self.lift) / m - g, moment / self.pitch_inertia]
+                + d_s + d_w + [p_damp, p_slip, self.lift * vz])
+
+    # -- integrate --------------------------------------------------------------------
+    def integrate(self, y0, t) -> np.ndarray:
+        """States (rows as :meth:`_initial_state`) at ``t`` [s] from ``y0`` at ``t[0]``.
+
+        LSODA (scipy ``odeint``): it switches to BDF while a penalty end stop is stiff.
+
+        Parameters
+        ----------
+        y0 : sequence of floats [SI]; t : array [s]
+        """
+        n = len(self.legs)
+        # absolute tolerances at rtol 1e-6: 1 µm, 1 µm/s, 1 µrad, 1 mrad/s, 1 mJ
+        scale = [1e-6] * _BODY + [1e-6] * n + [1e-3] * n + [1e-3] * 3
+        atol = np.array(scale) * self.rtol / 1e-6
+        y, info = odeint(lambda tt, yy: self._rhs(tt, yy.tolist()), y0, t, rtol=self.rtol,
+                         atol=atol, tfirst=True, full_output=True, mxstep=200_000)
+        if info["message"] != "Integration successful." or not np.all(np.isfinite(y)):
+            raise RuntimeError(f"landing integration failed: {info['message']}")
+        return y.T
+
+    def run(self) -> "LandingResult":
+        """Integrate the landing; returns a :class:`LandingResult`."""
+        t = np.arange(0.0, self.duration + 0.5 * self.output_step, self.output_step)
+        return LandingResult.from_states(self, t, self.integrate(self._initial_state(), t))
+
+
+@dataclass(frozen=True)
+class LegSeries:
+    """Time series of one leg [SI]: stroke, axial and cross-axis force, tyre force, drag.
+
+    Parameters
+    ----------
+    time : array [s]; stroke : array [m]; axial_force, cross_force, tyre_force, drag : array [N]
+    exposed_length : array [m]   attachment to axle
+    tyre_deflection : array [m]  (negative in the air)
+    window : callable or None    ``(lo, hi) -> LegSeries`` of this leg re-integrated between
+                                 samples ``lo`` and ``hi`` (peaks from the solution)
+    """
+
+    time: np.ndarray
+    stroke: np.ndarray
+    axial_force: np.ndarray
+    cross_force: np.ndarray
+    tyre_force: np.ndarray
+    drag: np.ndarray
+    exposed_length: np.ndarray
+    tyre_deflection: np.ndarray
+    window: Callable[[int, int], "LegSeries"] | None = field(default=None, repr=False,
+                                                             compare=False)
+
+    def peak(self, name: str, series, unit: str) -> Peak:
+        """Peak of ``series(leg_series)`` [unit], resolved between samples when a window is set."""
+        if self.window is None:
+            return refined_peak(name, self.time, series(self), unit,
+                                lambda lo, hi: (self.time[lo:hi + 1], series(self)[lo:hi + 1]))
+
+        def fine(lo, hi):
+            leg = self.window(lo, hi)
+            return leg.time, series(leg)
+
+        return refined_peak(name, self.time, series(self), unit, fine)
+
+    @property
+    def peak_axial_force(self) -> float:
+        """Largest axial strut force [N]."""
+        return self.peak("axial force", lambda leg: leg.axial_force, "N").value
+
+    def peak_stress(self, area: float, section_modulus: float) -> float:
+        """Largest ``F_ax/A + |F_cross| ℓ / Z`` [Pa]: axial plus root bending stress.
+
+        Parameters
+        ----------
+        area : float [m^2]; section_modulus : float [m^3]
+        """
+        def stress(leg):
+            return leg.axial_force / area + np.abs(leg.cross_force) * leg.exposed_length \
+                / section_modulus
+
+        return self.peak("root stress", stress, "Pa").value
+
+    @property
+    def touchdown_time(self) -> float | None:
+        """First time the tyre deflection reaches zero [s] (interpolated), None if never."""
+        return first_crossing(self.time, self.tyre_deflection, 0.0)
+
+
+@dataclass(frozen=True)
+class LandingResult:
+    """Airframe motion, per-leg series, peaks, events and energy audit of a :class:`PlanarLanding`.
+
+    Parameters
+    ----------
+    landing : PlanarLanding; time : array [s]; x, z : array [m]; pitch : array [rad];
+    vz : array [m/s]; legs : dict of str to LegSeries; audit : EnergyAudit
+    """
+
+    landing: PlanarLanding
+    time: np.ndarray
+    x: np.ndarray
+    z: np.ndarray
+    pitch: np.ndarray
+    vz: np.ndarray
+    legs: dict
+    audit: EnergyAudit
+    states: np.ndarray = field(repr=False)
+    _windows: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+
+    # -- record -----------------------------------------------------------------------
+    @classmethod
+    def from_states(cls, landing: PlanarLanding, t, y, fine: bool = True) -> "LandingResult":
+        """The result of the state history ``y`` (rows as the state) at times ``t`` [s].
+
+        ``fine``: give the legs' series a window that re-integrates between samples.
+        """
+        n = len(landing.legs)
+        res_box: list = []
+        _, z, th, vx, vz, q = y[:_BODY]
+        legs, stored = {}, {}
+        kin = 0.5 * landing.mass * (vx**2 + vz**2) + 0.5 * landing.pitch_inertia * q**2
+        for i, (name, leg) in enumerate(landing.legs):
+            s, omega = y[_BODY + i], y[_BODY + n + i]
+            lf = leg.forces(z, th, vx, q, s, omega)
+            # ground force (-D, F_t) on the strut normal (-dz, dx)
+            cross = lf.drag * lf.axis_z + lf.tyre_force * lf.axis_x
+            delta = leg.wheel.radius - (z + lf.axle_z)
+            window = (lambda lo, hi, name=name: res_box[0]._window(lo, hi).legs[name]) \
+                if fine else None
+            legs[name] = LegSeries(t, s, lf.axial_force, cross, lf.tyre_force, lf.drag,
+                                   leg.length - s, delta, window)
+            kin = kin + 0.5 * leg.wheel.inertia * omega**2
+            stored[f"{name}_strut"] = leg.strut.stored_energy(s) - leg.strut.stored_energy(0.0)
+            stored[f"{name}_tyre"] = leg.tyre.energy(delta)
+        e_damp, e_slip, w_lift = y[_BODY + 2 * n:]
+        audit = EnergyAudit(t, kin, -landing.mass * landing.gravity * (z - z[0]), w_lift,
+                            stored, {"dampers": e_damp, "tyre_slip": e_slip})
+        res = cls(landing, t, y[0], z, th, vz, legs, audit, y)
+        res_box.append(res)
+        return res
+
+    #: samples of a fine window between two output samples' neighbours
+    _WINDOW_POINTS = 17
+
+    def _window(self, lo: int, hi: int) -> "LandingResult":
+        """The run re-integrated from sample ``lo`` to ``hi`` on a fine grid (cached)."""
+        if (lo, hi) not in self._windows:
+            t = np.linspace(self.time[lo], self.time[hi], self._WINDOW_POINTS)
+            y = self.landing.integrate(self.states[:, lo], t)
+            self._windows[lo, hi] = LandingResult.from_states(self.landing, t, y, fine=False)
+        return self._windows[lo, hi]
+
+    # -- peaks and events -------------------------------------------------------------
+    def touchdown_time(self, name: str) -> float | None:
+        """First time the tyre of leg ``name`` touches the ground [s], or None if it never does."""
+        return self.legs[name].touchdown_time
+
+    @cached_property
+    def peaks(self) -> dict[str, Peak]:
+        """Peak axial force, tyre force and stroke of every leg, refined between samples."""
+        out = {}
+        for name, leg in self.legs.items():
+            for key, unit in (("axial_force", "N"), ("tyre_force", "N"), ("stroke", "m")):
+                out[f"{name}_{key}"] = leg.peak(f"{name} {key.replace('_', ' ')}",
+                                                lambda series, key=key: getattr(series, key), unit)
+        return out
+
+    @property
+    def events(self) -> list[Event]:
+        """Touchdown of each leg and its peak axial force."""
+        ev = []
+        peaks = self.peaks
+        for name in self.legs:
+            td = self.touchdown_time(name)
+            if td is None:
+                ev.append(Event(f"{name} no touchdown", float(self.time[-1]), 0.0, "s",
+                                "the leg never reached the ground in the run"))
+                continue
+            ev.append(Event(f"{name} touchdown", td, 0.0, "N"))
+            p = peaks[f"{name}_axial_force"]
+            ev.append(Event(f"{name} peak axial", p.time, p.value, "N"))
+        return sorted(ev, key=lambda e: e.time)
+
+    def to_dataframe(self):
+        """Time series with unit-suffixed columns."""
+        import pandas as pd
+
+        cols = {"time_s": self.time, "x_m": self.x, "z_m": self.z, "pitch_rad": self.pitch,
+                "vz_m_s": self.vz}
+        for name, leg in self.legs.items():
+            cols.update({f"{name}_stroke_m": leg.stroke, f"{name}_axial_force_N": leg.axial_force,
+                         f"{name}_cross_force_N": leg.cross_force,
+                         f"{name}_tyre_force_N": leg.tyre_force, f"{name}_drag_N": leg.drag})
+        return pd.DataFrame(cols)
+
+    def plot(self):
+        """Pitch, strokes and axial forces over time; returns the figure."""
+        import matplotlib.pyplot as plt
+
+        fig, axs = plt.subplots(1, 3, figsize=(13, 3.8), constrained_layout=True)
+        axs[0].plot(self.time, np.degrees(self.pitch))
+        axs[0].set(xlabel="time [s]", ylabel="pitch [deg]", title="Airframe pitch")
+        for name, leg in self.legs.items():
+            axs[1].plot(self.time, leg.stroke * 1e3, label=name)
+            axs[2].plot(self.time, leg.axial_force, label=name)
+        axs[1].set(xlabel="time [s]", ylabel="stroke [mm]", title="Strut strokes")
+        axs[2].set(xlabel="time [s]", ylabel="axial force [N]", title="Strut axial forces")
+        for a in axs:
+            a.grid(alpha=0.3)
+        axs[1].legend()
+        return fig
