@@ -106,3 +106,39 @@ class GearLeg:
         rate = (f_ax - conservative) / self.strut.damping
         v_contact = v_axle - rate * dx - omega * radius
         return LegForces(f_t, drag, f_ax, rate, conservative, v_contact, rx, rz, dx, dz)
+
+    def scalar_forces(self):
+        """:meth:`forces` on floats, its constants bound once, for an integrator.
+
+        Same laws in the same order (tested equal to :meth:`forces` on random
+        states); returns ``f(z, theta, vx, q, stroke, omega) -> LegForces`` of floats.
+        """
+        tyre = self.tyre.scalar_force()
+        wheel, strut = self.wheel, self.strut
+        radius, mu_peak, shape, stiffness = wheel.radius, wheel.mu_peak, wheel.shape, \
+            wheel.stiffness
+        ax, az = self.attach
+        dbx, dbz = math.sin(self.angle), -math.cos(self.angle)
+        length, f0, k, c = self.length, strut.preload, strut.stiffness, strut.damping
+        smax, k_stop = strut.stroke_max, strut.stop_stiffness
+        cos, sin, atan = math.cos, math.sin, math.atan
+
+        def forces(z, theta, vx, q, stroke, omega):
+            ct, st = cos(theta), sin(theta)
+            dx, dz = dbx * ct - dbz * st, dbx * st + dbz * ct
+            ell = length - stroke
+            rx, rz = ax * ct - az * st + ell * dx, ax * st + az * ct + ell * dz
+            f_t = tyre(radius - (z + rz))
+            v_axle = vx - q * rz
+            speed = abs(v_axle)
+            slip = (v_axle - omega * radius) / (speed if speed > 1e-3 else 1e-3)
+            drag = mu_peak * sin(shape * atan(stiffness * slip)) * f_t
+            f_ax = drag * dx - f_t * dz
+            bump = stroke - smax if stroke > smax else 0.0
+            top = -stroke if stroke < 0.0 else 0.0
+            conservative = f0 + k * stroke + k_stop * (bump - top)
+            rate = (f_ax - conservative) / c
+            return LegForces(f_t, drag, f_ax, rate, conservative,
+                             v_axle - rate * dx - omega * radius, rx, rz, dx, dz)
+
+        return forces

@@ -91,24 +91,31 @@ class PlanarLanding:
         return y0 + [0.0] * n + [0.0] * n + [0.0, 0.0, 0.0]
 
     # -- forces -----------------------------------------------------------------------
-    def _rhs(self, t, y):
-        """Derivatives of the state (floats: the legs' laws take their float path)."""
-        _, z, th, vx, vz, q = y[:_BODY]
+    def rhs_function(self):
+        """The right-hand side ``f(t, y) -> dy/dt`` on floats, assembled once from the
+        legs' float laws (:meth:`GearLeg.scalar_forces`, tested equal to the array path)."""
         n = len(self.legs)
-        fx = fz = moment = p_damp = p_slip = 0.0
-        d_s, d_w = [], []
-        for i, (_, leg) in enumerate(self.legs):
-            lf = leg.forces(z, th, vx, q, y[_BODY + i], y[_BODY + n + i])
-            fx -= lf.drag
-            fz += lf.tyre_force
-            moment += lf.axle_x * lf.tyre_force + lf.axle_z * lf.drag
-            d_s.append(lf.stroke_rate)
-            d_w.append(lf.drag * leg.wheel.radius / leg.wheel.inertia)
-            p_damp += (lf.axial_force - lf.conservative) * lf.stroke_rate
-            p_slip += lf.drag * lf.slip_speed
-        m, g = self.mass, self.gravity
-        return ([vx, vz, q, fx / m, (fz + self.lift) / m - g, moment / self.pitch_inertia]
-                + d_s + d_w + [p_damp, p_slip, self.lift * vz])
+        legs = [(_BODY + i, _BODY + n + i, leg.scalar_forces(),
+                 leg.wheel.radius / leg.wheel.inertia) for i, (_, leg) in enumerate(self.legs)]
+        m, g, lift, inertia = self.mass, self.gravity, self.lift, self.pitch_inertia
+
+        def rhs(t, y):
+            _, z, th, vx, vz, q = y[:_BODY]
+            fx = fz = moment = p_damp = p_slip = 0.0
+            d_s, d_w = [], []
+            for i_s, i_w, forces, spin in legs:
+                lf = forces(z, th, vx, q, y[i_s], y[i_w])
+                fx -= lf.drag
+                fz += lf.tyre_force
+                moment += lf.axle_x * lf.tyre_force + lf.axle_z * lf.drag
+                d_s.append(lf.stroke_rate)
+                d_w.append(lf.drag * spin)
+                p_damp += (lf.axial_force - lf.conservative) * lf.stroke_rate
+                p_slip += lf.drag * lf.slip_speed
+            return ([vx, vz, q, fx / m, (fz + lift) / m - g, moment / inertia]
+                    + d_s + d_w + [p_damp, p_slip, lift * vz])
+
+        return rhs
 
     # -- integrate --------------------------------------------------------------------
     def integrate(self, y0, t) -> np.ndarray:
@@ -124,7 +131,8 @@ class PlanarLanding:
         # absolute tolerances at rtol 1e-6: 1 µm, 1 µm/s, 1 µrad, 1 mrad/s, 1 mJ
         scale = [1e-6] * _BODY + [1e-6] * n + [1e-3] * n + [1e-3] * 3
         atol = np.array(scale) * self.rtol / 1e-6
-        y, info = odeint(lambda tt, yy: self._rhs(tt, yy.tolist()), y0, t, rtol=self.rtol,
+        rhs = self.rhs_function()
+        y, info = odeint(lambda tt, yy: rhs(tt, yy.tolist()), y0, t, rtol=self.rtol,
                          atol=atol, tfirst=True, full_output=True, mxstep=200_000)
         if info["message"] != "Integration successful." or not np.all(np.isfinite(y)):
             raise RuntimeError(f"landing integration failed: {info['message']}")
@@ -192,8 +200,18 @@ class LegSeries:
 
     @property
     def touchdown_time(self) -> float | None:
-        """First time the tyre deflection reaches zero [s] (interpolated), None if never."""
-        return first_crossing(self.time, self.tyre_deflection, 0.0)
+        """First time the tyre deflection reaches zero [s], None if never.
+
+        Interpolated on the run re-integrated between the two bracketing samples.
+        """
+        hit = np.flatnonzero(self.tyre_deflection >= 0.0)
+        if hit.size == 0:
+            return None
+        i = int(hit[0])
+        if i == 0 or self.window is None:
+            return first_crossing(self.time, self.tyre_deflection, 0.0)
+        fine = self.window(i - 1, i)
+        return first_crossing(fine.time, fine.tyre_deflection, 0.0)
 
 
 @dataclass(frozen=True)

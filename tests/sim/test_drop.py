@@ -142,3 +142,27 @@ def test_sweep_table_has_one_row_per_speed(oleo, tyre):
     df = DropTest(oleo, tyre, 800.0, 80.0, 1.0).sweep_sink_speed([1.0, 2.0])
     assert list(df["sink_speed_m_s"]) == [1.0, 2.0]
     assert df["peak_ground_load_N"].is_monotonic_increasing
+
+
+def test_result_satisfies_the_protocol_and_holds_its_test(oleo, tyre):
+    res = DropTest.with_equivalent_mass(oleo, tyre, 1500.0, 80.0, 2.0)
+    assert isinstance(res, SimulationResult)
+    assert res.test.total_mass < 1500.0
+    assert set(res.peaks) >= {"ground_load", "strut_force", "stroke", "travel"}
+
+
+def test_peaks_come_from_the_solution_not_the_grid():
+    # the linear drop's closed form, sampled 100x finer than the run's output grid
+    m1, m2, k, c, kt, v = 1000.0, 100.0, 1e5, 4e3, 1e6, 2.0
+    test = DropTest(LinearStrut(k, c, stroke_max=0.5), Tyre.linear(kt), m1, m2, v,
+                    duration=0.1, rtol=1e-10, output_step=2e-3)
+    res = test.run()
+    t = np.linspace(0.0, 0.1, 5001)
+    ref = linear_reference(m1, m2, k, c, kt, v, t)
+    f_tyre = -kt * ref[:, 2]
+    i = int(np.argmax(f_tyre))
+    peak = res.peaks["ground_load"]
+    assert peak.value == pytest.approx(f_tyre[i], rel=1e-7)
+    assert peak.time == pytest.approx(t[i], abs=2e-5)          # the grid step is 2e-3 s
+    grid = float(np.max(res.tyre_force))
+    assert abs(grid - f_tyre[i]) > 100 * abs(peak.value - f_tyre[i])

@@ -63,3 +63,26 @@ def test_bad_geometry_is_reported():
                 attach=(0, 0), length=0.1)
     with pytest.raises(ValueError, match=r"mass = 0.0 \[kg\]"):
         landing(mass=0.0)
+
+
+def test_peaks_and_touchdown_from_the_solution_not_the_grid():
+    # the same landing sampled 50x finer is the reference for the refined values
+    coarse = landing(output_step=1e-3, duration=0.2).run()
+    fine = landing(output_step=2e-5, duration=0.2).run()
+    assert isinstance(coarse, SimulationResult)
+    for name in ("main", "nose"):
+        assert coarse.touchdown_time(name) == pytest.approx(fine.touchdown_time(name), abs=2e-6)
+        p, q = coarse.peaks[f"{name}_axial_force"], fine.peaks[f"{name}_axial_force"]
+        assert p.value == pytest.approx(q.value, rel=1e-5)
+        assert p.time == pytest.approx(q.time, abs=1e-4)
+
+
+def test_bottoming_nose_strut_stays_smooth_and_balanced():
+    # a soft nose strut reaches its stop: the penalty end stop holds it without chatter
+    soft = landing(legs=(("main", leg(-1.0)), ("nose", leg(0.5, k=2e3, c=100.0))),
+                   sink_speed=3.0, duration=0.4)
+    res = soft.run()
+    nose = res.legs["nose"]
+    assert np.max(nose.stroke) > 0.15
+    assert np.max(nose.stroke) < 0.15 + 1e-4
+    assert res.audit.rel_error < 1e-4
