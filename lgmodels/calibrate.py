@@ -7,6 +7,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
+__all__ = ["Calibration", "calibrate_scalar"]
+
 
 @dataclass(frozen=True)
 class Calibration:

@@ -1,8 +1,7 @@
 import pytest
 
 from lgmodels.laws import energy as e
-
-G = 9.80665
+from lgmodels.units import g0 as G
 
 
 def test_free_drop_height_hand_calculation():

@@ -1,0 +1,160 @@
+"""Benchmark: the linear two-mass drop against an established compiled engine, in one process.
+
+The case of issue 10: sprung mass 2000 kg, unsprung 100 kg, strut 2e5 N/m and
+2e4 N s/m, tyre 1e6 N/m, sink speed 3 m/s, simulated until after both peaks
+(0.3 s; the tyre stays loaded and the strut in stroke, so every engine sees the same linear model).
+
+- reference: scipy's DOP853 at rtol 1e-12 on the same component laws, with
+  events at the two peaks (ground load at ``ż2 = 0``, stroke at ``ṡ = 0``);
+- lgmodels: :class:`lgmodels.sim.DropTest` (LSODA, peaks re-resolved from the
+  solution), at the rtol that reaches the reference within 1e-6;
+- Exudyn (a C++ multibody engine) with its DOPRI5 at tolerance 1e-10, the
+  same two masses, two coordinate spring-dampers and gravity loads. Exudyn is
+  *not* a dependency of lgmodels: without it the script says so and compares
+  with scipy's DOP853 (compiled Fortran-free Python) instead.
+
+Prints medians of interleaved runs and their ratio. Run:
+``python benchmarks/bench_peers.py``.
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from lgmodels.components import LinearStrut, Tyre
+from lgmodels.sim import DropTest
+from lgmodels.units import g0
+
+M, MU, K, C, KT, V = 2000.0, 100.0, 2e5, 2e4, 1e6, 3.0
+T_END = 0.3           # [s] after both peaks (0.08 s, 0.19 s); the tyre never unloads
+STRUT = LinearStrut(K, C, stroke_max=1.0)
+TYRE = Tyre.linear(KT)
+
+
+def reference():
+    """Peak ground load [N] and stroke [m] (event-located) and the end state."""
+    def rhs(t, y):
+        z1, v1, z2, v2 = y
+        f_s = float(STRUT.force(z2 - z1, v2 - v1))
+        f_t = float(TYRE.force(-z2))
+        return [v1, f_s / M - g0, v2, (f_t - f_s) / MU - g0]
+
+    peak_tyre = lambda t, y: y[3]           # noqa: E731  ż2 = 0: tyre deflection at its peak
+    peak_stroke = lambda t, y: y[3] - y[1]  # noqa: E731  ṡ = 0
+    peak_tyre.direction, peak_stroke.direction = 1.0, -1.0
+    sol = solve_ivp(rhs, (0.0, T_END), [0.0, -V, 0.0, -V], method="DOP853", rtol=1e-12,
+                    atol=1e-14, events=[peak_tyre, peak_stroke])
+    z2_peak = sol.y_events[0][0][2]
+    y_s = sol.y_events[1][0]
+    return {"ground_load": float(TYRE.force(-z2_peak)), "stroke": y_s[2] - y_s[0],
+            "end": sol.y[:, -1]}
+
+
+def ours(rtol):
+    res = DropTest(STRUT, TYRE, M, MU, V, duration=T_END, rtol=rtol, output_step=2e-4).run()
+    peaks = res.peaks
+    return {"ground_load": peaks["ground_load"].value, "stroke": peaks["stroke"].value,
+            "end": np.array([res.z_sprung[-1], res.v_sprung[-1], res.z_unsprung[-1],
+                             res.v_unsprung[-1]])}
+
+
+def exudyn_model(tol: float = 1e-10):
+    """Build the Exudyn system once; returns a function that solves it and the end state."""
+    import exudyn as exu
+    from exudyn.itemInterface import (LoadCoordinate, MarkerNodeCoordinate, NodeGenericODE2,
+                                      NodePointGround, ObjectConnectorCoordinateSpringDamper,
+                                      ObjectMass1D)
+
+    sc = exu.SystemContainer()
+    mbs = sc.AddSystem()
+    ground = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=mbs.AddNode(NodePointGround()),
+                                                coordinate=0))
+    markers = []
+    for mass in (M, MU):
+        node = mbs.AddNode(NodeGenericODE2(referenceCoordinates=[0.0], initialCoordinates=[0.0],
+                                           initialCoordinates_t=[-V], numberOfODE2Coordinates=1))
+        mbs.AddObject(ObjectMass1D(mass=mass, nodeNumber=node))
+        markers.append(mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=node, coordinate=0)))
+        mbs.AddLoad(LoadCoordinate(markerNumber=markers[-1], load=-mass * g0))
+    sprung, unsprung = markers
+    mbs.AddObject(ObjectConnectorCoordinateSpringDamper(markerNumbers=[unsprung, sprung],
+                                                        stiffness=K, damping=C))
+    mbs.AddObject(ObjectConnectorCoordinateSpringDamper(markerNumbers=[ground, unsprung],
+                                                        stiffness=KT))
+    mbs.Assemble()
+    ss = exu.SimulationSettings()
+    ss.timeIntegration.endTime = T_END
+    ss.timeIntegration.numberOfSteps = 100
+    ss.timeIntegration.automaticStepSize = True
+    ss.timeIntegration.absoluteTolerance = tol
+    ss.timeIntegration.relativeTolerance = tol
+    ss.timeIntegration.verboseMode = 0
+    ss.solution.file.write = False
+    ss.show.computationTime = False
+    ss.show.statistics = False
+
+    def solve():
+        mbs.SolveDynamic(ss, solverType=exu.DynamicSolverType.DOPRI5)
+        q = mbs.systemData.GetODE2Coordinates()
+        qt = mbs.systemData.GetODE2Coordinates_t()
+        return np.array([q[0], qt[0], q[1], qt[1]])
+
+    return solve
+
+
+def dop853(rtol):
+    """scipy's DOP853 on the same laws: the stand-in engine when Exudyn is missing."""
+    def rhs(t, y):
+        z1, v1, z2, v2 = y
+        f_s = K * (z2 - z1) + C * (v2 - v1)
+        f_t = KT * max(-z2, 0.0)
+        return [v1, f_s / M - g0, v2, (f_t - f_s) / MU - g0]
+
+    sol = solve_ivp(rhs, (0.0, T_END), [0.0, -V, 0.0, -V], method="DOP853", rtol=rtol,
+                    atol=rtol * 1e-3)
+    return sol.y[:, -1]
+
+
+def interleaved(fns, repeat):
+    times = {name: [] for name in fns}
+    for _ in range(repeat):
+        for name, fn in fns.items():
+            t0 = time.perf_counter()
+            fn()
+            times[name].append(time.perf_counter() - t0)
+    return {name: statistics.median(ts) for name, ts in times.items()}
+
+
+def main() -> None:
+    ref = reference()
+    print(f"reference (DOP853, rtol 1e-12, events): peak ground load {ref['ground_load']:.9g} N, "
+          f"peak stroke {ref['stroke']:.9g} m")
+    # the loosest tolerance that keeps both peaks within 1e-6 of the reference
+    rtol = next(r for r in (1e-6, 1e-7, 1e-8, 1e-9)
+                if all(abs(ours(r)[k] / ref[k] - 1.0) <= 1e-6 for k in ("ground_load", "stroke")))
+    mine = ours(rtol)
+    for key in ("ground_load", "stroke"):
+        rel = abs(mine[key] / ref[key] - 1.0)
+        print(f"lgmodels rtol {rtol:g}: {key} {mine[key]:.9g}, relative error {rel:.1e}"
+              f" ({'within' if rel <= 1e-6 else 'OUTSIDE'} 1e-6)")
+    err_ours = np.max(np.abs(mine["end"] - ref["end"]))
+    try:
+        solve = exudyn_model()
+        peer, label = solve, "Exudyn DOPRI5 (tol 1e-10)"
+    except ImportError:
+        print("Exudyn is not installed (pip install exudyn): comparing with scipy DOP853 instead")
+        peer, label = (lambda: dop853(1e-10)), "scipy DOP853 (rtol 1e-10)"
+    err_peer = np.max(np.abs(peer() - ref["end"]))
+    print(f"end-state error: lgmodels {err_ours:.1e}, {label} {err_peer:.1e} [SI]")
+    med = interleaved({"lgmodels": lambda: ours(rtol), label: peer}, 40)
+    for name, t in med.items():
+        print(f"{name:28s} median {t * 1e3:7.3f} ms")
+    print(f"lgmodels / {label}: {med['lgmodels'] / med[label]:.2f} (below 1 is faster)")
+
+
+if __name__ == "__main__":
+    main()
