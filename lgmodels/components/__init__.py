@@ -1,5 +1,7 @@
 """Components: frozen dataclasses holding one parameter set and calling the laws."""
 
+from lgmodels.components.crash_gear import (ConstantCrush, CrashGearLaw, GearSpring, GearState,
+                                           TwoStageCrashGear)
 from lgmodels.components.gas_spring import GasSpring, TwoStageGasSpring, gas_force_curve
 from lgmodels.components.leg import GearLeg, LegForces
 from lgmodels.components.lift import Lift
@@ -12,4 +14,5 @@ __all__ = [
     "GasSpring", "TwoStageGasSpring", "gas_force_curve",
     "Orifice", "Strut", "StrutForces", "OleoStrut", "LinearStrut",
     "Tyre", "Wheel", "SpinUp", "Lift", "GearLeg", "LegForces",
+    "ConstantCrush", "TwoStageCrashGear", "GearSpring", "GearState", "CrashGearLaw",
 ]

@@ -1,12 +1,14 @@
 """Simulations: each returns a result object with time series, peaks, events and an energy audit.
 
 One module per model: ``drop`` (a gear's drop test or vertical landing),
-``landing`` (planar landing of an airframe on gear legs); the result protocol
+``landing`` (planar landing of an airframe on gear legs), ``crash`` (rigid
+fuselage on gear springs); the result protocol
 and shared peak/event code are in ``result``.
 """
 
 from lgmodels.components.lift import Lift
 from lgmodels.components.wheel import SpinUp
+from lgmodels.sim.crash import CrashResult, RigidCrash
 from lgmodels.sim.drop import DropResult, DropTest
 from lgmodels.sim.landing import LandingResult, LegSeries, PlanarLanding
 from lgmodels.sim.result import (EnergyAudit, Event, Peak, SimulationResult, TouchdownReport,
@@ -17,6 +19,8 @@ __all__ = [
     "DropTest", "DropResult", "TouchdownReport", "Lift", "SpinUp",
     # planar landing
     "PlanarLanding", "LandingResult", "LegSeries",
+    # rigid crash
+    "RigidCrash", "CrashResult",
     # shared result pieces
     "SimulationResult", "EnergyAudit", "Event", "Peak", "peak_of", "first_crossing",
 ]
