@@ -7,6 +7,9 @@ import math
 import numpy as np
 from scipy.optimize import brentq
 
+__all__ = ["tube_section", "plastic_moment", "ramberg_osgood_strain", "ramberg_osgood_stress",
+           "moment_curvature", "bilinear_fit", "hinge_return_map"]
+
 
 def tube_section(outer_diameter, inner_diameter):
     """Area [m^2], second moment [m^4] and elastic section modulus [m^3] of a tube."""
@@ -93,23 +96,34 @@ def bilinear_fit(outer_diameter, inner_diameter, modulus, sigma_02, exponent, ul
 
 
 def hinge_return_map(theta, theta_p, accumulated, k_elastic, m_yield, hardening):
-    """Moment of an elasto-plastic hinge with linear isotropic hardening (return mapping).
+    """Moment of elasto-plastic hinges with linear isotropic hardening (return mapping).
 
     Trial ``M = k (θ - θp)``; if ``|M| > My + H ᾱ`` the plastic rotation grows
-    so the moment returns to the (hardened) yield surface, ``H`` the
-    plastic hardening modulus. Unloading is elastic, so no energy is created
-    on rebound.
+    by ``Δθp = sign(M) (|M| - My - H ᾱ) / (k + H)`` so the moment returns to
+    the (hardened) yield surface, ``H`` the plastic hardening modulus (Simo and
+    Hughes, *Computational Inelasticity*, 1998, Box 1.4, the 1D return map).
+    Unloading is elastic, so no energy is created on rebound. This is the
+    bilinear cross-tube law of paper 001 (sec. 2) in incremental form.
+
+    Vectorised: every argument is a float or an array of one shape (one entry
+    per hinge), so a whole tube chain is updated in one call.
+
+    Parameters
+    ----------
+    theta : float or array [rad]        hinge rotation from rest
+    theta_p : float or array [rad]      plastic rotation before the step
+    accumulated : float or array [rad]  accumulated plastic rotation ``ᾱ`` before the step
+    k_elastic : float or array [N m/rad]; m_yield : float or array [N m]
+    hardening : float or array [N m/rad]
 
     Returns
     -------
     (moment [N m], theta_p [rad], accumulated [rad], plastic_increment [rad])
     """
     m_trial = k_elastic * (theta - theta_p)
-    limit = m_yield + hardening * accumulated
-    excess = abs(m_trial) - limit
-    if excess <= 0.0:
-        return m_trial, theta_p, accumulated, 0.0
-    d = excess / (k_elastic + hardening)
-    sign = 1.0 if m_trial > 0 else -1.0
-    theta_p += sign * d
-    return k_elastic * (theta - theta_p), theta_p, accumulated + d, sign * d
+    excess = np.abs(m_trial) - (m_yield + hardening * accumulated)
+    d = np.maximum(excess, 0.0) / (k_elastic + hardening)
+    # copysign: the increment has the sign of the trial moment (d = 0 when elastic)
+    increment = np.copysign(d, m_trial)
+    theta_p = theta_p + increment
+    return k_elastic * (theta - theta_p), theta_p, accumulated + d, increment

@@ -1,6 +1,6 @@
 """Paper 001: helicopter skid landing gear with elasto-plastic cross tubes, in various soils.
 
-Front view of the gear (:class:`lgmodels.sim.linkage.SkidGear`): two cross
+Front view of the gear (:class:`lgmodels.sim.skid.SkidGear`): two cross
 tubes as chains of rigid segments with bilinear elasto-plastic hinges, two
 skids on the soil with Coulomb friction, two viscous dampers on the rear tube,
 the fuselage rigid. The paper gives the material (7075-T6), not the tube
@@ -19,10 +19,11 @@ from scipy.optimize import brentq
 
 from lgmodels import units as u
 from lgmodels.components.tube import Material, Tube
+from lgmodels.components.tube_chain import TubeChain
 from lgmodels.laws.energy import equivalent_drop_mass, free_drop_height
 from lgmodels.papers.assumptions import AssumptionSet
 from lgmodels.papers.quoted import QuotedValues
-from lgmodels.sim.linkage import SkidGear, TubeChain
+from lgmodels.sim.skid import SkidGear
 
 SEED = "001"
 

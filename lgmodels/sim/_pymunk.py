@@ -1,0 +1,141 @@
+"""Shared pymunk scene helpers: the only module in lgmodels that imports pymunk.
+
+The linkage models (:mod:`lgmodels.sim.trailing_arm`, :mod:`lgmodels.sim.skid`)
+build their scenes from these small functions, which apply DESIGN.md's pymunk
+checklist in one place: gravity set (pymunk's default is zero), a fixed
+number of solver iterations, ``space.damping`` given explicitly, sleeping off
+(a sleeping body tied to the static body has crashed the interpreter at exit).
+
+:class:`BodyBatch` reads every body's state and writes every body's force and
+torque with ``pymunk.batch`` in one call each: per-body property access from
+Python costs more than pymunk's own step (34 hinges: about 120 µs against
+21 µs per step).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pymunk
+import pymunk.batch as _batch
+
+__all__ = ["new_space", "add_body", "pin_joint", "pivot_joint", "groove_joint",
+           "strut_spring", "BodyBatch", "STATE_COLUMNS"]
+
+_F = _batch.BodyFields
+_READ = _F.BODY_ID | _F.ANGLE | _F.POSITION | _F.VELOCITY | _F.ANGULAR_VELOCITY
+_WRITE = _F.FORCE | _F.TORQUE
+#: Columns of :meth:`BodyBatch.read` (pymunk.batch's packing order, checked at import).
+STATE_COLUMNS = ("angle", "x", "y", "vx", "vy", "omega")
+_layout = _batch.get_body_layout(_READ)
+assert (_layout[_F.ANGLE], _layout[_F.POSITION], _layout[_F.VELOCITY],
+        _layout[_F.ANGULAR_VELOCITY]) == ((0, 1), (1, 2), (3, 2), (5, 1))
+_wlayout = _batch.get_body_layout(_WRITE)
+assert (_wlayout[_F.FORCE], _wlayout[_F.TORQUE]) == ((0, 2), (2, 1))
+
+
+def new_space(gravity: float, iterations: int, damping: float = 1.0) -> pymunk.Space:
+    """A space with ``gravity`` [m/s^2] downwards (-y), ``iterations`` [-] and no sleeping.
+
+    ``damping`` [-] is pymunk's share of velocity kept per second (1: none).
+    """
+    space = pymunk.Space()
+    space.gravity = (0.0, -gravity)
+    space.iterations = iterations
+    space.damping = damping
+    space.sleep_time_threshold = float("inf")
+    return space
+
+
+def add_body(space: pymunk.Space, mass: float, moment: float, position, velocity=(0.0, 0.0),
+             angle: float = 0.0, center_of_gravity=(0.0, 0.0)) -> pymunk.Body:
+    """A dynamic body of ``mass`` [kg], ``moment`` [kg m^2] (``inf``: no rotation) in ``space``.
+
+    pymunk rotates a body about its centre of gravity, so the c.g. [m, local]
+    and the ``angle`` [rad] are set before the ``position`` [m] of the body's
+    origin; ``velocity`` [m/s] is the origin's (and the c.g.'s: no spin at start).
+    """
+    body = pymunk.Body(mass, moment)
+    body.center_of_gravity = tuple(center_of_gravity)
+    body.angle = angle
+    body.position = tuple(position)
+    body.velocity = tuple(velocity)
+    space.add(body)
+    return body
+
+
+def pin_joint(space: pymunk.Space, a: pymunk.Body, b: pymunk.Body, point) -> pymunk.PivotJoint:
+    """A moment-free pin between ``a`` and ``b`` at the world ``point`` [m]."""
+    joint = pymunk.PivotJoint(a, b, tuple(point))
+    space.add(joint)
+    return joint
+
+
+def pivot_joint(space: pymunk.Space, a: pymunk.Body, b: pymunk.Body, anchor_a,
+                anchor_b) -> pymunk.PivotJoint:
+    """A pin between local anchors ``anchor_a`` of ``a`` and ``anchor_b`` of ``b`` [m]."""
+    joint = pymunk.PivotJoint(a, b, tuple(anchor_a), tuple(anchor_b))
+    space.add(joint)
+    return joint
+
+
+def groove_joint(space: pymunk.Space, a: pymunk.Body, b: pymunk.Body, groove_a, groove_b,
+                 anchor_b) -> pymunk.GrooveJoint:
+    """``anchor_b`` [m, local to ``b``] slides on the groove ``groove_a``-``groove_b`` of ``a``."""
+    joint = pymunk.GrooveJoint(a, b, tuple(groove_a), tuple(groove_b), tuple(anchor_b))
+    space.add(joint)
+    return joint
+
+
+def strut_spring(space: pymunk.Space, a: pymunk.Body, b: pymunk.Body, anchor_a, anchor_b,
+                 rest_length: float, force_func) -> pymunk.DampedSpring:
+    """A spring whose whole law is ``force_func(spring, length)`` [N] (pushing apart when > 0).
+
+    pymunk's built-in stiffness and damping are zero: the law, damping
+    included, is the callback's (DESIGN.md checklist).
+    """
+    spring = pymunk.DampedSpring(a, b, tuple(anchor_a), tuple(anchor_b), rest_length, 0.0, 0.0)
+    spring.force_func = force_func
+    space.add(spring)
+    return spring
+
+
+def fuselage_constraints(space: pymunk.Space, body: pymunk.Body) -> list:
+    """Pins and grooves of ``space`` that hold ``body``, in the order they were added."""
+    return [j for j in space.constraints
+            if isinstance(j, (pymunk.PivotJoint, pymunk.GrooveJoint)) and body in (j.a, j.b)]
+
+
+class BodyBatch:
+    """All bodies' states read, and forces and torques written, in one call each.
+
+    Rows follow pymunk's native body order; :meth:`row` gives a body's row.
+    """
+
+    def __init__(self, space: pymunk.Space):
+        self.space = space
+        self._in = _batch.Buffer()
+        _batch.get_space_bodies(space, _READ, self._in)
+        ids = np.frombuffer(self._in.int_buf(), dtype=np.uintp)
+        self._rows = {int(i): r for r, i in enumerate(ids)}
+        self.size = len(self._rows)
+        self.forces = np.zeros((self.size, 3))        # fx [N], fy [N], torque [N m] per row
+        self._out = _batch.Buffer()
+        self._out.set_float_buf(self.forces)
+
+    def row(self, body: pymunk.Body) -> int:
+        """Row of ``body`` in :meth:`read` and :attr:`forces`."""
+        return self._rows[body.id]
+
+    def read(self) -> np.ndarray:
+        """``(n, 6)`` array of angle [rad], x, y [m], vx, vy [m/s], omega [rad/s] per body.
+
+        Positions are the bodies' origins (``Body.position``). A fresh array:
+        the next call does not overwrite it.
+        """
+        self._in.clear()
+        _batch.get_space_bodies(self.space, _READ, self._in)
+        return np.frombuffer(self._in.float_buf()).reshape(self.size, 6).copy()
+
+    def write(self) -> None:
+        """Set every body's force and torque to :attr:`forces` (pymunk clears them each step)."""
+        _batch.set_space_bodies(self.space, _WRITE, self._out)

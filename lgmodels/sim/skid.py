@@ -1,0 +1,614 @@
+"""Skid-gear drop in pymunk: elasto-plastic cross-tube chains, skids on the soil, dampers.
+
+Front view (paper 001): the fuselage is one rigid body; each cross tube is a
+chain of rigid segments (:class:`~lgmodels.components.tube_chain.TubeChain`)
+whose interior nodes are elasto-plastic hinges
+(:func:`~lgmodels.laws.beam.hinge_return_map`); its end nodes join the two
+skids, which meet the soil (:class:`~lgmodels.components.soil.SoilContact`);
+two viscous dampers join the rear tube to the fuselage. A quasi-static
+cantilever of the same hinges (:func:`cantilever`) checks the chain against
+a static hinge-by-hinge reference (:func:`cantilever_reference`).
+
+Read top to bottom: build the scene (bodies, hinges, pins, dampers), the
+forces of one step (hinges vectorised over the chain, soil and dampers),
+the step loop and its record. Every body's state is read and every force
+written with ``pymunk.batch`` (:class:`~lgmodels.sim._pymunk.BodyBatch`):
+the per-body property calls cost more than pymunk's own step.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from lgmodels.components.soil import SoilContact
+from lgmodels.components.tube import HingeLaw
+from lgmodels.components.tube_chain import TubeChain
+from lgmodels.laws.beam import hinge_return_map
+from lgmodels.laws.soil import viscous_damper_force
+from lgmodels.sim import _pymunk as pm
+from lgmodels.sim.result import EnergyAudit, Event, Peak, peak_of
+from lgmodels.units import g0
+from lgmodels.validation import require_in_range, require_positive
+
+__all__ = ["SkidGear", "SkidResult", "HingeSet", "cantilever", "cantilever_reference"]
+
+#: measured: a chain is stable to dt * omega ~ 0.05 with the single-hinge estimate
+_STABLE_DT_OMEGA = 0.05
+
+
+@dataclass
+class HingeSet:
+    """State of a set of elasto-plastic hinges, one array entry per hinge (mutable).
+
+    Hinge ``j`` joins the bodies in rows ``row_a[j]`` and ``row_b[j]`` of the
+    state arrays; its rotation is ``θ = φ_b - φ_a - θ0`` [rad]. ``stiffness``
+    [N m/rad], ``yield_moment`` [N m], ``hardening`` [N m/rad], ``damping``
+    [N m s/rad]; ``theta_p``, ``accumulated`` [rad] and ``moment`` [N m, the
+    elasto-plastic part] are the state.
+    """
+
+    row_a: np.ndarray
+    row_b: np.ndarray
+    theta0: np.ndarray
+    stiffness: np.ndarray
+    yield_moment: np.ndarray
+    hardening: np.ndarray
+    damping: np.ndarray
+    theta_p: np.ndarray = field(init=False)
+    accumulated: np.ndarray = field(init=False)
+    moment: np.ndarray = field(init=False)
+
+    def __post_init__(self):
+        self.theta_p = np.zeros(len(self.row_a))
+        self.accumulated = np.zeros(len(self.row_a))
+        self.moment = np.zeros(len(self.row_a))
+
+    @classmethod
+    def from_rows(cls, rows: list) -> "HingeSet":
+        """From ``(row_a, row_b, theta0 [rad], law: HingeLaw, damping [N m s/rad])`` tuples."""
+        ra, rb, th, laws, c = zip(*rows)
+        return cls(np.array(ra), np.array(rb), np.array(th, float),
+                   np.array([h.stiffness for h in laws]), np.array([h.yield_moment for h in laws]),
+                   np.array([h.hardening for h in laws]), np.array(c, float))
+
+    def torques(self, angle: np.ndarray, omega: np.ndarray, torque: np.ndarray,
+                dt: float) -> tuple[float, float]:
+        """One step: update the plastic state and add each hinge's torque pair into ``torque``.
+
+        ``angle`` [rad] and ``omega`` [rad/s] are indexed by row. Returns the
+        step's plastic work [J] and hinge-damping work [J].
+        """
+        theta = angle[self.row_b] - angle[self.row_a] - self.theta0
+        m_el, self.theta_p, self.accumulated, dtp = hinge_return_map(
+            theta, self.theta_p, self.accumulated, self.stiffness, self.yield_moment,
+            self.hardening)
+        self.moment = m_el
+        rate = omega[self.row_b] - omega[self.row_a]
+        m_d = self.damping * rate
+        m = m_el + m_d
+        # b before a: a body is b of one hinge, then a of the next (the order of the
+        # rounding is the chain's, hinge by hinge)
+        torque[self.row_b] -= m
+        torque[self.row_a] += m
+        return float(m_el @ dtp), float(m_d @ rate) * dt
+
+    def elastic_energy(self) -> float:
+        """``Σ ½ k (θ - θp)²`` [J] at the last step (from the moments: ``M²/(2k)``)."""
+        return float(np.sum(0.5 * self.moment * self.moment / self.stiffness))
+
+
+@dataclass(frozen=True)
+class SkidGear:
+    """Front view of a skid gear drop: fuselage, cross-tube chains, two skids, dampers, soil.
+
+    Parameters
+    ----------
+    tubes : tuple of TubeChain  their first and last nodes join the left/right skid
+    fuselage_mass : float [kg]; fuselage_inertia : float [kg m^2] (roll); cg : (x, y) [m]
+    skid_mass : float [kg] each
+    dampers : tuple of (tube name, node index, (x, y) fuselage point [m], c [N s/m])
+    soil_stiffness : float [N/m]; soil_damping : float [N s/m]; mu_static, mu_dynamic : float [-]
+    sink_speed : float [m/s]
+    slip_speed : float [m/s]  sliding speed below which the static coefficient applies
+    lateral_speed : float [m/s]; roll : float [rad] (positive: right side up)
+    duration : float [s]; dt : float [s]; record_step : float [s] output interval
+    gravity : float [m/s^2]
+    hinge_damping_ratio : float [-]  structural damping of the hinges (dissipation audited)
+    inertia_scale : float [-]  rotary-inertia scaling of the tube segments for the explicit step
+        (mass scaling as in explicit FE codes: the tubes weigh ~1 % of the drop mass and
+        their segments barely spin, so the global response is kept; the audit shows it)
+    """
+
+    tubes: tuple[TubeChain, ...]
+    fuselage_mass: float
+    fuselage_inertia: float
+    cg: tuple
+    skid_mass: float
+    dampers: tuple
+    soil_stiffness: float
+    soil_damping: float
+    mu_static: float
+    mu_dynamic: float
+    sink_speed: float
+    slip_speed: float = 0.01
+    lateral_speed: float = 0.0
+    roll: float = 0.0
+    duration: float = 0.5
+    dt: float = 2e-5
+    record_step: float = 5e-4
+    gravity: float = g0
+    hinge_damping_ratio: float = 0.05
+    inertia_scale: float = 100.0
+
+    def __post_init__(self):
+        require_positive("fuselage_mass", self.fuselage_mass, "kg")
+        require_positive("fuselage_inertia", self.fuselage_inertia, "kg m^2")
+        require_positive("skid_mass", self.skid_mass, "kg")
+        self.soil                                   # validates the soil parameters
+        require_in_range("sink_speed", self.sink_speed, "m/s", 0.0, 20.0)
+        require_positive("duration", self.duration, "s")
+        require_positive("dt", self.dt, "s")
+
+    @property
+    def soil(self) -> SoilContact:
+        """The skid-soil contact of this drop."""
+        return SoilContact(self.soil_stiffness, self.soil_damping, self.mu_static,
+                           self.mu_dynamic, self.slip_speed)
+
+    @property
+    def gear_mass(self) -> float:
+        """Tubes plus both skids [kg]."""
+        return sum(t.mass for t in self.tubes) + 2 * self.skid_mass
+
+    def run(self) -> "SkidResult":
+        """Simulate the drop in pymunk (fixed step ``dt``); returns a :class:`SkidResult`."""
+        scene = _build(self)
+        return _simulate(self, scene)
+
+
+# -- the scene -----------------------------------------------------------------------
+
+@dataclass
+class _Scene:
+    """Handles of a built skid-gear scene (rows index :class:`~lgmodels.sim._pymunk.BodyBatch`)."""
+
+    space: object
+    batch: pm.BodyBatch
+    fus_row: int
+    skid_rows: tuple
+    hinges: HingeSet
+    dampers: list            # (segment row, segment-local point, fuselage-local point, c)
+    probes: dict             # probe name -> hinge index
+    tube_hinges: dict        # tube name -> hinge indices
+    pins: list               # fuselage pins and grooves (clamp forces)
+    mass: np.ndarray         # per row [kg]
+    moment: np.ndarray       # per row [kg m^2]
+
+
+def _placement(gear: SkidGear):
+    """Map a rest-geometry point to the rolled, lifted start (the lower skid touches)."""
+    c, s = math.cos(gear.roll), math.sin(gear.roll)
+    rot = lambda p: (c * p[0] - s * p[1], s * p[0] + c * p[1])  # noqa: E731
+    shift = -min(rot(t.nodes[i])[1] for t in gear.tubes for i in (0, -1))
+    return lambda p: (rot(p)[0], rot(p)[1] + shift)
+
+
+def _add_tube(space, gear: SkidGear, tube: TubeChain, place, v0):
+    """Segments of one tube as bodies; returns them with their lengths and world nodes."""
+    nodes = [np.asarray(place(p)) for p in tube.nodes]
+    segs = []
+    for a, b in zip(nodes[:-1], nodes[1:]):
+        length = float(np.hypot(*(b - a)))
+        m = tube.mass_per_length * length
+        body = pm.add_body(space, m, gear.inertia_scale * m * length**2 / 12.0,
+                           tuple((a + b) / 2), v0)
+        segs.append((body, length))
+    return segs, nodes
+
+
+def _hinge_rows(gear: SkidGear, tube: TubeChain, segs, nodes, space):
+    """Pin the segments at interior nodes; returns the hinges (bodies, θ0, law, damping)."""
+    out = []
+    for i in range(1, len(nodes) - 1):
+        (a, la), (b, lb) = segs[i - 1], segs[i]
+        pm.pin_joint(space, a, b, nodes[i])
+        i_red = min(a.moment + a.mass * (la / 2) ** 2, b.moment + b.mass * (lb / 2) ** 2)
+        c_h = 2 * gear.hinge_damping_ratio * math.sqrt(tube.hinge.stiffness * i_red)
+        out.append((a, b, b.angle - a.angle, tube.hinge, c_h, i, math.sqrt(tube.hinge.stiffness
+                                                                            / i_red)))
+    return out
+
+
+def _build(gear: SkidGear) -> _Scene:
+    """Bodies, hinges, fuselage pins and sliders, skid pins and dampers, in pymunk's add order."""
+    space = pm.new_space(gear.gravity, iterations=30)
+    place = _placement(gear)
+    v0 = (gear.lateral_speed, -gear.sink_speed)
+    fus = pm.add_body(space, gear.fuselage_mass, gear.fuselage_inertia, place(gear.cg), v0,
+                      angle=gear.roll)
+    skids = [pm.add_body(space, gear.skid_mass, gear.skid_mass * 0.01,
+                         place(gear.tubes[0].nodes[side]), v0) for side in (0, -1)]
+    hinge_list, segs_all, omega_max = [], {}, 0.0
+    for tube in gear.tubes:
+        segs, nodes = _add_tube(space, gear, tube, place, v0)
+        hs = _hinge_rows(gear, tube, segs, nodes, space)
+        omega_max = max([omega_max] + [h[-1] for h in hs])
+        hinge_list += [(tube.name,) + h for h in hs]
+        for i in tube.pins:
+            # the segment on the outboard side carries the pin (either works: moment-free)
+            pm.pin_joint(space, fus, segs[min(i, len(segs) - 1)][0], nodes[i])
+        for i in tube.sliders:
+            seg = segs[min(i, len(segs) - 1)][0]
+            at = fus.world_to_local(tuple(nodes[i]))
+            pm.groove_joint(space, fus, seg, (at.x - 0.5, at.y), (at.x + 0.5, at.y),
+                            seg.world_to_local(tuple(nodes[i])))
+        pm.pin_joint(space, skids[0], segs[0][0], nodes[0])
+        pm.pin_joint(space, skids[1], segs[-1][0], nodes[-1])
+        segs_all[tube.name] = (segs, nodes)
+    if gear.dt * omega_max > _STABLE_DT_OMEGA:
+        raise ValueError(f"dt = {gear.dt!r} [s] is too large for the stiffest hinge: "
+                         f"dt * omega = {gear.dt * omega_max:.3g} > {_STABLE_DT_OMEGA} (reduce dt "
+                         "or raise inertia_scale)")
+    batch = pm.BodyBatch(space)
+    row = batch.row
+    hinges = HingeSet.from_rows([(row(a), row(b), th, law, c)
+                                 for _, a, b, th, law, c, _, _ in hinge_list])
+    index = {(h[0], h[6]): j for j, h in enumerate(hinge_list)}
+    probes = {p: index[(t.name, node)] for t in gear.tubes for p, node in t.probes.items()}
+    tube_hinges = {t.name: [j for j, h in enumerate(hinge_list) if h[0] == t.name]
+                   for t in gear.tubes}
+    dampers = []
+    for tname, node, fpoint, cd in gear.dampers:
+        segs, nodes = segs_all[tname]
+        seg = segs[min(node, len(segs) - 1)][0]
+        dampers.append((row(seg), tuple(seg.world_to_local(tuple(nodes[node]))),
+                        tuple(fus.world_to_local(place(fpoint))), float(cd)))
+    bodies = sorted(space.bodies, key=row)
+    return _Scene(space, batch, row(fus), (row(skids[0]), row(skids[1])), hinges, dampers,
+                  probes, tube_hinges, pm.fuselage_constraints(space, fus),
+                  np.array([b.mass for b in bodies]), np.array([b.moment for b in bodies]))
+
+
+# -- the forces of one step ----------------------------------------------------------
+
+def _soil_forces(soil: SoilContact, scene: _Scene, state, forces, mass: float, dt: float):
+    """Normal and friction force on each skid; returns them and the step's energy terms."""
+    normal, friction = [0.0, 0.0], [0.0, 0.0]
+    e_soil = e_fric = e_el = 0.0
+    k = soil.stiffness
+    for j, r in enumerate(scene.skid_rows):
+        _, _, y, vx, vy, _ = state[r].tolist()
+        pen = -y
+        if pen > 0.0:
+            fn = float(soil.normal(pen, -vy))
+            ft = float(soil.friction(vx, fn, mass, dt))
+            forces[r, 0] = ft
+            forces[r, 1] = fn
+            normal[j], friction[j] = fn, ft
+            e_soil += (fn - k * pen) * (-vy) * dt
+            e_fric += -ft * vx * dt
+            e_el += 0.5 * k * pen * pen
+    return normal, friction, e_soil, e_fric, e_el
+
+
+def _damper_forces(scene: _Scene, state, forces, dt: float):
+    """Each damper's force along its line, on its segment and the fuselage [N]; returns
+    the forces and the step's dissipated energy [J].
+
+    The points and velocities follow pymunk's own ``local_to_world`` and
+    ``velocity_at_world_point`` arithmetic.
+    """
+    fa, fx, fy, fvx, fvy, fw = state[scene.fus_row].tolist()
+    cf, sf = math.cos(fa), math.sin(fa)
+    out, e = [], 0.0
+    for r, (px, py), (qx, qy), cd in scene.dampers:
+        a, x, y, vx, vy, w = state[r].tolist()
+        c, s = math.cos(a), math.sin(a)
+        ax, ay = c * px - s * py + x, s * px + c * py + y
+        bx, by = cf * qx - sf * qy + fx, sf * qx + cf * qy + fy
+        dx, dy = bx - ax, by - ay
+        length = math.sqrt(dx * dx + dy * dy)
+        ux, uy = dx / length, dy / length
+        ra, rb = (ax - x, ay - y), (bx - fx, by - fy)
+        vr = ((fvx - rb[1] * fw) - (vx - ra[1] * w)) * ux + ((fvy + rb[0] * fw)
+                                                             - (vy + ra[0] * w)) * uy
+        f = viscous_damper_force(vr, cd)
+        gx, gy = ux * f, uy * f
+        forces[r, 0] += gx
+        forces[r, 1] += gy
+        forces[r, 2] += ra[0] * gy - ra[1] * gx
+        forces[scene.fus_row, 0] += -gx
+        forces[scene.fus_row, 1] += -gy
+        forces[scene.fus_row, 2] += rb[0] * (-gy) - rb[1] * (-gx)
+        e += f * vr * dt
+        out.append(f)
+    return out, e
+
+
+# -- the step loop and its record ----------------------------------------------------
+
+def _simulate(gear: SkidGear, scene: _Scene) -> "SkidResult":
+    """Fixed-step loop: forces from the state, record, step; returns the result."""
+    dt, soil = gear.dt, gear.soil
+    steps = int(round(gear.duration / gear.dt))
+    every = max(int(round(gear.record_step / gear.dt)), 1)
+    n_rec = steps // every + 1
+    rec = _Record.empty(n_rec, scene, gear)
+    state = scene.batch.read()
+    y_ref = state[:, 2].copy()
+    forces = scene.batch.forces
+    e = np.zeros(5)                  # plastic, hinge damping, dampers, soil, friction [J]
+    for k in range(steps + 1):
+        forces[:] = 0.0
+        de_pl, de_hd = scene.hinges.torques(state[:, 0], state[:, 5], forces[:, 2], dt)
+        normal, friction, de_soil, de_fric, e_soil_el = _soil_forces(
+            soil, scene, state, forces, gear.skid_mass, dt)
+        damper_f, de_damp = _damper_forces(scene, state, forces, dt)
+        e += (de_pl, de_hd, de_damp, de_soil, de_fric)
+        recording = k % every == 0
+        if recording:
+            rec.store(k // every, scene, state, y_ref, gear.gravity, normal, friction, damper_f,
+                      e, e_soil_el)
+        if k == steps:
+            break
+        scene.batch.write()
+        scene.space.step(dt)
+        if recording:
+            # pymunk: the impulse magnitude of the last step
+            rec.clamp[k // every] = [j.impulse / dt for j in scene.pins]
+        state = scene.batch.read()
+    return rec.result(gear, np.arange(n_rec) * every * dt)
+
+
+@dataclass
+class _Record:
+    """Output arrays filled at every ``record_step``."""
+
+    cg: np.ndarray            # x, y, vy
+    normal: np.ndarray
+    friction: np.ndarray
+    damper: np.ndarray
+    moments: dict
+    clamp: np.ndarray
+    plastic: np.ndarray       # accumulated plastic rotation per tube [rad]
+    audit: np.ndarray
+
+    @classmethod
+    def empty(cls, n: int, scene: _Scene, gear: SkidGear) -> "_Record":
+        return cls(np.empty((n, 3)), np.zeros((n, 2)), np.zeros((n, 2)),
+                   np.zeros((n, len(scene.dampers))), {p: np.zeros(n) for p in scene.probes},
+                   np.zeros((n, len(scene.pins))), np.zeros((n, len(gear.tubes))),
+                   np.zeros((n, 8)))
+
+    def store(self, r, scene, state, y_ref, gravity, normal, friction, damper_f, e, e_soil_el):
+        _, x, y, vx, vy, w = state.T
+        self.cg[r] = (x[scene.fus_row], y[scene.fus_row], vy[scene.fus_row])
+        self.normal[r], self.friction[r], self.damper[r] = normal, friction, damper_f
+        h = scene.hinges
+        for p, j in scene.probes.items():
+            self.moments[p][r] = h.moment[j]
+        self.plastic[r] = [h.accumulated[j].sum() for j in scene.tube_hinges.values()]
+        kin = float(np.sum(0.5 * scene.mass * (vx * vx + vy * vy) + 0.5 * scene.moment * w * w))
+        pot = float(np.sum(scene.mass * gravity * (y - y_ref)))
+        e_pl, e_hd, e_damp, e_soil, e_fric = e
+        self.audit[r] = (kin, pot, h.elastic_energy(), e_soil_el, e_pl, e_damp + e_hd, e_soil,
+                         e_fric)
+
+    def result(self, gear: SkidGear, t: np.ndarray) -> "SkidResult":
+        names = [tube.name for tube in gear.tubes]
+        return SkidResult(gear, t, *self.cg.T, self.normal, self.friction, self.damper,
+                          self.moments, self.clamp, self.audit,
+                          {n: self.plastic[:, i] for i, n in enumerate(names)})
+
+
+# -- the result ----------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class SkidResult:
+    """Series of a skid-gear drop [SI], peaks, events and its energy audit.
+
+    ``normal``/``friction`` [N] per skid (left, right); ``damper_force`` [N];
+    ``moments`` [N m] at the probed hinges; ``clamp_force`` [N] in each
+    fuselage pin (forward-tube clamps and the rear-tube pin); ``plastic``
+    [rad] accumulated plastic rotation of each tube's hinges.
+    """
+
+    gear: SkidGear
+    time: np.ndarray
+    cg_x: np.ndarray
+    cg_y: np.ndarray
+    cg_vy: np.ndarray
+    normal: np.ndarray
+    friction: np.ndarray
+    damper_force: np.ndarray
+    moments: dict
+    clamp_force: np.ndarray
+    _audit: np.ndarray
+    plastic: dict = field(default_factory=dict)
+
+    @property
+    def cg_displacement(self) -> np.ndarray:
+        """Downward c.g. travel from touchdown [m]."""
+        return self.cg_y[0] - self.cg_y
+
+    @property
+    def max_cg_displacement(self) -> float:
+        """Largest downward c.g. travel on the output grid [m] (:attr:`peaks` refines it)."""
+        return float(np.max(self.cg_displacement))
+
+    @property
+    def load_factor(self) -> np.ndarray:
+        """Ground reaction over the drop weight, ``ΣN / (W g)`` [-]."""
+        w = (self.gear.fuselage_mass + self.gear.gear_mass) * self.gear.gravity
+        return self.normal.sum(axis=1) / w
+
+    @property
+    def cg_acceleration(self) -> np.ndarray:
+        """Vertical c.g. acceleration [m/s^2] (differentiated velocity)."""
+        return np.gradient(self.cg_vy, self.time)
+
+    @property
+    def audit(self) -> EnergyAudit:
+        """Kinetic, potential, hinge and soil elastic, plastic, damper and friction energy [J]."""
+        kin, pot, e_el, e_soil_el, e_pl, e_damp, e_soil, e_fric = self._audit.T
+        return EnergyAudit(self.time, kin, -pot, 0.0 * kin,
+                           {"hinges": e_el, "soil": e_soil_el},
+                           {"plastic": e_pl, "dampers": e_damp, "soil": e_soil,
+                            "friction": e_fric})
+
+    def max_moment(self, probe: str) -> float:
+        """Largest |moment| at a probed hinge on the output grid [N m]."""
+        return float(np.max(np.abs(self.moments[probe])))
+
+    @property
+    def peaks(self) -> dict[str, Peak]:
+        """C.g. travel, load factor, probed moments and clamp loads, refined between samples."""
+        t = self.time
+        out = {"cg_displacement": peak_of("c.g. displacement", t, self.cg_displacement, "m"),
+               "load_factor": peak_of("load factor", t, self.load_factor, "-")}
+        out.update({f"moment_{p}": peak_of(f"moment {p}", t, m, "N m", absolute=True)
+                    for p, m in self.moments.items()})
+        out.update({f"clamp_{i}": peak_of(f"fuselage pin {i}", t, self.clamp_force[:, i], "N")
+                    for i in range(self.clamp_force.shape[1])})
+        return out
+
+    @property
+    def events(self) -> list[Event]:
+        """Touchdown, peak load, maximum c.g. travel, first yield of each tube (time order)."""
+        p = self.peaks
+        ev = [Event("touchdown", 0.0, self.gear.sink_speed, "m/s"),
+              Event("peak load", p["load_factor"].time, p["load_factor"].value, "-"),
+              Event("maximum c.g. travel", p["cg_displacement"].time,
+                    p["cg_displacement"].value, "m")]
+        for name, acc in self.plastic.items():
+            hit = np.nonzero(acc > 0.0)[0]
+            if hit.size:
+                ev.append(Event(f"yield of the {name} tube", float(self.time[hit[0]]),
+                                float(acc[hit[0]]), "rad", "first plastic rotation (to the "
+                                "output step)"))
+        return sorted(ev, key=lambda e: e.time)
+
+    def to_dataframe(self):
+        """Time series with unit-suffixed columns."""
+        import pandas as pd
+
+        cols = {"time_s": self.time, "cg_displacement_m": self.cg_displacement,
+                "load_factor": self.load_factor, "left_normal_N": self.normal[:, 0],
+                "right_normal_N": self.normal[:, 1], "left_friction_N": self.friction[:, 0],
+                "right_friction_N": self.friction[:, 1]}
+        cols.update({f"moment_{k}_N_m": v for k, v in self.moments.items()})
+        cols.update({f"damper_{i}_force_N": self.damper_force[:, i]
+                     for i in range(self.damper_force.shape[1])})
+        return pd.DataFrame(cols)
+
+    def plot(self):
+        """C.g. travel, load factor and probed moments; returns the figure."""
+        import matplotlib.pyplot as plt
+
+        fig, axs = plt.subplots(1, 3, figsize=(14, 3.8), constrained_layout=True)
+        axs[0].plot(self.time, self.cg_displacement * 1e3)
+        axs[0].set(xlabel="time [s]", ylabel="c.g. displacement [mm]", title="C.g. travel")
+        axs[1].plot(self.time, self.load_factor)
+        axs[1].set(xlabel="time [s]", ylabel="load factor [-]", title="Ground reaction / weight")
+        for k, v in self.moments.items():
+            axs[2].plot(self.time, v / 1e3, label=k)
+        axs[2].set(xlabel="time [s]", ylabel="moment [kN m]", title="Cross-tube moments")
+        axs[2].legend()
+        for a in axs:
+            a.grid(alpha=0.3)
+        return fig
+
+
+# -- the hinge check: a quasi-static cantilever --------------------------------------
+
+def cantilever(hinge: HingeLaw, length: float, segments: int, mass_per_length: float, loads,
+               hold: float = 0.3, dt: float = 2e-5, damping_ratio: float = 0.7,
+               inertia_scale: float = 25.0, global_damping: float = 1e-4) -> dict:
+    """Quasi-static tip load steps on a cantilever chain (pymunk): the check of the hinges.
+
+    A horizontal chain of ``segments`` rigid segments, built in at x = 0 by a
+    hinge to the static body, carries each tip force of ``loads`` [N] in turn
+    (ramped from the previous one, then held) for ``hold`` [s] with heavy hinge
+    and global (``space.damping``, the share of velocity kept per second)
+    damping, without gravity.
+
+    Parameters
+    ----------
+    hinge : HingeLaw; length : float [m]; segments : int [-]; mass_per_length : float [kg/m]
+    loads : sequence of float [N]; hold : float [s]; dt : float [s]; damping_ratio : float [-]
+    inertia_scale : float [-]; global_damping : float [-]
+
+    Returns
+    -------
+    dict  ``tip`` [m] tip deflection at the end of each hold, ``plastic`` [rad] the
+          hinges' plastic rotations at the end
+    """
+    space = pm.new_space(0.0, iterations=30, damping=global_damping)
+    seg_len = length / segments
+    m = mass_per_length * seg_len
+    bodies = [pm.add_body(space, m, inertia_scale * m * seg_len**2 / 12.0,
+                          ((i + 0.5) * seg_len, 0.0)) for i in range(segments)]
+    chain = [space.static_body] + bodies
+    for i in range(segments):
+        pm.pin_joint(space, chain[i], chain[i + 1], (i * seg_len, 0.0))
+    batch = pm.BodyBatch(space)
+    # row -1: the static body (an extra zero row of the state and a discarded torque)
+    rows = [-1] + [batch.row(b) for b in bodies]
+    i_red = bodies[0].moment + m * (seg_len / 2) ** 2
+    c_h = 2 * damping_ratio * math.sqrt(hinge.stiffness * i_red)
+    hinges = HingeSet.from_rows([(rows[i], rows[i + 1], 0.0, hinge, c_h)
+                                 for i in range(segments)])
+    tip_body = bodies[-1]
+    torque = np.zeros(batch.size + 1)
+    tips, previous = [], 0.0
+    steps = int(round(hold / dt))
+    for load in loads:
+        for k in range(steps):
+            # ramp over the first half of the hold: a sudden load would overshoot into
+            # extra (irreversible) plastic rotation
+            f = previous + (load - previous) * min(2.0 * k / steps, 1.0)
+            state = np.vstack([batch.read(), np.zeros(6)])
+            torque[:] = 0.0
+            hinges.torques(state[:, 0], state[:, 5], torque, dt)
+            batch.forces[:] = 0.0
+            batch.forces[:, 2] = torque[:-1]
+            batch.write()
+            tip_body.apply_force_at_local_point((0.0, -f), (seg_len / 2, 0.0))
+            space.step(dt)
+        previous = load
+        tips.append(-tip_body.local_to_world((seg_len / 2, 0.0)).y)
+    return {"tip": np.array(tips), "plastic": hinges.theta_p.copy()}
+
+
+def cantilever_reference(hinge: HingeLaw, length: float, segments: int, loads) -> dict:
+    """Static tip deflection of the same chain, hinge by hinge (small rotations).
+
+    Hinge ``i`` at ``x_i = i L/n`` carries ``M_i = P (L - x_i)``; its rotation is
+    the elasto-plastic law's loading branch, or the elastic unloading from the
+    largest moment seen (isotropic hardening, monotonic history per hinge).
+
+    Parameters
+    ----------
+    hinge : HingeLaw; length : float [m]; segments : int [-]; loads : sequence of float [N]
+
+    Returns
+    -------
+    dict  ``tip`` [m] per load, ``plastic`` [rad] per hinge at the end
+    """
+    seg_len = length / segments
+    x = np.arange(segments) * seg_len
+    arm = length - x
+    k, my, h = hinge.stiffness, hinge.yield_moment, hinge.hardening
+    k_t = k * h / (k + h)
+    m_max = np.zeros(segments)
+    tips, plastic = [], np.zeros(segments)
+    for load in loads:
+        m = load * arm
+        m_max = np.maximum(m_max, m)
+        plastic = np.maximum(m_max - my, 0.0) * (1.0 / k_t - 1.0 / k)
+        theta = m / k + plastic
+        tips.append(float(np.sum(theta * arm)))
+    return {"tip": np.array(tips), "plastic": plastic}
