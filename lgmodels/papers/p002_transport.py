@@ -1,6 +1,6 @@
 """Paper 002: transport-aircraft main gear, analytic substitute damping and a 2D multibody drop.
 
-The gear is the trailing-arm linkage of :mod:`lgmodels.sim.linkage` (the
+The gear is the trailing-arm linkage of :mod:`lgmodels.sim.trailing_arm` (the
 paper's Fig. 4) with a linear spring-damper strut; quoted values are in
 ``data/002/``, every other input is a field of :class:`Assumptions`.
 """
@@ -17,7 +17,7 @@ from lgmodels.components import LinearStrut, Tyre
 from lgmodels.laws.hydraulics import annular_shear_damping, poiseuille_damping
 from lgmodels.papers.assumptions import AssumptionSet
 from lgmodels.papers.quoted import QuotedValues
-from lgmodels.sim.linkage import TrailingArmGear, TrailingArmGeometry
+from lgmodels.sim.trailing_arm import TrailingArmGear, TrailingArmGeometry
 
 SEED = "002"
 

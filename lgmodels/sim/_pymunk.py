@@ -19,7 +19,7 @@ import pymunk
 import pymunk.batch as _batch
 
 __all__ = ["new_space", "add_body", "pin_joint", "pivot_joint", "groove_joint",
-           "strut_spring", "BodyBatch", "STATE_COLUMNS"]
+           "strut_spring", "fuselage_constraints", "BodyBatch", "STATE_COLUMNS"]
 
 _F = _batch.BodyFields
 _READ = _F.BODY_ID | _F.ANGLE | _F.POSITION | _F.VELOCITY | _F.ANGULAR_VELOCITY
@@ -135,6 +135,13 @@ class BodyBatch:
         self._in.clear()
         _batch.get_space_bodies(self.space, _READ, self._in)
         return np.frombuffer(self._in.float_buf()).reshape(self.size, 6).copy()
+
+    def read_flat(self) -> list:
+        """The same states as Python floats, row after row (``6 n`` values): for a scene of
+        a few bodies, where numpy's per-call cost outweighs its vector arithmetic."""
+        self._in.clear()
+        _batch.get_space_bodies(self.space, _READ, self._in)
+        return memoryview(self._in.float_buf()).cast("d").tolist()
 
     def write(self) -> None:
         """Set every body's force and torque to :attr:`forces` (pymunk clears them each step)."""

@@ -6,8 +6,8 @@ whose interior nodes are elasto-plastic hinges
 (:func:`~lgmodels.laws.beam.hinge_return_map`); its end nodes join the two
 skids, which meet the soil (:class:`~lgmodels.components.soil.SoilContact`);
 two viscous dampers join the rear tube to the fuselage. A quasi-static
-cantilever of the same hinges (:func:`cantilever`) checks the chain against
-a static hinge-by-hinge reference (:func:`cantilever_reference`).
+cantilever of the same hinges (:mod:`lgmodels.sim.cantilever`) checks the
+chain against a static hinge-by-hinge reference.
 
 Read top to bottom: build the scene (bodies, hinges, pins, dampers), the
 forces of one step (hinges vectorised over the chain, soil and dampers),
@@ -24,80 +24,17 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from lgmodels.components.soil import SoilContact
-from lgmodels.components.tube import HingeLaw
-from lgmodels.components.tube_chain import TubeChain
-from lgmodels.laws.beam import hinge_return_map
+from lgmodels.components.tube_chain import HingeSet, TubeChain
 from lgmodels.laws.soil import viscous_damper_force
 from lgmodels.sim import _pymunk as pm
 from lgmodels.sim.result import EnergyAudit, Event, Peak, peak_of
 from lgmodels.units import g0
 from lgmodels.validation import require_in_range, require_positive
 
-__all__ = ["SkidGear", "SkidResult", "HingeSet", "cantilever", "cantilever_reference"]
+__all__ = ["SkidGear", "SkidResult"]
 
 #: measured: a chain is stable to dt * omega ~ 0.05 with the single-hinge estimate
 _STABLE_DT_OMEGA = 0.05
-
-
-@dataclass
-class HingeSet:
-    """State of a set of elasto-plastic hinges, one array entry per hinge (mutable).
-
-    Hinge ``j`` joins the bodies in rows ``row_a[j]`` and ``row_b[j]`` of the
-    state arrays; its rotation is ``θ = φ_b - φ_a - θ0`` [rad]. ``stiffness``
-    [N m/rad], ``yield_moment`` [N m], ``hardening`` [N m/rad], ``damping``
-    [N m s/rad]; ``theta_p``, ``accumulated`` [rad] and ``moment`` [N m, the
-    elasto-plastic part] are the state.
-    """
-
-    row_a: np.ndarray
-    row_b: np.ndarray
-    theta0: np.ndarray
-    stiffness: np.ndarray
-    yield_moment: np.ndarray
-    hardening: np.ndarray
-    damping: np.ndarray
-    theta_p: np.ndarray = field(init=False)
-    accumulated: np.ndarray = field(init=False)
-    moment: np.ndarray = field(init=False)
-
-    def __post_init__(self):
-        self.theta_p = np.zeros(len(self.row_a))
-        self.accumulated = np.zeros(len(self.row_a))
-        self.moment = np.zeros(len(self.row_a))
-
-    @classmethod
-    def from_rows(cls, rows: list) -> "HingeSet":
-        """From ``(row_a, row_b, theta0 [rad], law: HingeLaw, damping [N m s/rad])`` tuples."""
-        ra, rb, th, laws, c = zip(*rows)
-        return cls(np.array(ra), np.array(rb), np.array(th, float),
-                   np.array([h.stiffness for h in laws]), np.array([h.yield_moment for h in laws]),
-                   np.array([h.hardening for h in laws]), np.array(c, float))
-
-    def torques(self, angle: np.ndarray, omega: np.ndarray, torque: np.ndarray,
-                dt: float) -> tuple[float, float]:
-        """One step: update the plastic state and add each hinge's torque pair into ``torque``.
-
-        ``angle`` [rad] and ``omega`` [rad/s] are indexed by row. Returns the
-        step's plastic work [J] and hinge-damping work [J].
-        """
-        theta = angle[self.row_b] - angle[self.row_a] - self.theta0
-        m_el, self.theta_p, self.accumulated, dtp = hinge_return_map(
-            theta, self.theta_p, self.accumulated, self.stiffness, self.yield_moment,
-            self.hardening)
-        self.moment = m_el
-        rate = omega[self.row_b] - omega[self.row_a]
-        m_d = self.damping * rate
-        m = m_el + m_d
-        # b before a: a body is b of one hinge, then a of the next (the order of the
-        # rounding is the chain's, hinge by hinge)
-        torque[self.row_b] -= m
-        torque[self.row_a] += m
-        return float(m_el @ dtp), float(m_d @ rate) * dt
-
-    def elastic_energy(self) -> float:
-        """``Σ ½ k (θ - θp)²`` [J] at the last step (from the moments: ``M²/(2k)``)."""
-        return float(np.sum(0.5 * self.moment * self.moment / self.stiffness))
 
 
 @dataclass(frozen=True)
@@ -520,95 +457,3 @@ class SkidResult:
         for a in axs:
             a.grid(alpha=0.3)
         return fig
-
-
-# -- the hinge check: a quasi-static cantilever --------------------------------------
-
-def cantilever(hinge: HingeLaw, length: float, segments: int, mass_per_length: float, loads,
-               hold: float = 0.3, dt: float = 2e-5, damping_ratio: float = 0.7,
-               inertia_scale: float = 25.0, global_damping: float = 1e-4) -> dict:
-    """Quasi-static tip load steps on a cantilever chain (pymunk): the check of the hinges.
-
-    A horizontal chain of ``segments`` rigid segments, built in at x = 0 by a
-    hinge to the static body, carries each tip force of ``loads`` [N] in turn
-    (ramped from the previous one, then held) for ``hold`` [s] with heavy hinge
-    and global (``space.damping``, the share of velocity kept per second)
-    damping, without gravity.
-
-    Parameters
-    ----------
-    hinge : HingeLaw; length : float [m]; segments : int [-]; mass_per_length : float [kg/m]
-    loads : sequence of float [N]; hold : float [s]; dt : float [s]; damping_ratio : float [-]
-    inertia_scale : float [-]; global_damping : float [-]
-
-    Returns
-    -------
-    dict  ``tip`` [m] tip deflection at the end of each hold, ``plastic`` [rad] the
-          hinges' plastic rotations at the end
-    """
-    space = pm.new_space(0.0, iterations=30, damping=global_damping)
-    seg_len = length / segments
-    m = mass_per_length * seg_len
-    bodies = [pm.add_body(space, m, inertia_scale * m * seg_len**2 / 12.0,
-                          ((i + 0.5) * seg_len, 0.0)) for i in range(segments)]
-    chain = [space.static_body] + bodies
-    for i in range(segments):
-        pm.pin_joint(space, chain[i], chain[i + 1], (i * seg_len, 0.0))
-    batch = pm.BodyBatch(space)
-    # row -1: the static body (an extra zero row of the state and a discarded torque)
-    rows = [-1] + [batch.row(b) for b in bodies]
-    i_red = bodies[0].moment + m * (seg_len / 2) ** 2
-    c_h = 2 * damping_ratio * math.sqrt(hinge.stiffness * i_red)
-    hinges = HingeSet.from_rows([(rows[i], rows[i + 1], 0.0, hinge, c_h)
-                                 for i in range(segments)])
-    tip_body = bodies[-1]
-    torque = np.zeros(batch.size + 1)
-    tips, previous = [], 0.0
-    steps = int(round(hold / dt))
-    for load in loads:
-        for k in range(steps):
-            # ramp over the first half of the hold: a sudden load would overshoot into
-            # extra (irreversible) plastic rotation
-            f = previous + (load - previous) * min(2.0 * k / steps, 1.0)
-            state = np.vstack([batch.read(), np.zeros(6)])
-            torque[:] = 0.0
-            hinges.torques(state[:, 0], state[:, 5], torque, dt)
-            batch.forces[:] = 0.0
-            batch.forces[:, 2] = torque[:-1]
-            batch.write()
-            tip_body.apply_force_at_local_point((0.0, -f), (seg_len / 2, 0.0))
-            space.step(dt)
-        previous = load
-        tips.append(-tip_body.local_to_world((seg_len / 2, 0.0)).y)
-    return {"tip": np.array(tips), "plastic": hinges.theta_p.copy()}
-
-
-def cantilever_reference(hinge: HingeLaw, length: float, segments: int, loads) -> dict:
-    """Static tip deflection of the same chain, hinge by hinge (small rotations).
-
-    Hinge ``i`` at ``x_i = i L/n`` carries ``M_i = P (L - x_i)``; its rotation is
-    the elasto-plastic law's loading branch, or the elastic unloading from the
-    largest moment seen (isotropic hardening, monotonic history per hinge).
-
-    Parameters
-    ----------
-    hinge : HingeLaw; length : float [m]; segments : int [-]; loads : sequence of float [N]
-
-    Returns
-    -------
-    dict  ``tip`` [m] per load, ``plastic`` [rad] per hinge at the end
-    """
-    seg_len = length / segments
-    x = np.arange(segments) * seg_len
-    arm = length - x
-    k, my, h = hinge.stiffness, hinge.yield_moment, hinge.hardening
-    k_t = k * h / (k + h)
-    m_max = np.zeros(segments)
-    tips, plastic = [], np.zeros(segments)
-    for load in loads:
-        m = load * arm
-        m_max = np.maximum(m_max, m)
-        plastic = np.maximum(m_max - my, 0.0) * (1.0 / k_t - 1.0 / k)
-        theta = m / k + plastic
-        tips.append(float(np.sum(theta * arm)))
-    return {"tip": np.array(tips), "plastic": plastic}

@@ -5,7 +5,7 @@ import pytest
 
 from lgmodels.components.tube import Material, Tube
 from lgmodels.papers import p001_skid as p
-from lgmodels.sim.linkage import cantilever, cantilever_reference
+from lgmodels.sim.cantilever import cantilever, cantilever_reference
 
 
 def test_cantilever_chain_matches_the_static_reference_past_yield_and_on_unloading():

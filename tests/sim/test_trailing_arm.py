@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from lgmodels.components import LinearStrut, Tyre
-from lgmodels.sim.linkage import TrailingArmGear, TrailingArmGeometry
+from lgmodels.sim.trailing_arm import TrailingArmGear, TrailingArmGeometry
 
 GEO = TrailingArmGeometry(0.55, math.radians(-45), 0.37, (-0.1, 0.6), 0.36)
 

@@ -1,0 +1,477 @@
+"""The trailing-arm main gear of paper 002 (Fig. 4) in pymunk, with its scipy reference.
+
+The reduced mass and the gear body slide on a vertical runner; a lever pivots
+on the body and carries the wheel axle; the spring-damper strut joins the body
+to the lever; the tyre acts between the axle and the ground. Both models use
+the same exact lever kinematics (:class:`TrailingArmGeometry`); the pymunk
+one follows DESIGN.md's checklist (gravity set, consistent initial
+velocities, no sleeping, the whole strut law in ``force_func`` with zero
+built-in damping, a fixed step checked against the stiffest element).
+
+Read top to bottom: the geometry, the gear and its checks, the pymunk scene
+(:func:`_build_scene`), its step loop (:func:`_run_scene`), the scipy
+reference, the result.
+
+Coordinates: x aft, y up, origin at the lever pivot at t = 0; the lever angle
+``φ`` is measured from the +x axis (negative: the axle below the pivot).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from lgmodels.components.strut import LinearStrut, OleoStrut
+from lgmodels.components.tyre import Tyre
+from lgmodels.sim import _pymunk as pm
+from lgmodels.sim.result import EnergyAudit, Event, Peak, peak_of
+from lgmodels.units import g0
+from lgmodels.validation import require_in_range, require_positive
+
+__all__ = ["TrailingArmGeometry", "TrailingArmGear", "LinkageResult"]
+
+
+@dataclass(frozen=True)
+class TrailingArmGeometry:
+    """Lever kinematics of a trailing-arm gear.
+
+    Parameters
+    ----------
+    lever_length : float [m]      pivot to axle
+    lever_angle : float [rad]     lever angle at touchdown (from +x, negative downwards)
+    strut_lever_point : float [m] distance from the pivot to the strut's lower pin, on the lever
+    strut_top : (float, float) [m] strut's upper pin on the gear body, from the pivot
+    wheel_radius : float [m]
+    """
+
+    lever_length: float
+    lever_angle: float
+    strut_lever_point: float
+    strut_top: tuple[float, float]
+    wheel_radius: float
+
+    def __post_init__(self):
+        require_positive("lever_length", self.lever_length, "m")
+        require_in_range("lever_angle", self.lever_angle, "rad", -math.pi / 2, math.pi / 2,
+                         low_open=True, high_open=True)
+        require_in_range("strut_lever_point", self.strut_lever_point, "m", 0.0,
+                         self.lever_length, low_open=True)
+        require_positive("wheel_radius", self.wheel_radius, "m")
+        if self.strut_length(self.lever_angle) < 1e-3:
+            raise ValueError("strut_top and the strut's lever pin coincide: the strut has no "
+                             f"length (strut_top = {self.strut_top!r} [m])")
+        if abs(self.dl_dphi(self.lever_angle)) < 1e-4:
+            raise ValueError("the strut line passes through the lever pivot: the strut cannot "
+                             "resist lever rotation (motion ratio zero)")
+        if self.wheel_radius >= self.lever_length + abs(self.strut_top[1]):
+            raise ValueError(f"wheel_radius = {self.wheel_radius!r} [m] does not fit the linkage")
+
+    def strut_pin(self, phi):
+        """Strut lower pin relative to the pivot [m]."""
+        return self.strut_lever_point * np.cos(phi), self.strut_lever_point * np.sin(phi)
+
+    def axle(self, phi):
+        """Axle relative to the pivot [m]."""
+        return self.lever_length * np.cos(phi), self.lever_length * np.sin(phi)
+
+    def strut_length(self, phi):
+        """Pin-to-pin strut length [m]."""
+        bx, by = self.strut_pin(phi)
+        return np.hypot(self.strut_top[0] - bx, self.strut_top[1] - by)
+
+    def dl_dphi(self, phi):
+        """Derivative of the strut length with the lever angle [m/rad]."""
+        bx, by = self.strut_pin(phi)
+        ax, ay = self.strut_top
+        dbx, dby = -self.strut_lever_point * np.sin(phi), self.strut_lever_point * np.cos(phi)
+        return -((ax - bx) * dbx + (ay - by) * dby) / self.strut_length(phi)
+
+    def motion_ratio(self, phi=None):
+        """Strut stroke per unit of vertical axle travel relative to the body, ``ds/dy`` [-]."""
+        phi = self.lever_angle if phi is None else phi
+        # the axle rises (dy = L cos φ dφ) as the strut shortens (ds = -dℓ)
+        return -self.dl_dphi(phi) / (self.lever_length * np.cos(phi))
+
+
+@dataclass(frozen=True)
+class TrailingArmGear:
+    """A drop of the trailing-arm gear.
+
+    Parameters
+    ----------
+    geometry : TrailingArmGeometry
+    strut : LinearStrut or OleoStrut  its stops should be soft enough for ``dt``
+    tyre : Tyre
+    mass : float [kg]          reduced mass plus gear body, on the runner
+    lever_mass : float [kg]    lever, uniform rod from pivot to axle
+    wheel_mass : float [kg]    wheel, tyre and brake at the axle (free to spin: no spin inertia)
+    sink_speed : float [m/s]
+    duration : float [s]
+    dt : float [s]             pymunk step
+    gravity : float [m/s^2]
+    elements : int [-]         strut split into this many parallel elements (K/n, C/n each)
+    """
+
+    geometry: TrailingArmGeometry
+    strut: OleoStrut | LinearStrut
+    tyre: Tyre
+    mass: float
+    lever_mass: float
+    wheel_mass: float
+    sink_speed: float
+    duration: float = 0.6
+    dt: float = 1e-4
+    gravity: float = g0
+    elements: int = 1
+
+    def __post_init__(self):
+        require_positive("mass", self.mass, "kg")
+        require_positive("lever_mass", self.lever_mass, "kg")
+        require_positive("wheel_mass", self.wheel_mass, "kg")
+        require_in_range("sink_speed", self.sink_speed, "m/s", 0.0, 20.0)
+        require_positive("duration", self.duration, "s")
+        require_positive("dt", self.dt, "s")
+        if int(self.elements) != self.elements or self.elements < 1:
+            raise ValueError(f"elements = {self.elements!r} [-] must be a whole number >= 1")
+        if self.strut.stroke_max >= self.geometry.strut_length(self.geometry.lever_angle):
+            raise ValueError(f"stroke_max = {self.strut.stroke_max!r} [m] exceeds the strut "
+                             "length: the lever would pass through the strut's upper pin")
+        self.full_stroke_angle()
+
+    def full_stroke_angle(self) -> float:
+        """Lever angle at ``stroke_max`` [rad].
+
+        Raises
+        ------
+        ValueError  if the strut cannot reach ``stroke_max`` while the lever turns
+                    up to the pivot's level (the linkage toggles, or the lever is too
+                    long for the space below the pivot)
+        """
+        g = self.geometry
+        phis = np.linspace(g.lever_angle, 0.0, 400)
+        stroke = float(g.strut_length(g.lever_angle)) - g.strut_length(phis)
+        reached = np.nonzero(stroke >= self.strut.stroke_max)[0]
+        falling = np.all(np.diff(stroke[: reached[0] + 1 if reached.size else None]) > 0)
+        if not reached.size or not falling:
+            raise ValueError(
+                f"stroke_max = {self.strut.stroke_max!r} [m] is not reached before the lever "
+                f"turns up to the pivot (largest stroke {stroke.max():.3f} m): the linkage "
+                "toggles or the lever is too long for the space")
+        return float(phis[reached[0]])
+
+    # -- lumped lever ---------------------------------------------------------------
+    @property
+    def lever_inertia(self) -> tuple[float, float, float]:
+        """Lever + wheel: mass [kg], c.g. distance from the pivot [m], inertia about it [kg m^2]."""
+        la, ml, mw = self.geometry.lever_length, self.lever_mass, self.wheel_mass
+        m = ml + mw
+        lc = (ml * la / 2 + mw * la) / m
+        i_c = ml * la**2 / 12 + ml * (la / 2 - lc) ** 2 + mw * (la - lc) ** 2
+        return m, lc, i_c
+
+    def max_frequency(self) -> float:
+        """Highest natural frequency of the linearised gear [rad/s], plus its damping rate.
+
+        Tyre, strut (the steepest slope of its conservative force over the stroke, end
+        stops included) and strut damping (the slope of its force with the rate at the
+        touchdown rate) seen at the lever, on the lever's inertia about the pivot: any
+        strut component works, linear or oleo.
+        """
+        m, lc, i_c = self.lever_inertia
+        g = self.geometry
+        i_pivot = i_c + m * lc**2
+        la, phi = g.lever_length, g.lever_angle
+        s_max = self.strut.stroke_max
+        s = np.linspace(-0.01 * s_max, 1.01 * s_max, 203)
+        k_strut = float(np.max(np.abs(np.gradient(self.strut.conservative_force(s), s))))
+        rate = self.sink_speed * abs(float(g.motion_ratio())) + 1e-3
+        c_strut = abs(float(self.strut.force(0.5 * s_max, 1.01 * rate))
+                      - float(self.strut.force(0.5 * s_max, rate))) / (0.01 * rate)
+        dl = float(g.dl_dphi(phi))
+        k_rot = (self.tyre.force(1e-3) / 1e-3) * (la * math.cos(phi)) ** 2 + k_strut * dl**2
+        return math.sqrt(k_rot / i_pivot) + c_strut * dl**2 / i_pivot
+
+    def check_time_step(self, limit: float = 0.2) -> float:
+        """``dt ω_max`` [-]; raise ``ValueError`` above ``limit`` (first-order integrator)."""
+        value = self.dt * self.max_frequency()
+        if value > limit:
+            raise ValueError(f"dt = {self.dt!r} [s] is too large for the stiffest element: "
+                             f"dt * omega_max = {value:.3g} > {limit} (use dt < "
+                             f"{limit / self.max_frequency():.2e} s)")
+        return value
+
+    def _ground(self) -> float:
+        """Ground height: the tyre touches at t = 0."""
+        return float(self.geometry.axle(self.geometry.lever_angle)[1]) - self.geometry.wheel_radius
+
+    # -- pymunk ----------------------------------------------------------------------
+    def run_pymunk(self) -> "LinkageResult":
+        """Simulate with pymunk at the fixed step ``dt``."""
+        self.check_time_step()
+        return _run_scene(self, _build_scene(self))
+
+    def _split_strut(self):
+        """One of ``elements`` parallel strut elements (K/n, C/n: a linear strut only)."""
+        n = int(self.elements)
+        if n == 1:
+            return self.strut
+        if not hasattr(self.strut, "stiffness"):
+            raise ValueError("elements > 1 needs a LinearStrut (K/n, C/n per element)")
+        s = self.strut
+        return dataclasses.replace(s, stiffness=s.stiffness / n, damping=s.damping / n,
+                                   preload=s.preload / n, seal_friction=s.seal_friction / n,
+                                   stop_stiffness=s.stop_stiffness / n,
+                                   stop_damping=s.stop_damping / n)
+
+    # -- scipy reference -------------------------------------------------------------
+    def _rhs(self, t, q):
+        y, phi, vy, w, _ = q
+        g = self.geometry
+        m_l, lc, i_c = self.lever_inertia
+        grav = self.gravity
+        m11 = self.mass + m_l
+        m12 = m_l * lc * math.cos(phi)
+        m22 = m_l * lc**2 + i_c
+        ell = float(g.strut_length(phi))
+        dl = float(g.dl_dphi(phi))
+        s = float(g.strut_length(g.lever_angle)) - ell
+        rate = -dl * w
+        f_s, p_diss = self.strut.force_and_dissipation(s, rate)
+        axle_y = y + g.lever_length * math.sin(phi)
+        f_t = float(self.tyre.force(self._ground() + g.wheel_radius - axle_y))
+        q_y = -(self.mass + m_l) * grav + f_t + m_l * lc * math.sin(phi) * w**2
+        q_phi = -m_l * grav * lc * math.cos(phi) + f_t * g.lever_length * math.cos(phi) \
+            + float(f_s) * dl
+        det = m11 * m22 - m12**2
+        ay = (q_y * m22 - m12 * q_phi) / det
+        aphi = (m11 * q_phi - m12 * q_y) / det
+        return [vy, w, ay, aphi, float(p_diss)]
+
+    def run_reference(self, rtol: float = 1e-9) -> "LinkageResult":
+        """Same gear as two generalised coordinates (runner height, lever angle), scipy."""
+        t = np.arange(int(round(self.duration / self.dt)) + 1) * self.dt
+        q0 = [0.0, self.geometry.lever_angle, -self.sink_speed, 0.0, 0.0]
+        sol = solve_ivp(self._rhs, (0.0, float(t[-1])), q0, method="DOP853", t_eval=t,
+                        rtol=rtol, atol=1e-10)
+        if not sol.success:
+            raise RuntimeError(f"linkage reference failed: {sol.message}")
+        y, phi, vy, w, _ = sol.y
+        g = self.geometry
+        s = float(g.strut_length(g.lever_angle)) - g.strut_length(phi)
+        f_s = self.strut.force(s, -g.dl_dphi(phi) * w)
+        f_t = self.tyre.force(self._ground() + g.wheel_radius - (y + g.lever_length * np.sin(phi)))
+        return LinkageResult._build(self, "scipy", t, y, vy, phi, w, f_t, f_s)
+
+
+# -- the pymunk scene and its step loop ------------------------------------------------
+
+@dataclass
+class _Scene:
+    """Handles of a built trailing-arm scene.
+
+    ``rate`` [m/s] is the strut rate of the step, read once before the step by every
+    element's ``force_func``; ``force`` [N] sums the elements' forces of the step.
+    """
+
+    space: object
+    batch: pm.BodyBatch
+    body_row: int
+    lever: object
+    strut: OleoStrut | LinearStrut
+    length0: float
+    rate: list
+    force: list
+
+
+def _build_scene(gear: TrailingArmGear) -> _Scene:
+    """Runner body on a groove, lever on a pivot, ``elements`` strut springs (pymunk's add order)."""
+    g = gear.geometry
+    m_l, lc, i_c = gear.lever_inertia
+    space = pm.new_space(gear.gravity, iterations=20, damping=1.0)
+    v0 = (0.0, -gear.sink_speed)
+    body = pm.add_body(space, gear.mass, float("inf"), (0.0, 0.0), v0)
+    lever = pm.add_body(space, m_l, i_c, (0.0, 0.0), v0, angle=g.lever_angle,
+                        center_of_gravity=(lc, 0.0))
+    pm.groove_joint(space, space.static_body, body, (0.0, -10.0), (0.0, 10.0), (0.0, 0.0))
+    pm.pivot_joint(space, body, lever, (0.0, 0.0), (0.0, 0.0))
+    length0 = float(g.strut_length(g.lever_angle))
+    strut = gear._split_strut()
+    rate, force = [0.0], [0.0]
+
+    def force_func(spring, dist):
+        # the whole strut law; the rate is read once before the step, because pymunk
+        # applies each spring's impulse before calling the next spring's force_func
+        f = float(strut.force(length0 - dist, rate[0]))
+        force[0] += f
+        return f
+
+    for _ in range(int(gear.elements)):
+        pm.strut_spring(space, body, lever, g.strut_top, (g.strut_lever_point, 0.0), length0,
+                        force_func)
+    batch = pm.BodyBatch(space)
+    return _Scene(space, batch, batch.row(body), lever, strut, length0, rate, force)
+
+
+def _to_world(angle, ox, oy, px, py):
+    """pymunk's ``local_to_world`` (its own arithmetic) of the local point ``(px, py)`` [m]."""
+    c, s = math.cos(angle), math.sin(angle)
+    return c * px - s * py + ox, s * px + c * py + oy
+
+
+def _stroke_rate(top, pin, lc, body, lever) -> float:
+    """Strut shortening rate [m/s] from the two bodies' states (angle, x, y, vx, vy, ω).
+
+    ``top`` [m] is the strut's pin on the body, ``pin`` [m] on the lever (local), ``lc``
+    [m] the lever's c.g. from the pivot; the arithmetic is pymunk's own
+    ``velocity_at_world_point`` (about each body's c.g.).
+    """
+    ab, xb, yb, vxb, vyb, wb = body
+    al, xl, yl, vxl, vyl, wl = lever
+    ax, ay = _to_world(ab, xb, yb, *top)
+    bx, by = _to_world(al, xl, yl, *pin)
+    cx, cy = _to_world(al, xl, yl, lc, 0.0)
+    vax, vay = vxb - (ay - yb) * wb, vyb + (ax - xb) * wb
+    vbx, vby = vxl - (by - cy) * wl, vyl + (bx - cx) * wl
+    dx, dy = bx - ax, by - ay
+    return -((vbx - vax) * dx + (vby - vay) * dy) / math.sqrt(dx * dx + dy * dy)
+
+
+def _run_scene(gear: TrailingArmGear, sc: _Scene) -> "LinkageResult":
+    """Fixed-step loop: tyre force and strut rate from the state, record, step."""
+    g = gear.geometry
+    steps = int(round(gear.duration / gear.dt))
+    surface = gear._ground() + g.wheel_radius
+    top, pin, lc = g.strut_top, (g.strut_lever_point, 0.0), gear.lever_inertia[1]
+    tyre, lever_length, dt, step = gear.tyre, g.lever_length, gear.dt, sc.space.step
+    rb, rl = 6 * sc.body_row, 6 * (1 - sc.body_row)
+    out = []                             # y, vy, φ, ω, tyre force, strut force per step
+    for k in range(steps + 1):
+        state = sc.batch.read_flat()
+        body, lever = state[rb:rb + 6], state[rl:rl + 6]
+        axle = _to_world(lever[0], lever[1], lever[2], lever_length, 0.0)
+        ft = float(tyre.force(surface - axle[1]))
+        sc.rate[0] = _stroke_rate(top, pin, lc, body, lever)
+        if k == steps:
+            stroke = sc.length0 - float(g.strut_length(lever[0]))
+            fs = int(gear.elements) * float(sc.strut.force(stroke, sc.rate[0]))
+        else:
+            sc.lever.apply_force_at_world_point((0.0, ft), axle)
+            sc.force[0] = 0.0
+            step(dt)
+            fs = sc.force[0]
+        out.append((body[2], body[4], lever[0], lever[5], ft, fs))
+    out = np.array(out)
+    t = np.arange(steps + 1) * gear.dt
+    return LinkageResult._build(gear, "pymunk", t, *out.T)
+
+@dataclass(frozen=True)
+class LinkageResult:
+    """Time series of a trailing-arm drop [SI], with peaks, events and an energy audit."""
+
+    gear: TrailingArmGear
+    engine: str
+    time: np.ndarray
+    y: np.ndarray
+    vy: np.ndarray
+    phi: np.ndarray
+    omega: np.ndarray
+    wheel_force: np.ndarray
+    strut_force: np.ndarray
+    stroke: np.ndarray
+    acceleration: np.ndarray
+    audit: EnergyAudit
+
+    @classmethod
+    def _build(cls, gear, engine, t, y, vy, phi, w, f_t, f_s):
+        g = gear.geometry
+        m_l, lc, i_c = gear.lever_inertia
+        s = float(g.strut_length(g.lever_angle)) - g.strut_length(phi)
+        rate = -g.dl_dphi(phi) * w
+        vcx = -lc * np.sin(phi) * w
+        vcy = vy + lc * np.cos(phi) * w
+        kin = 0.5 * gear.mass * vy**2 + 0.5 * m_l * (vcx**2 + vcy**2) + 0.5 * i_c * w**2
+        ycm = y + lc * np.sin(phi)
+        work_g = -gear.gravity * (gear.mass * (y - y[0]) + m_l * (ycm - ycm[0]))
+        axle_y = y + g.lever_length * np.sin(phi)
+        stored = {"strut": gear.strut.stored_energy(s) - gear.strut.stored_energy(0.0),
+                  "tyre": gear.tyre.energy(gear._ground() + g.wheel_radius - axle_y)}
+        p = (f_s - gear.strut.conservative_force(s)) * rate
+        diss = np.concatenate([[0.0], np.cumsum(0.5 * (p[1:] + p[:-1]) * np.diff(t))])
+        audit = EnergyAudit(t, kin, work_g, 0.0 * t, stored, {"strut": diss})
+        acc = np.gradient(vy, t)
+        return cls(gear, engine, t, y, vy, phi, w, np.asarray(f_t, float), np.asarray(f_s, float),
+                   s, acc, audit)
+
+    @property
+    def peak_wheel_force(self) -> float:
+        """Largest vertical force at the wheel axis on the output grid [N] (:attr:`peaks` refines it)."""
+        return float(np.max(self.wheel_force))
+
+    @property
+    def max_stroke(self) -> float:
+        """Largest strut stroke (damper relative shift) on the output grid [m]."""
+        return float(np.max(self.stroke))
+
+    @property
+    def peaks(self) -> dict[str, Peak]:
+        """Wheel force, stroke, strut force and mass acceleration, refined between samples."""
+        t = self.time
+        return {"wheel_force": peak_of("wheel force", t, self.wheel_force, "N"),
+                "stroke": peak_of("stroke", t, self.stroke, "m"),
+                "strut_force": peak_of("strut force", t, self.strut_force, "N"),
+                "acceleration": peak_of("mass acceleration", t, self.acceleration, "m/s^2",
+                                        absolute=True)}
+
+    @property
+    def events(self) -> list[Event]:
+        """Touchdown, peak wheel force, maximum stroke, bottoming."""
+        p = self.peaks
+        ev = [Event("touchdown", 0.0, self.gear.sink_speed, "m/s"),
+              Event("peak wheel force", p["wheel_force"].time, p["wheel_force"].value, "N"),
+              Event("maximum stroke", p["stroke"].time, p["stroke"].value, "m")]
+        over = np.nonzero(self.stroke > self.gear.strut.stroke_max)[0]
+        if over.size:
+            ev.append(Event("bottoming", float(self.time[over[0]]), float(self.stroke[over[0]]),
+                            "m", "strut reached its bump stop"))
+        return sorted(ev, key=lambda e: e.time)
+
+    def to_dataframe(self):
+        """Time series with unit-suffixed columns."""
+        import pandas as pd
+
+        return pd.DataFrame({"time_s": self.time, "mass_height_m": self.y,
+                             "lever_angle_rad": self.phi, "stroke_m": self.stroke,
+                             "wheel_force_N": self.wheel_force, "strut_force_N": self.strut_force,
+                             "mass_acceleration_m_s2": self.acceleration})
+
+    def plot(self, instants=(0.0, 0.05, 0.1, 0.2)):
+        """Wheel-axis force, damper shift, mass acceleration, and the linkage at ``instants`` [s]."""
+        import matplotlib.pyplot as plt
+
+        fig, axs = plt.subplots(1, 4, figsize=(16, 3.8), constrained_layout=True)
+        axs[0].plot(self.time, self.wheel_force / 1e3)
+        axs[0].set(xlabel="time [s]", ylabel="force [kN]", title="Vertical force at wheel axis")
+        axs[1].plot(self.time, self.stroke * 1e3)
+        axs[1].set(xlabel="time [s]", ylabel="shift [mm]", title="Damper relative shift")
+        axs[2].plot(self.time, self.acceleration / g0)
+        axs[2].set(xlabel="time [s]", ylabel="acceleration [g]", title="Reduced-mass acceleration")
+        g = self.gear.geometry
+        for t0 in instants:
+            i = min(int(np.searchsorted(self.time, t0)), len(self.time) - 1)
+            y, phi = self.y[i], self.phi[i]
+            ax_, ay_ = g.axle(phi)
+            bx, by = g.strut_pin(phi)
+            line = axs[3].plot([0, ax_], [y, y + ay_], "-o", label=f"t = {self.time[i]:.2f} s")
+            c = line[0].get_color()
+            axs[3].plot([g.strut_top[0], bx], [y + g.strut_top[1], y + by], "--", color=c)
+            axs[3].add_patch(plt.Circle((ax_, y + ay_), g.wheel_radius, fill=False, color=c))
+        axs[3].axhline(self.gear._ground(), color="k")
+        axs[3].set(aspect="equal", xlabel="x [m]", ylabel="y [m]", title="Linkage (lever, strut, wheel)")
+        axs[3].legend(fontsize=7)
+        for a in axs[:3]:
+            a.grid(alpha=0.3)
+        return fig
