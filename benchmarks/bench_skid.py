@@ -1,23 +1,31 @@
 """Benchmark: paper 001's skid-gear drop, 0.5 s simulated in pymunk (the paper: 235 CPU s).
 
-Run: ``make bench``.
+Prints the median wall time of ``repeat`` runs, the time per step and the
+energy audit. Target (issue 10): <= 1 s. Run: ``make bench``.
 """
 
 from __future__ import annotations
 
+import statistics
+import sys
 import time
 
 from lgmodels.papers import p001_skid as p001
 
 
-def main() -> None:
+def main(repeat: int = 3) -> None:
     gear = p001.gear(duration=0.5)
-    t0 = time.perf_counter()
-    res = gear.run()
-    wall = time.perf_counter() - t0
-    print(f"skid drop, 0.5 s simulated at dt {gear.dt:.0e} s: {wall:.2f} s wall "
-          f"(energy audit {res.audit.rel_error:.1e})")
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        res = gear.run()
+        times.append(time.perf_counter() - t0)
+    wall = statistics.median(times)
+    steps = round(gear.duration / gear.dt)
+    print(f"skid drop, 0.5 s simulated at dt {gear.dt:.0e} s: {wall:.3f} s wall, median of "
+          f"{repeat} ({wall / steps * 1e6:.1f} us per step; energy audit "
+          f"{res.audit.rel_error:.1e}; max c.g. travel {res.max_cg_displacement:.6f} m)")
 
 
 if __name__ == "__main__":
-    main()
+    main(int(sys.argv[1]) if len(sys.argv) > 1 else 3)

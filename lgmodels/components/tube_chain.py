@@ -86,6 +86,8 @@ class HingeSet:
     moment: np.ndarray = field(init=False)
 
     def __post_init__(self):
+        self._incidence = self._difference = None
+        self._offset = True
         self.theta_p = np.zeros(len(self.row_a))
         self.accumulated = np.zeros(len(self.row_a))
         self.moment = np.zeros(len(self.row_a))
@@ -98,26 +100,37 @@ class HingeSet:
                    np.array([h.stiffness for h in laws]), np.array([h.yield_moment for h in laws]),
                    np.array([h.hardening for h in laws]), np.array(c, float))
 
-    def torques(self, angle: np.ndarray, omega: np.ndarray, torque: np.ndarray,
-                dt: float) -> tuple[float, float]:
-        """One step: update the plastic state and add each hinge's torque pair into ``torque``.
+    def torques(self, state: np.ndarray, torque: np.ndarray, dt: float) -> tuple[float, float]:
+        """One step: update the plastic state and put each hinge's torque pair into ``torque``.
 
-        ``angle`` [rad] and ``omega`` [rad/s] are indexed by row. Returns the
-        step's plastic work [J] and hinge-damping work [J].
+        ``state`` has one row per body (columns angle [rad], x, y [m], vx, vy
+        [m/s], omega [rad/s]); ``torque`` [N m] (one entry per row) is
+        overwritten. Returns the step's plastic work [J] and hinge-damping work [J].
         """
-        theta = angle[self.row_b] - angle[self.row_a] - self.theta0
+        rel = self._difference @ state           # body b minus body a, per hinge
+        theta = rel[:, 0] - self.theta0 if self._offset else rel[:, 0]
         m_el, self.theta_p, self.accumulated, dtp = hinge_return_map(
-            theta, self.theta_p, self.accumulated, self.stiffness, self.yield_moment,
-            self.hardening)
+            theta, self.theta_p, self.accumulated, self.stiffness,
+            self.yield_moment, self.hardening)
         self.moment = m_el
-        rate = omega[self.row_b] - omega[self.row_a]
+        rate = rel[:, 5]
         m_d = self.damping * rate
-        m = m_el + m_d
-        # b before a: a body is b of one hinge, then a of the next (the order of the
-        # rounding is the chain's, hinge by hinge)
-        torque[self.row_b] -= m
-        torque[self.row_a] += m
+        # -m on body b, +m on body a: a body is b of one hinge and a of the next, and the
+        # incidence product rounds each body's pair once, as a hinge-by-hinge sum does
+        torque[:] = self._incidence @ (m_el + m_d)
         return float(m_el @ dtp), float(m_d @ rate) * dt
+
+    def bind(self, rows: int) -> "HingeSet":
+        """Size the torque incidence for state arrays of ``rows`` [-] rows; returns self."""
+        inc = np.zeros((rows, len(self.row_a)))
+        j = np.arange(len(self.row_a))
+        inc[self.row_a, j] += 1.0
+        inc[self.row_b, j] -= 1.0
+        self._incidence = inc
+        # two nonzero entries per row: the product rounds as one subtraction would
+        self._difference = -inc.T.copy()
+        self._offset = bool(np.any(self.theta0 != 0.0))
+        return self
 
     def elastic_energy(self) -> float:
         """``Σ ½ k (θ - θp)²`` [J] at the last step (from the moments: ``M²/(2k)``)."""

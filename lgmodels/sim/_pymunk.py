@@ -121,6 +121,7 @@ class BodyBatch:
         self.forces = np.zeros((self.size, 3))        # fx [N], fy [N], torque [N m] per row
         self._out = _batch.Buffer()
         self._out.set_float_buf(self.forces)
+        self._calls = _NativeCalls(space, self._in, self._out)
 
     def row(self, body: pymunk.Body) -> int:
         """Row of ``body`` in :meth:`read` and :attr:`forces`."""
@@ -132,17 +133,64 @@ class BodyBatch:
         Positions are the bodies' origins (``Body.position``). A fresh array:
         the next call does not overwrite it.
         """
-        self._in.clear()
-        _batch.get_space_bodies(self.space, _READ, self._in)
+        self._calls.get()
         return np.frombuffer(self._in.float_buf()).reshape(self.size, 6).copy()
 
     def read_flat(self) -> list:
         """The same states as Python floats, row after row (``6 n`` values): for a scene of
         a few bodies, where numpy's per-call cost outweighs its vector arithmetic."""
-        self._in.clear()
-        _batch.get_space_bodies(self.space, _READ, self._in)
+        self._calls.get()
         return memoryview(self._in.float_buf()).cast("d").tolist()
 
     def write(self) -> None:
         """Set every body's force and torque to :attr:`forces` (pymunk clears them each step)."""
-        _batch.set_space_bodies(self.space, _WRITE, self._out)
+        self._calls.set()
+
+
+class _NativeCalls:
+    """``pymunk.batch``'s get and set with their request structures made once.
+
+    ``get_space_bodies``/``set_space_bodies`` build a cffi request on every
+    call (a few µs, a tenth of a skid-gear step). This makes the same native
+    calls with requests built once, from pymunk.batch's own ``ffi`` and
+    ``lib`` (pymunk 7.4, pinned in environment.txt); where those internals are
+    missing it falls back to the public functions.
+    """
+
+    def __init__(self, space, buf_in, buf_out):
+        self.space, self._in, self._out = space, buf_in, buf_out
+        try:
+            ffi, lib = _batch.ffi, _batch.lib
+            self._get_req = self._request(ffi, _READ, buf_in)
+            self._set_req = self._request(ffi, _WRITE, buf_out)
+            self._each = lib.cpSpaceEachBody
+            self._getter = ffi.addressof(lib, "pmSpaceBodyGetIteratorFuncBatched")
+            self._setter = ffi.addressof(lib, "pmSpaceBodySetIteratorFuncBatched")
+            self._cspace = space._space
+        except AttributeError:                 # another pymunk: the public path
+            self._each = None
+
+    @staticmethod
+    def _request(ffi, fields, buf):
+        req = ffi.new("pmBatchedData *")
+        req.fields = fields.value
+        req.floatArray = buf._float_arr
+        req.intArray = buf._int_arr
+        return req
+
+    def get(self) -> None:
+        self._in.clear()
+        if self._each is None:
+            _batch.get_space_bodies(self.space, _READ, self._in)
+        else:
+            self._each(self._cspace, self._getter, self._get_req)
+
+    def set(self) -> None:
+        if self._each is None:
+            _batch.set_space_bodies(self.space, _WRITE, self._out)
+            return
+        # as set_space_bodies: iterate from the start of the array, then restore its size
+        arr = self._out._float_arr
+        n, arr.num = arr.num, 0
+        self._each(self._cspace, self._setter, self._set_req)
+        arr.num = n

@@ -55,7 +55,7 @@ def cantilever(hinge: HingeLaw, length: float, segments: int, mass_per_length: f
     i_red = bodies[0].moment + m * (seg_len / 2) ** 2
     c_h = 2 * damping_ratio * math.sqrt(hinge.stiffness * i_red)
     hinges = HingeSet.from_rows([(rows[i], rows[i + 1], 0.0, hinge, c_h)
-                                 for i in range(segments)])
+                                 for i in range(segments)]).bind(batch.size + 1)
     tip_body = bodies[-1]
     torque = np.zeros(batch.size + 1)
     tips, previous = [], 0.0
@@ -66,8 +66,7 @@ def cantilever(hinge: HingeLaw, length: float, segments: int, mass_per_length: f
             # extra (irreversible) plastic rotation
             f = previous + (load - previous) * min(2.0 * k / steps, 1.0)
             state = np.vstack([batch.read(), np.zeros(6)])
-            torque[:] = 0.0
-            hinges.torques(state[:, 0], state[:, 5], torque, dt)
+            hinges.torques(state, torque, dt)
             batch.forces[:] = 0.0
             batch.forces[:, 2] = torque[:-1]
             batch.write()

@@ -192,7 +192,7 @@ def _build(gear: SkidGear) -> _Scene:
     batch = pm.BodyBatch(space)
     row = batch.row
     hinges = HingeSet.from_rows([(row(a), row(b), th, law, c)
-                                 for _, a, b, th, law, c, _, _ in hinge_list])
+                                 for _, a, b, th, law, c, _, _ in hinge_list]).bind(batch.size)
     index = {(h[0], h[6]): j for j, h in enumerate(hinge_list)}
     probes = {p: index[(t.name, node)] for t in gear.tubes for p, node in t.probes.items()}
     tube_hinges = {t.name: [j for j, h in enumerate(hinge_list) if h[0] == t.name]
@@ -241,6 +241,8 @@ def _damper_forces(scene: _Scene, state, forces, dt: float):
     fa, fx, fy, fvx, fvy, fw = state[scene.fus_row].tolist()
     cf, sf = math.cos(fa), math.sin(fa)
     out, e = [], 0.0
+    # the fuselage's sums in floats, written once (it carries no other force)
+    fus_x = fus_y = fus_t = 0.0
     for r, (px, py), (qx, qy), cd in scene.dampers:
         a, x, y, vx, vy, w = state[r].tolist()
         c, s = math.cos(a), math.sin(a)
@@ -257,11 +259,12 @@ def _damper_forces(scene: _Scene, state, forces, dt: float):
         forces[r, 0] += gx
         forces[r, 1] += gy
         forces[r, 2] += ra[0] * gy - ra[1] * gx
-        forces[scene.fus_row, 0] += -gx
-        forces[scene.fus_row, 1] += -gy
-        forces[scene.fus_row, 2] += rb[0] * (-gy) - rb[1] * (-gx)
+        fus_x += -gx
+        fus_y += -gy
+        fus_t += rb[0] * (-gy) - rb[1] * (-gx)
         e += f * vr * dt
         out.append(f)
+    forces[scene.fus_row] = (fus_x, fus_y, fus_t)
     return out, e
 
 
@@ -277,18 +280,22 @@ def _simulate(gear: SkidGear, scene: _Scene) -> "SkidResult":
     state = scene.batch.read()
     y_ref = state[:, 2].copy()
     forces = scene.batch.forces
-    e = np.zeros(5)                  # plastic, hinge damping, dampers, soil, friction [J]
+    e_pl = e_hd = e_damp = e_soil = e_fric = 0.0          # work since touchdown [J]
     for k in range(steps + 1):
-        forces[:] = 0.0
-        de_pl, de_hd = scene.hinges.torques(state[:, 0], state[:, 5], forces[:, 2], dt)
+        forces[:, :2] = 0.0
+        de_pl, de_hd = scene.hinges.torques(state, forces[:, 2], dt)
         normal, friction, de_soil, de_fric, e_soil_el = _soil_forces(
             soil, scene, state, forces, gear.skid_mass, dt)
         damper_f, de_damp = _damper_forces(scene, state, forces, dt)
-        e += (de_pl, de_hd, de_damp, de_soil, de_fric)
+        e_pl += de_pl
+        e_hd += de_hd
+        e_damp += de_damp
+        e_soil += de_soil
+        e_fric += de_fric
         recording = k % every == 0
         if recording:
             rec.store(k // every, scene, state, y_ref, gear.gravity, normal, friction, damper_f,
-                      e, e_soil_el)
+                      (e_pl, e_hd, e_damp, e_soil, e_fric), e_soil_el)
         if k == steps:
             break
         scene.batch.write()
