@@ -53,3 +53,14 @@ def test_hinge_return_map_unloads_elastically_and_dissipates():
     # the peak moment followed the hardened yield line
     m_peak, *_ = beam.hinge_return_map(0.05, 0.0, 0.0, k, my, h)
     assert m_peak == pytest.approx(my + h * (0.05 - my / k) * k / (k + h), rel=1e-9)
+
+
+def test_hinge_return_map_vectorised_equals_the_scalar_calls():
+    rng = np.random.default_rng(3)
+    k, my, h = 1e5, 1e3, 2e4
+    theta, tp, acc = rng.normal(0, 0.03, 40), rng.normal(0, 0.01, 40), rng.uniform(0, 0.02, 40)
+    vec = beam.hinge_return_map(theta, tp, acc, k, my, h)
+    for i in range(40):
+        one = beam.hinge_return_map(float(theta[i]), float(tp[i]), float(acc[i]), k, my, h)
+        assert [float(v) for v in one] == [float(v[i]) for v in vec]
+    assert np.any(vec[3] != 0.0) and np.any(vec[3] == 0.0)    # both branches were taken

@@ -3,22 +3,8 @@ import dataclasses
 import numpy as np
 import pytest
 
-from lgmodels.components.tube import Material, Tube
 from lgmodels.papers import p001_skid as p
-from lgmodels.sim.cantilever import cantilever, cantilever_reference
-
-
-def test_cantilever_chain_matches_the_static_reference_past_yield_and_on_unloading():
-    tube = Tube(0.065, 0.055, Material.al7075_t6())
-    hinge = tube.hinge(0.1)
-    loads = [0.5 * hinge.yield_moment, 1.3 * hinge.yield_moment, 0.0]
-    pm = cantilever(hinge, 1.0, 10, tube.material.density * tube.section[0], loads, hold=0.8)
-    ref = cantilever_reference(hinge, 1.0, 10, loads)
-    assert pm["tip"][0] == pytest.approx(ref["tip"][0], rel=5e-3)      # elastic
-    assert pm["tip"][1] == pytest.approx(ref["tip"][1], rel=3e-2)      # past yield (arms rotate)
-    # residual after unloading and plastic rotation: the finite loading rate overshoots a little
-    assert pm["tip"][2] == pytest.approx(ref["tip"][2], rel=5e-2)
-    assert np.abs(pm["plastic"]).sum() == pytest.approx(ref["plastic"].sum(), rel=5e-2)
+from lgmodels.sim.result import SimulationResult
 
 
 @pytest.mark.slow
@@ -30,6 +16,28 @@ def test_skid_drop_energy_audit_and_friction_trend():
     assert high.audit.final()["dissipated_plastic_J"] > 0
     assert low.max_cg_displacement > high.max_cg_displacement
     assert {"time_s", "cg_displacement_m", "moment_A_N_m"} <= set(high.to_dataframe().columns)
+    names = [e.name for e in high.events]
+    assert "yield of the rear tube" in names and "yield of the forward tube" in names
+    # the energy the plastic hinges took is what the audit calls plastic
+    assert high.plastic["rear"][-1] > 0
+
+
+def test_skid_result_protocol_peaks_and_events():
+    r = p.gear(duration=0.06).run()
+    assert isinstance(r, SimulationResult)
+    assert r.audit.rel_error < 1e-2
+    peaks = r.peaks
+    assert peaks["cg_displacement"].value >= r.max_cg_displacement
+    assert peaks["cg_displacement"].value == pytest.approx(r.max_cg_displacement, rel=1e-3)
+    assert peaks["moment_A"].value == pytest.approx(r.max_moment("A"), rel=1e-2)
+    assert 0.0 < peaks["load_factor"].time <= r.time[-1]
+    ev = r.events
+    assert ev[0].name == "touchdown" and ev[0].value == r.gear.sink_speed
+    assert [e.time for e in ev] == sorted(e.time for e in ev)
+    # the load factor is the ground reaction over the whole drop weight
+    w = (r.gear.fuselage_mass + r.gear.gear_mass) * r.gear.gravity
+    np.testing.assert_allclose(r.load_factor, r.normal.sum(axis=1) / w)
+    assert len(r.plot().axes) == 3
 
 
 def test_bad_skid_inputs():

@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from lgmodels.components import LinearStrut, Tyre
+from lgmodels.sim.result import SimulationResult
 from lgmodels.sim.trailing_arm import TrailingArmGear, TrailingArmGeometry
 
 GEO = TrailingArmGeometry(0.55, math.radians(-45), 0.37, (-0.1, 0.6), 0.36)
@@ -52,6 +53,13 @@ def test_results_table_events_and_plot():
     assert {"time_s", "wheel_force_N", "stroke_m", "mass_acceleration_m_s2"} <= set(df.columns)
     assert [e.name for e in r.events][0] == "touchdown"
     assert len(r.plot().axes) == 4
+    assert isinstance(r, SimulationResult)
+    p = r.peaks
+    # refined between samples: at least the grid maximum, and within a step of it
+    assert p["wheel_force"].value >= r.peak_wheel_force
+    assert p["wheel_force"].value == pytest.approx(r.peak_wheel_force, rel=1e-4)
+    assert abs(p["stroke"].time - r.time[np.argmax(r.stroke)]) <= r.gear.dt
+    assert p["stroke"].unit == "m"
 
 
 def test_bad_inputs_are_named():
