@@ -14,23 +14,26 @@ import time
 from lgmodels.papers import p002_transport as p002
 
 
-def median_time(fn, repeat=5):
+def median_time(fn, repeat=5, clock=time.perf_counter):
+    """Median of ``repeat`` calls of ``fn`` [s] on ``clock`` (wall by default)."""
     times = []
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0 = clock()
         fn()
-        times.append(time.perf_counter() - t0)
+        times.append(clock() - t0)
     return statistics.median(times)
 
 
 def main(repeat: int = 5) -> None:
     gear = p002.gear(430000.0, 2.22e5, 2278.0, 2.13)
+    # on a shared machine the CPU time is the steadier figure
     t_pm = median_time(gear.run_pymunk, repeat) / gear.duration
+    c_pm = median_time(gear.run_pymunk, repeat, time.process_time) / gear.duration
     t_ref = median_time(gear.run_reference, repeat) / gear.duration
     steps = round(gear.duration / gear.dt)
-    print(f"trailing-arm drop, dt = {gear.dt:.0e} s: pymunk {t_pm:.4f} s per simulated second "
-          f"({t_pm * gear.duration / steps * 1e6:.1f} us per step), scipy reference "
-          f"{t_ref:.4f} s per simulated second, ratio {t_pm / t_ref:.2f}")
+    print(f"trailing-arm drop, dt = {gear.dt:.0e} s: pymunk {t_pm:.4f} s wall, {c_pm:.4f} s CPU "
+          f"per simulated second ({c_pm * gear.duration / steps * 1e6:.1f} us CPU per step), "
+          f"scipy reference {t_ref:.4f} s wall per simulated second, ratio {t_pm / t_ref:.2f}")
 
 
 if __name__ == "__main__":

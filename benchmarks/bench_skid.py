@@ -15,15 +15,17 @@ from lgmodels.papers import p001_skid as p001
 
 def main(repeat: int = 3) -> None:
     gear = p001.gear(duration=0.5)
-    times = []
+    times, cpu = [], []
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         res = gear.run()
         times.append(time.perf_counter() - t0)
-    wall = statistics.median(times)
+        cpu.append(time.process_time() - c0)
+    wall, cpu = statistics.median(times), statistics.median(cpu)
     steps = round(gear.duration / gear.dt)
-    print(f"skid drop, 0.5 s simulated at dt {gear.dt:.0e} s: {wall:.3f} s wall, median of "
-          f"{repeat} ({wall / steps * 1e6:.1f} us per step; energy audit "
+    # on a shared machine the CPU time is the steadier figure
+    print(f"skid drop, 0.5 s simulated at dt {gear.dt:.0e} s: {wall:.3f} s wall, {cpu:.3f} s CPU, "
+          f"median of {repeat} ({cpu / steps * 1e6:.1f} us CPU per step; energy audit "
           f"{res.audit.rel_error:.1e}; max c.g. travel {res.max_cg_displacement:.6f} m)")
 
 
