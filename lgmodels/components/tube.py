@@ -7,10 +7,21 @@ from dataclasses import dataclass
 from lgmodels.laws.beam import bilinear_fit, plastic_moment, tube_section
 from lgmodels.validation import require_positive
 
+__all__ = ["Material", "Tube", "HingeLaw"]
+
 
 @dataclass(frozen=True)
 class Material:
-    """An aluminium alloy: ``E`` [Pa], 0.2 % yield and ultimate strength [Pa], Ramberg-Osgood ``n``."""
+    """An aluminium alloy.
+
+    Parameters
+    ----------
+    modulus : float [Pa]  Young's modulus ``E``
+    sigma_02 : float [Pa]  0.2 % yield strength
+    ultimate : float [Pa]  ultimate strength
+    exponent : float [-]  Ramberg-Osgood ``n``
+    density : float [kg/m^3]
+    """
 
     modulus: float
     sigma_02: float
@@ -34,7 +45,12 @@ class Material:
 
 @dataclass(frozen=True)
 class Tube:
-    """A circular tube: outer and inner diameter [m] of one material."""
+    """A circular tube of one material.
+
+    Parameters
+    ----------
+    outer_diameter : float [m]; inner_diameter : float [m]; material : Material
+    """
 
     outer_diameter: float
     inner_diameter: float
@@ -80,7 +96,13 @@ class Tube:
 
 @dataclass(frozen=True)
 class HingeLaw:
-    """Rotational elasto-plastic hinge: stiffness [N m/rad], yield moment [N m], hardening [N m/rad]."""
+    """Rotational elasto-plastic hinge (the law of :func:`lgmodels.laws.beam.hinge_return_map`).
+
+    Parameters
+    ----------
+    stiffness : float [N m/rad]; yield_moment : float [N m]
+    hardening : float [N m/rad]  plastic hardening modulus
+    """
 
     stiffness: float
     yield_moment: float

@@ -14,10 +14,11 @@ from scipy.optimize import brentq
 
 from lgmodels.calibrate import calibrate_scalar
 from lgmodels.components import LinearStrut, Tyre
+from lgmodels.components.trailing_arm import TrailingArmGeometry
 from lgmodels.laws.hydraulics import annular_shear_damping, poiseuille_damping
 from lgmodels.papers.assumptions import AssumptionSet
 from lgmodels.papers.quoted import QuotedValues
-from lgmodels.sim.trailing_arm import TrailingArmGear, TrailingArmGeometry
+from lgmodels.sim.trailing_arm import TrailingArmGear
 
 SEED = "002"
 

@@ -18,8 +18,12 @@ import numpy as np
 import pymunk
 import pymunk.batch as _batch
 
-__all__ = ["new_space", "add_body", "pin_joint", "pivot_joint", "groove_joint",
+__all__ = ["Space", "Body", "new_space", "add_body", "pin_joint", "pivot_joint", "groove_joint",
            "strut_spring", "fuselage_constraints", "BodyBatch", "STATE_COLUMNS"]
+
+#: pymunk's types, for annotations in the modules that build scenes
+Space = pymunk.Space
+Body = pymunk.Body
 
 _F = _batch.BodyFields
 _READ = _F.BODY_ID | _F.ANGLE | _F.POSITION | _F.VELOCITY | _F.ANGULAR_VELOCITY

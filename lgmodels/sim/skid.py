@@ -62,9 +62,9 @@ class SkidGear:
     tubes: tuple[TubeChain, ...]
     fuselage_mass: float
     fuselage_inertia: float
-    cg: tuple
+    cg: tuple[float, float]
     skid_mass: float
-    dampers: tuple
+    dampers: tuple[tuple, ...]
     soil_stiffness: float
     soil_damping: float
     mu_static: float
@@ -112,7 +112,7 @@ class SkidGear:
 class _Scene:
     """Handles of a built skid-gear scene (rows index :class:`~lgmodels.sim._pymunk.BodyBatch`)."""
 
-    space: object
+    space: pm.Space
     batch: pm.BodyBatch
     fus_row: int
     skid_rows: tuple
@@ -368,10 +368,10 @@ class SkidResult:
     normal: np.ndarray
     friction: np.ndarray
     damper_force: np.ndarray
-    moments: dict
+    moments: dict[str, np.ndarray]
     clamp_force: np.ndarray
     _audit: np.ndarray
-    plastic: dict = field(default_factory=dict)
+    plastic: dict[str, np.ndarray] = field(default_factory=dict)
 
     @property
     def cg_displacement(self) -> np.ndarray:

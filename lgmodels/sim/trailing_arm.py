@@ -3,12 +3,13 @@
 The reduced mass and the gear body slide on a vertical runner; a lever pivots
 on the body and carries the wheel axle; the spring-damper strut joins the body
 to the lever; the tyre acts between the axle and the ground. Both models use
-the same exact lever kinematics (:class:`TrailingArmGeometry`); the pymunk
+the same exact lever kinematics
+(:class:`~lgmodels.components.trailing_arm.TrailingArmGeometry`); the pymunk
 one follows DESIGN.md's checklist (gravity set, consistent initial
 velocities, no sleeping, the whole strut law in ``force_func`` with zero
 built-in damping, a fixed step checked against the stiffest element).
 
-Read top to bottom: the geometry, the gear and its checks, the pymunk scene
+Read top to bottom: the gear and its checks, the pymunk scene
 (:func:`_build_scene`), its step loop (:func:`_run_scene`), the scipy
 reference, the result.
 
@@ -26,75 +27,14 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from lgmodels.components.strut import LinearStrut, OleoStrut
+from lgmodels.components.trailing_arm import TrailingArmGeometry
 from lgmodels.components.tyre import Tyre
 from lgmodels.sim import _pymunk as pm
 from lgmodels.sim.result import EnergyAudit, Event, Peak, peak_of
 from lgmodels.units import g0
 from lgmodels.validation import require_in_range, require_positive
 
-__all__ = ["TrailingArmGeometry", "TrailingArmGear", "LinkageResult"]
-
-
-@dataclass(frozen=True)
-class TrailingArmGeometry:
-    """Lever kinematics of a trailing-arm gear.
-
-    Parameters
-    ----------
-    lever_length : float [m]      pivot to axle
-    lever_angle : float [rad]     lever angle at touchdown (from +x, negative downwards)
-    strut_lever_point : float [m] distance from the pivot to the strut's lower pin, on the lever
-    strut_top : (float, float) [m] strut's upper pin on the gear body, from the pivot
-    wheel_radius : float [m]
-    """
-
-    lever_length: float
-    lever_angle: float
-    strut_lever_point: float
-    strut_top: tuple[float, float]
-    wheel_radius: float
-
-    def __post_init__(self):
-        require_positive("lever_length", self.lever_length, "m")
-        require_in_range("lever_angle", self.lever_angle, "rad", -math.pi / 2, math.pi / 2,
-                         low_open=True, high_open=True)
-        require_in_range("strut_lever_point", self.strut_lever_point, "m", 0.0,
-                         self.lever_length, low_open=True)
-        require_positive("wheel_radius", self.wheel_radius, "m")
-        if self.strut_length(self.lever_angle) < 1e-3:
-            raise ValueError("strut_top and the strut's lever pin coincide: the strut has no "
-                             f"length (strut_top = {self.strut_top!r} [m])")
-        if abs(self.dl_dphi(self.lever_angle)) < 1e-4:
-            raise ValueError("the strut line passes through the lever pivot: the strut cannot "
-                             "resist lever rotation (motion ratio zero)")
-        if self.wheel_radius >= self.lever_length + abs(self.strut_top[1]):
-            raise ValueError(f"wheel_radius = {self.wheel_radius!r} [m] does not fit the linkage")
-
-    def strut_pin(self, phi):
-        """Strut lower pin relative to the pivot [m]."""
-        return self.strut_lever_point * np.cos(phi), self.strut_lever_point * np.sin(phi)
-
-    def axle(self, phi):
-        """Axle relative to the pivot [m]."""
-        return self.lever_length * np.cos(phi), self.lever_length * np.sin(phi)
-
-    def strut_length(self, phi):
-        """Pin-to-pin strut length [m]."""
-        bx, by = self.strut_pin(phi)
-        return np.hypot(self.strut_top[0] - bx, self.strut_top[1] - by)
-
-    def dl_dphi(self, phi):
-        """Derivative of the strut length with the lever angle [m/rad]."""
-        bx, by = self.strut_pin(phi)
-        ax, ay = self.strut_top
-        dbx, dby = -self.strut_lever_point * np.sin(phi), self.strut_lever_point * np.cos(phi)
-        return -((ax - bx) * dbx + (ay - by) * dby) / self.strut_length(phi)
-
-    def motion_ratio(self, phi=None):
-        """Strut stroke per unit of vertical axle travel relative to the body, ``ds/dy`` [-]."""
-        phi = self.lever_angle if phi is None else phi
-        # the axle rises (dy = L cos φ dφ) as the strut shortens (ds = -dℓ)
-        return -self.dl_dphi(phi) / (self.lever_length * np.cos(phi))
+__all__ = ["TrailingArmGear", "LinkageResult"]
 
 
 @dataclass(frozen=True)
@@ -277,10 +217,10 @@ class _Scene:
     element's ``force_func``; ``force`` [N] sums the elements' forces of the step.
     """
 
-    space: object
+    space: pm.Space
     batch: pm.BodyBatch
     body_row: int
-    lever: object
+    lever: pm.Body
     strut: OleoStrut | LinearStrut
     length0: float
     rate: list

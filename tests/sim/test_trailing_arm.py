@@ -6,7 +6,8 @@ import pytest
 
 from lgmodels.components import LinearStrut, Tyre
 from lgmodels.sim.result import SimulationResult
-from lgmodels.sim.trailing_arm import TrailingArmGear, TrailingArmGeometry
+from lgmodels.components.trailing_arm import TrailingArmGeometry
+from lgmodels.sim.trailing_arm import TrailingArmGear
 
 GEO = TrailingArmGeometry(0.55, math.radians(-45), 0.37, (-0.1, 0.6), 0.36)
 
