@@ -147,7 +147,8 @@ def _add_tube(space, gear: SkidGear, tube: TubeChain, place, v0):
 
 
 def _hinge_rows(gear: SkidGear, tube: TubeChain, segs, nodes, space):
-    """Pin the segments at interior nodes; returns the hinges (bodies, θ0, law, damping)."""
+    """Pin the segments at interior nodes; returns one tuple per hinge: bodies a and b,
+    θ0 [rad], law, damping [N m s/rad], node index, ``sqrt(k / I)`` [rad/s] (for the step check)."""
     out = []
     for i in range(1, len(nodes) - 1):
         (a, la), (b, lb) = segs[i - 1], segs[i]
