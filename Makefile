@@ -4,7 +4,7 @@ VENV ?= .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: env reproduce test bench lab clean browser
+.PHONY: env reproduce test bench lab clean browser fuzz mutate
 
 env: $(STAMP)
 
@@ -40,6 +40,21 @@ bench: $(STAMP)
 	$(PY) benchmarks/bench_linkage.py
 	$(PY) benchmarks/bench_crash.py
 	$(PY) benchmarks/bench_skid.py
+
+## exploratory property search: the hypothesis profile `fuzz` (fresh randomness, 10x the CI
+## examples, failing examples kept in .hypothesis/ to replay); prints every falsifying example
+## and the search statistics. CI uses the deterministic `ci` profile (tests/conftest.py).
+FUZZ_TESTS ?= tests/sim/test_drop_properties.py tests/test_spec.py
+fuzz: $(STAMP)
+	HYPOTHESIS_PROFILE=fuzz $(PY) -m pytest -p no:cacheprovider -q --hypothesis-show-statistics \
+	  $(FUZZ_TESTS)
+
+## mutation testing of the physics: one mutmut session per module against its own tests
+## (the MODULE_TESTS map in tools/mutate.py), at low priority; MUTATE_MODULES narrows it,
+## MUTATE_JOBS sets the workers (default 1: the machine is shared). Report: .mutmut/report.md
+MUTATE_MODULES ?=
+mutate: $(STAMP)
+	nice -n 10 $(PY) tools/mutate.py $(MUTATE_MODULES)
 
 ## JupyterLab on the study's environment
 lab: $(STAMP)

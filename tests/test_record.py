@@ -1,21 +1,65 @@
+"""The reproduction record: the criteria at their boundaries, the relative error's sign.
+
+Boundary cases use binary-exact numbers (0.25, 4, 5) so that ``<=`` against ``<``
+is decided by the rule, not by rounding; otherwise comparisons are exact.
+"""
+
 import math
 
 import pytest
 
-from lgmodels.record import COLUMNS, Criterion, ReproductionRecord
+from lgmodels.record import CHECKS, COLUMNS, KINDS, STATUSES, Criterion, ReproductionRecord
 
 
 def test_within_relative_and_absolute():
     c = Criterion(0.05, "5 %")
     assert c.passes(100.0, 104.9) and not c.passes(100.0, 105.1)
+    assert c.passes(100.0, 95.1) and not c.passes(100.0, 94.9)
     a = Criterion(0.05, "5 points", absolute=True)
     assert a.passes(0.10, 0.06) and not a.passes(0.10, 0.04)
+    assert a.passes(0.10, 0.14) and not a.passes(0.10, 0.16)
+
+
+def test_within_is_inclusive_and_uses_the_paper_magnitude():
+    # |5 - 4| = 1 = 0.25 |4|: on the boundary passes; a negative paper value scales by |paper|
+    assert Criterion(0.25, "r").passes(4.0, 5.0) and Criterion(0.25, "r").passes(4.0, 3.0)
+    assert Criterion(0.25, "r").passes(-4.0, -5.0) and not Criterion(0.25, "r").passes(-4.0, -5.5)
+    assert Criterion(1.0, "r", absolute=True).passes(4.0, 5.0)
+    assert not Criterion(0.75, "r", absolute=True).passes(4.0, 5.0)
 
 
 def test_bounds():
     assert Criterion(0.0, "bound", check="at most").passes(1.0, 0.99)
     assert not Criterion(0.0, "bound", check="at most").passes(1.0, 1.01)
     assert Criterion(0.0, "bound", check="at least").passes(0.1, 0.5)
+    assert not Criterion(0.0, "bound", check="at least").passes(0.5, 0.1)
+
+
+def test_bounds_with_tolerance_are_inclusive():
+    # at most 4 (1 + 0.25) = 5; at least 4 (1 - 0.25) = 3; absolute: 4 + 1, 4 - 1
+    assert Criterion(0.25, "r", check="at most").passes(4.0, 5.0)
+    assert not Criterion(0.25, "r", check="at most").passes(4.0, 5.5)
+    assert Criterion(0.25, "r", check="at least").passes(4.0, 3.0)
+    assert not Criterion(0.25, "r", check="at least").passes(4.0, 2.5)
+    assert Criterion(1.0, "r", check="at most", absolute=True).passes(4.0, 5.0)
+    assert not Criterion(1.0, "r", check="at most", absolute=True).passes(4.0, 5.5)
+    assert Criterion(1.0, "r", check="at least", absolute=True).passes(4.0, 3.0)
+    assert not Criterion(1.0, "r", check="at least", absolute=True).passes(4.0, 2.5)
+    # a bound on a negative value scales by |paper| too: at most -4 + 0.25 4 = -3
+    assert Criterion(0.25, "r", check="at most").passes(-4.0, -3.0)
+    assert not Criterion(0.25, "r", check="at most").passes(-4.0, -2.5)
+
+
+def test_relative_error_keeps_its_sign():
+    # rel_error = (model - paper) / |paper|: below the paper is negative, above positive,
+    # and a negative paper value does not flip it
+    rec = ReproductionRecord("999")
+    low = rec.add("T", "q", "m", 4.0, 3.0, Criterion(0.5, "r"), "predicted")
+    high = rec.add("T", "q", "m", 4.0, 5.0, Criterion(0.5, "r"), "predicted")
+    neg = rec.add("T", "q", "m", -4.0, -3.0, Criterion(0.5, "r"), "predicted")
+    assert (low["rel_error"], high["rel_error"], neg["rel_error"]) == (-0.25, 0.25, 0.25)
+    zero = rec.add("T", "q", "m", 0.0, 0.5, Criterion(1.0, "r", absolute=True), "derived")
+    assert math.isnan(zero["rel_error"]) and zero["status"] == "reproduced"
 
 
 def test_record_rows_and_counts(tmp_path):
@@ -23,24 +67,50 @@ def test_record_rows_and_counts(tmp_path):
     rec.add("Table 1", "x", "m", 2.0, 2.01, Criterion(0.01, "r"), "predicted")
     rec.add("Table 1", "y", "m", 2.0, 3.0, Criterion(0.01, "r"), "calibrated")
     rec.add("Fig. 3", "z", "m", 1.0, None, Criterion(0.01, "r"), "predicted", note="no data")
+    assert rec.seed == "999"
     df = rec.to_dataframe()
     assert list(df.columns) == COLUMNS
     assert list(df["status"]) == ["reproduced", "differs", "not reproducible"]
-    assert df["rel_error"].iloc[0] == pytest.approx(0.005)
-    assert math.isnan(df["model"].iloc[2])
-    counts = rec.counts()
-    assert counts["reproduced"] == 1 and counts["calibrated"] == 1 and counts["rows"] == 3
+    assert df["rel_error"].iloc[0] == pytest.approx(0.005, rel=1e-12)
+    assert df["rel_error"].iloc[1] == pytest.approx(0.5, rel=1e-12)
+    assert math.isnan(df["model"].iloc[2]) and math.isnan(df["rel_error"].iloc[2])
+    assert list(df["check"]) == ["within"] * 3 and list(df["kind"])[1] == "calibrated"
+    assert list(df["note"]) == ["", "", "no data"]
+    assert df["tolerance"].iloc[0] == 0.01 and df["tolerance_reason"].iloc[0] == "r"
+    assert rec.counts() == {"reproduced": 1, "differs": 1, "not reproducible": 1,
+                            "predicted": 2, "calibrated": 1, "derived": 0, "assumed": 0,
+                            "rows": 3}
     rec.write_csv(tmp_path / "r.csv")
-    assert (tmp_path / "r.csv").read_text().startswith("item,quantity")
+    assert (tmp_path / "r.csv").read_text().splitlines()[0] == ",".join(COLUMNS)
+
+
+def test_absolute_check_is_labelled():
+    rec = ReproductionRecord("999")
+    row = rec.add("T", "q", "-", 0.1, 0.12, Criterion(0.05, "r", check="at most",
+                                                        absolute=True), "assumed")
+    assert row["check"] == "at most (absolute)" and row["status"] == "reproduced"
+
+
+def test_vocabulary():
+    assert KINDS == ("predicted", "calibrated", "derived", "assumed")
+    assert CHECKS == ("within", "at most", "at least")
+    assert STATUSES == ("reproduced", "differs", "not reproducible")
 
 
 def test_record_refuses_silent_rows():
     rec = ReproductionRecord("999")
-    with pytest.raises(ValueError, match="not finite"):
+    with pytest.raises(ValueError, match=r"T \(q\): model value nan is not finite"):
         rec.add("T", "q", "m", 1.0, math.nan, Criterion(0.1, "r"), "predicted")
-    with pytest.raises(ValueError, match="needs a note"):
+    with pytest.raises(ValueError, match="T: a not-reproducible row needs a note"):
         rec.add("T", "q", "m", 1.0, None, Criterion(0.1, "r"), "predicted")
-    with pytest.raises(ValueError, match="kind"):
+    with pytest.raises(ValueError, match="kind = 'guessed' must be one of"):
         rec.add("T", "q", "m", 1.0, 1.0, Criterion(0.1, "r"), "guessed")
-    with pytest.raises(ValueError, match="check"):
+    with pytest.raises(ValueError, match="check = 'roughly' must be one of"):
         Criterion(0.1, "r", check="roughly")
+    assert rec.rows == []
+
+
+@pytest.mark.parametrize("tol", [-0.1, math.inf, math.nan])
+def test_criterion_tolerance_must_be_finite_and_non_negative(tol):
+    with pytest.raises(ValueError, match=r"tolerance = .* \[-\] must be finite and >= 0"):
+        Criterion(tol, "r")

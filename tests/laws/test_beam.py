@@ -1,3 +1,11 @@
+"""Tube bending laws: section hand values, the Ramberg-Osgood inverse, the bilinear fit
+and the hinge's return map in both directions.
+
+Tolerances: ``rel=1e-12`` for hand values of the same arithmetic; the stress
+inverse is solved to ``xtol = 1e-3`` Pa, so strains round-trip to 1e-6 relative
+and stresses are compared to 1e-3 Pa absolute.
+"""
+
 import math
 
 import numpy as np
@@ -22,6 +30,16 @@ def test_ramberg_osgood_round_trip_and_offset():
         assert beam.ramberg_osgood_strain(sig, E, S02, N) == pytest.approx(eps, rel=1e-6)
 
 
+def test_ramberg_osgood_stress_ends():
+    assert beam.ramberg_osgood_stress(0.0, E, S02, N, SU) == 0.0
+    # a strain far past the ultimate's saturates at the ultimate stress, in both directions
+    assert beam.ramberg_osgood_stress(1.0, E, S02, N, SU) == SU
+    assert beam.ramberg_osgood_stress(-1.0, E, S02, N, SU) == -SU
+    # a tiny strain is elastic: σ = E ε = 0.0717 Pa at ε = 1e-12 (within xtol = 1e-3 Pa)
+    assert beam.ramberg_osgood_stress(1e-12, E, S02, N, SU) == pytest.approx(E * 1e-12,
+                                                                              abs=1e-3)
+
+
 def test_moment_curvature_is_elastic_then_bounded_by_the_plastic_moment():
     _, inertia, _ = beam.tube_section(0.065, 0.055)
     small = 1e-3
@@ -34,8 +52,24 @@ def test_moment_curvature_is_elastic_then_bounded_by_the_plastic_moment():
 def test_bilinear_fit_yield_point_is_three_percent_above_proof_stress():
     fit = beam.bilinear_fit(0.065, 0.055, E, S02, N, SU)
     eps_y = beam.ramberg_osgood_strain(1.03 * S02, E, S02, N)
-    assert fit["yield_curvature"] == pytest.approx(eps_y / 0.0325)
+    assert fit["yield_curvature"] == pytest.approx(eps_y / 0.0325, rel=1e-12)
     assert 0 < fit["plastic_slope"] < fit["secant_stiffness"] < fit["EI"]
+    # E I with I = π (D^4 - d^4)/64 written out (a hollow circle, Roark, Table A.1)
+    assert fit["EI"] == pytest.approx(E * math.pi * (0.065**4 - 0.055**4) / 64, rel=1e-12)
+    assert fit["secant_stiffness"] == pytest.approx(
+        fit["yield_moment"] / fit["yield_curvature"], rel=1e-12)
+
+
+def test_bilinear_plastic_branch_follows_the_moment_curvature_curve():
+    # over the fitted range (outer-fibre strain up to 2 %) the line through the yield point
+    # stays within 2.5 % of the integrated curve: its own misfit is 2.0 % at the ends, a
+    # slope fitted elsewhere (a wrong range, a shifted abscissa) is off by 10 % or more
+    fit = beam.bilinear_fit(0.065, 0.055, E, S02, N, SU)
+    ky, my = fit["yield_curvature"], fit["yield_moment"]
+    for k in np.linspace(ky, 0.02 / 0.0325, 5)[1:]:
+        curve = beam.moment_curvature(k, 0.065, 0.055, E, S02, N, SU)
+        line = my + fit["plastic_slope"] * (k - ky)
+        assert line == pytest.approx(curve, rel=0.025)
 
 
 def test_hinge_return_map_unloads_elastically_and_dissipates():
@@ -52,4 +86,26 @@ def test_hinge_return_map_unloads_elastically_and_dissipates():
     assert work > 0
     # the peak moment followed the hardened yield line
     m_peak, *_ = beam.hinge_return_map(0.05, 0.0, 0.0, k, my, h)
-    assert m_peak == pytest.approx(my + h * (0.05 - my / k) * k / (k + h), rel=1e-9)
+    assert m_peak == pytest.approx(my + h * (0.05 - my / k) * k / (k + h), rel=1e-12)
+
+
+def test_hinge_return_map_step_hand_values():
+    # return mapping with linear hardening (Simo & Hughes, *Computational Inelasticity*,
+    # box 1.4): trial M = k (θ - θp); excess f = |M| - (My + H ᾱ); Δγ = f / (k + H)
+    k, my, h = 1e5, 1e3, 2e4
+    # elastic step from a plastic state: θp = 0.004 is subtracted, nothing accumulates
+    m, tp, acc, inc = beam.hinge_return_map(0.01, 0.004, 0.004, k, my, h)
+    assert (m, tp, acc, inc) == (pytest.approx(600.0, rel=1e-12), 0.004, 0.004, 0.0)
+    # reversed loading yields in the negative direction: θ = -0.02, trial -2000 N m
+    m, tp, acc, inc = beam.hinge_return_map(-0.02, 0.0, 0.0, k, my, h)
+    dg = (2000.0 - 1000.0) / (k + h)
+    assert tp == pytest.approx(-dg, rel=1e-12) and inc == pytest.approx(-dg, rel=1e-12)
+    assert acc == pytest.approx(dg, rel=1e-12)
+    assert m == pytest.approx(-(my + h * dg), rel=1e-12)
+    # a small excess (0.5 N m) is returned too, not ignored (rel 1e-9: 1000.5 - 1000 loses
+    # three digits to cancellation)
+    m, tp, acc, inc = beam.hinge_return_map((my + 0.5) / k, 0.0, 0.0, k, my, h)
+    assert inc == pytest.approx(0.5 / (k + h), rel=1e-9) and m < my + 0.5
+    # a yield moment below 1 N m: a trial of 0.9 N m still yields forward
+    m, tp, acc, inc = beam.hinge_return_map(0.9 / k, 0.0, 0.0, k, 0.5, h)
+    assert inc == pytest.approx(0.4 / (k + h), rel=1e-9) and tp > 0

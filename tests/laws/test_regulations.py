@@ -8,7 +8,7 @@ def test_transport_sink_speeds():
     assert r.transport_sink_speed("landing") == pytest.approx(3.048)
     assert r.transport_sink_speed("takeoff") == pytest.approx(1.8288)
     assert r.transport_sink_speed("reserve") == pytest.approx(3.6576)
-    with pytest.raises(ValueError, match="condition"):
+    with pytest.raises(ValueError, match="condition = 'crash': use one of landing, takeoff, reserve"):
         r.transport_sink_speed("crash")
 
 
@@ -17,6 +17,10 @@ def test_small_aeroplane_drop_height_and_bounds():
     assert r.small_aeroplane_drop_height(ws) / u.inch == pytest.approx(14.4)
     assert r.small_aeroplane_drop_height(1.0 * u.lbf / u.ft**2) / u.inch == pytest.approx(9.2)
     assert r.small_aeroplane_drop_height(100 * u.lbf / u.ft**2) / u.inch == pytest.approx(18.7)
+    # any positive wing loading is valid (the 9.2 in floor applies), zero is not
+    assert r.small_aeroplane_drop_height(0.5) / u.inch == pytest.approx(9.2)
+    with pytest.raises(ValueError, match=r"wing_loading = 0.0 \[Pa\] must be > 0"):
+        r.small_aeroplane_drop_height(0.0)
 
 
 def test_rotorcraft_and_effective_mass():

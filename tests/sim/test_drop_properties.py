@@ -1,17 +1,37 @@
-"""Property-based checks of the drop test over random valid gears."""
+"""Property-based checks of the drop test over random valid gears.
+
+The examples come from the hypothesis profile that ``tests/conftest.py`` loads:
+``ci`` (deterministic, the default) or ``fuzz`` (``make fuzz``). Each property
+states a physical fact that holds for every gear in the sampled space; a
+property true only "usually" is a flaky test, not a check.
+"""
 
 import numpy as np
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from lgmodels.components import GasSpring, OleoStrut, Orifice, Tyre
 from lgmodels.sim import DropTest
+
+#: a drop run costs a few milliseconds, two per example here: half the profile's examples
+SLOW_EXAMPLES = max(1, settings.default.max_examples // 2)
 
 gears = st.fixed_dictionaries({
     "p0": st.floats(5e5, 5e6), "v0": st.floats(2e-3, 2e-2), "area": st.floats(2e-3, 2e-2),
     "orifice": st.floats(5e-5, 2e-3), "m1": st.floats(200.0, 5000.0),
     "m2": st.floats(20.0, 300.0), "k_t": st.floats(3e5, 3e6), "v": st.floats(0.5, 3.5),
 })
+
+#: damped gears: a real orifice is a few per cent of the piston area (paper 004's
+#: main orifice is about 1 %); near 100 % the strut is undamped and the gear hops
+damped_gears = gears.flatmap(lambda g: st.floats(0.005, 0.1).map(
+    lambda r: {**g, "orifice": r * g["area"]}))
+
+#: issue 16's counterexample to "the peak ground load grows with sink speed": a nearly
+#: undamped gear bounces off its tyre (lift-off at 0.087 s) and its largest load comes
+#: from the second impact (35,534 N at 2.8 m/s, 35,462 N at 3.5 m/s after bottoming)
+BOUNCING_GEAR = {"p0": 5e5, "v0": 2e-3, "area": 2e-3, "orifice": 1.953e-3, "m1": 200.0,
+                 "m2": 196.0, "k_t": 3e5, "v": 3.5}
 
 
 def build(g, v=None):
@@ -21,19 +41,56 @@ def build(g, v=None):
                     duration=0.4)
 
 
-@settings(max_examples=25, deadline=None)
+def first_impact_peak(res) -> float:
+    """Largest tyre load [N] of the first contact, before any lift-off or bottoming."""
+    ends = [e.time for e in res.events if e.name in ("lift-off", "bottoming")]
+    window = res.time < min(ends, default=np.inf)
+    return float(np.max(res.tyre_force[window]))
+
+
+@settings(max_examples=SLOW_EXAMPLES)
 @given(gears)
 def test_energy_closes_and_forces_are_finite(g):
+    """Energy put in (kinetic + gravity) equals kinetic + stored + dissipated.
+
+    The audit integrates the strut's dissipation from the same force law the
+    motion uses, so it closes whatever that law says: it checks the
+    integrator and the bookkeeping, not the physics. Tolerance 1e-3: the
+    integrator's rtol is 1e-6 per step over some 2,000 output steps, and a
+    missed energy term (the tyre's, the gas's) is of order 1 (10^3 x wider).
+    """
     res = build(g).run()
     assert res.audit.rel_error < 1e-3
     assert np.all(np.isfinite(res.strut_force)) and np.all(np.isfinite(res.tyre_force))
 
 
-@settings(max_examples=15, deadline=None)
-@given(gears)
-def test_peak_load_grows_with_sink_speed_and_runs_repeat(g):
-    slow, fast = build(g, 0.8 * g["v"]).run(), build(g, g["v"]).run()
-    assert fast.peak_ground_load >= slow.peak_ground_load
-    again = build(g, g["v"]).run()
-    assert again.peak_ground_load == fast.peak_ground_load
-    np.testing.assert_array_equal(again.stroke, fast.stroke)
+@settings(max_examples=SLOW_EXAMPLES)
+@given(damped_gears, st.floats(0.5, 0.95))
+@example({**BOUNCING_GEAR, "orifice": 0.05 * BOUNCING_GEAR["area"]}, 0.8)
+def test_first_impact_peak_grows_with_sink_speed(g, fraction):
+    """During the first contact, before the tyre lifts off or the strut bottoms, a
+    faster touchdown loads the tyre at least as much.
+
+    Why: with more kinetic energy to absorb, the tyre deflects further and the
+    orifice (``F ∝ ṡ|ṡ|``) resists harder at every stroke the slow drop
+    reaches. The peak over the whole run is no such property: a bouncing gear
+    lands again, and that second impact, or a bump-stop spike, depends on how
+    the first one ended, not on the sink speed alone (see BOUNCING_GEAR).
+    Nor is it one for an undamped strut (orifice near the piston area): its
+    first contact is a wheel hop of the unsprung mass on the tyre, ended by a
+    lift-off whose timing, not the sink speed, sets the peak (``make fuzz``
+    found 2,828 N at 0.25 m/s against 2,634 N at 0.5 m/s, m2 = 20 kg, orifice
+    98 % of the piston area). So the gears here are damped ones.
+    Compared exactly: the slow peak must not exceed the fast one.
+    """
+    slow = build(g, fraction * g["v"]).run()
+    fast = build(g).run()
+    assert first_impact_peak(fast) >= first_impact_peak(slow)
+
+
+def test_drop_is_deterministic():
+    """On purpose, ``run()`` against ``run()``: one test integrated twice gives bitwise the
+    same history (no hidden state, no randomness): a reproduction record is the same on
+    every run of an unchanged tree."""
+    test = build(BOUNCING_GEAR)
+    np.testing.assert_array_equal(test.run().stroke, test.run().stroke)

@@ -1,0 +1,191 @@
+"""Mutation testing of the physics: mutmut, one module at a time, each judged by its own tests.
+
+``make mutate`` (or ``python tools/mutate.py [MODULE ...]``) runs one mutmut
+session per entry of :data:`MODULE_TESTS` in a staging copy of the tree under
+``.mutmut/<module>/`` (git-ignored by a ``.gitignore`` written there), so a
+module's mutants run only the tests listed for it, not the whole suite. Inside
+a session mutmut runs, for each mutant, only those listed tests that call the
+mutated function. The shared mutmut settings are ``[tool.mutmut]`` in
+``pyproject.toml``; this script adds ``only_mutate`` and the test selection.
+
+It prints, per module and in total, the mutants killed (a test failed or the
+mutant timed out), survived, and with no covering test, and the diff of every
+survivor, marking those argued equivalent in :data:`EQUIVALENT`. The score is
+``killed / (total - equivalent)``. The report goes to ``.mutmut/report.md``.
+
+Extend it by adding ``"lgmodels/sim/drop.py": ["tests/sim/test_drop.py"]`` to
+:data:`MODULE_TESTS`. Run at low priority (``nice``) and one run at a time:
+mutmut forks ``--jobs`` workers (default 1 on this shared 2-core machine).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tomllib
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+#: module -> the tests that judge it (files or folders, relative to the repository)
+MODULE_TESTS: dict[str, list[str]] = {
+    "lgmodels/laws/_xp.py": ["tests/laws"],
+    "lgmodels/laws/beam.py": ["tests/laws/test_beam.py", "tests/components/test_tube.py"],
+    "lgmodels/laws/energy.py": ["tests/laws/test_energy.py", "tests/laws/test_regulations.py"],
+    "lgmodels/laws/gas.py": ["tests/laws/test_gas.py", "tests/components/test_gas_spring.py"],
+    "lgmodels/laws/hydraulics.py": ["tests/laws/test_hydraulics.py",
+                                    "tests/components/test_orifice.py",
+                                    "tests/components/test_strut.py"],
+    "lgmodels/laws/regulations.py": ["tests/laws/test_regulations.py"],
+    "lgmodels/laws/rotation.py": ["tests/laws/test_rotation.py"],
+    "lgmodels/laws/strut.py": ["tests/laws/test_strut.py", "tests/components/test_strut.py"],
+    "lgmodels/laws/systems.py": ["tests/laws/test_systems.py"],
+    "lgmodels/laws/tyre.py": ["tests/laws/test_tyre.py", "tests/components/test_tyre.py"],
+    "lgmodels/components/gas_spring.py": ["tests/components/test_gas_spring.py"],
+    "lgmodels/components/orifice.py": ["tests/components/test_orifice.py",
+                                       "tests/components/test_strut.py"],
+    "lgmodels/components/strut.py": ["tests/components/test_strut.py"],
+    "lgmodels/components/tube.py": ["tests/components/test_tube.py"],
+    "lgmodels/components/tyre.py": ["tests/components/test_tyre.py"],
+    "lgmodels/record.py": ["tests/test_record.py"],
+}
+
+#: surviving mutant -> why it cannot change any result (reviewed by hand; a name no longer
+#: produced, after a source change, simply drops out, and a new survivor shows unexplained)
+EQUIVALENT: dict[str, str] = {}
+
+#: mutmut's exit-code statuses counted as killed
+KILLED = {"killed", "timeout", "caught by type check"}
+WORK = ROOT / ".mutmut"
+
+
+def toml_value(v) -> str:
+    """A TOML literal for the simple values mutmut's settings use."""
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (int, float)):
+        return repr(v)
+    if isinstance(v, str):
+        return json.dumps(v)
+    return "[" + ", ".join(toml_value(x) for x in v) + "]"
+
+
+def staged_pyproject(module: str, tests: list[str]) -> str:
+    """The repository's pyproject.toml with its ``[tool.mutmut]`` narrowed to one module."""
+    text = (ROOT / "pyproject.toml").read_text()
+    base = tomllib.loads(text).get("tool", {}).get("mutmut", {})
+    cfg = {**base, "only_mutate": [module], "pytest_add_cli_args_test_selection": tests}
+    # drop the original table (up to the next table header), append the narrowed one
+    text = re.sub(r"(?ms)^\[tool\.mutmut\]\n.*?(?=^\[|\Z)", "", text)
+    body = "\n".join(f"{k} = {toml_value(v)}" for k, v in cfg.items())
+    return text.rstrip() + "\n\n[tool.mutmut]\n" + body + "\n"
+
+
+def stage(module: str, tests: list[str], keep: bool) -> Path:
+    """A fresh copy of the package, the tests and the narrowed pyproject for one module."""
+    work = WORK / module.replace("/", "_").removesuffix(".py")
+    if work.exists() and not keep:
+        shutil.rmtree(work)
+    work.mkdir(parents=True, exist_ok=True)
+    (WORK / ".gitignore").write_text("*\n")
+    ignore = shutil.ignore_patterns("__pycache__", "*.pyc")
+    for name in ("lgmodels", "tests"):
+        shutil.copytree(ROOT / name, work / name, ignore=ignore, dirs_exist_ok=True)
+    (work / "pyproject.toml").write_text(staged_pyproject(module, tests))
+    return work
+
+
+def mutmut(work: Path, *args: str, check: bool = True) -> str:
+    """Run ``mutmut ARGS`` in ``work`` (without PYTHONPATH: the mutants must be imported)."""
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    env["HYPOTHESIS_PROFILE"] = "ci"
+    proc = subprocess.run([sys.executable, "-m", "mutmut", *args], cwd=work, env=env,
+                          capture_output=True, text=True)
+    if check and proc.returncode != 0:
+        sys.stdout.write(proc.stdout[-4000:] + proc.stderr[-4000:])
+        raise SystemExit(f"mutmut {' '.join(args)} failed in {work} (exit {proc.returncode})")
+    return proc.stdout
+
+
+def statuses(work: Path) -> dict[str, str]:
+    """Mutant name -> mutmut status, from ``mutmut results --all true``."""
+    out = {}
+    for line in mutmut(work, "results", "--all", "true").splitlines():
+        name, sep, status = line.strip().rpartition(": ")
+        if sep and name:
+            out[name] = status
+    return out
+
+
+def run_module(module: str, tests: list[str], jobs: int, keep: bool) -> dict:
+    """Mutate one module; returns its counts and its survivors' diffs."""
+    work = stage(module, tests, keep)
+    mutmut(work, "run", "--max-children", str(jobs))
+    st = statuses(work)
+    survivors = {n: mutmut(work, "show", n) for n, s in sorted(st.items()) if s not in KILLED}
+    return {"module": module, "total": len(st),
+            "killed": sum(s in KILLED for s in st.values()),
+            "equivalent": sum(n in EQUIVALENT for n in survivors),
+            "statuses": st, "survivors": survivors}
+
+
+def report(results: list[dict]) -> str:
+    """The score table and the survivors, as Markdown."""
+    lines = ["| module | mutants | killed | survived, argued equivalent | survived, unexplained |"
+             " score |", "| --- | ---: | ---: | ---: | ---: | ---: |"]
+    tot = {"total": 0, "killed": 0, "equivalent": 0}
+    for r in results:
+        unexplained = r["total"] - r["killed"] - r["equivalent"]
+        denom = r["total"] - r["equivalent"]
+        score = 100.0 * r["killed"] / denom if denom else 100.0
+        lines.append(f"| `{r['module']}` | {r['total']} | {r['killed']} | {r['equivalent']} |"
+                     f" {unexplained} | {score:.1f} % |")
+        for k in tot:
+            tot[k] += r[k]
+    denom = tot["total"] - tot["equivalent"]
+    score = 100.0 * tot["killed"] / denom if denom else 100.0
+    lines.append(f"| **all** | {tot['total']} | {tot['killed']} | {tot['equivalent']} |"
+                 f" {denom - tot['killed']} | {score:.1f} % |")
+    lines += ["", "Survivors:", ""]
+    for r in results:
+        for name, diff in r["survivors"].items():
+            why = EQUIVALENT.get(name, "UNEXPLAINED: kill it with a test or argue it")
+            lines.append(f"- `{name}` ({r['statuses'][name]}): {why}")
+            lines += ["  ```diff"] + ["  " + d for d in diff.splitlines()
+                                       if d.startswith(("+", "-")) and
+                                       not d.startswith(("+++", "---"))] + ["  ```"]
+    return "\n".join(lines) + "\n"
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("modules", nargs="*", help="modules to mutate (default: all of MODULE_TESTS)")
+    ap.add_argument("--jobs", type=int, default=int(os.environ.get("MUTATE_JOBS", "1")),
+                    help="mutmut workers (default 1, or $MUTATE_JOBS)")
+    ap.add_argument("--keep", action="store_true",
+                    help="reuse the staged sessions' cached results (default: start afresh)")
+    args = ap.parse_args(argv)
+    modules = args.modules or list(MODULE_TESTS)
+    unknown = [m for m in modules if m not in MODULE_TESTS]
+    if unknown:
+        ap.error(f"not in MODULE_TESTS: {unknown}")
+    results = []
+    for m in modules:
+        print(f"mutating {m} against {' '.join(MODULE_TESTS[m])}", flush=True)
+        r = run_module(m, MODULE_TESTS[m], args.jobs, args.keep)
+        print(f"  {r['killed']}/{r['total']} killed, {len(r['survivors'])} survived", flush=True)
+        results.append(r)
+    text = report(results)
+    (WORK / "report.md").write_text(text)
+    print(text)
+    unexplained = sum(len(r["survivors"]) - r["equivalent"] for r in results)
+    return 1 if unexplained else 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
