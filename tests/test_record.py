@@ -84,6 +84,25 @@ def test_record_rows_and_counts(tmp_path):
     assert (tmp_path / "r.csv").read_text().splitlines()[0] == ",".join(COLUMNS)
 
 
+def test_row_holds_every_column():
+    rec = ReproductionRecord("999")
+    row = rec.add("Table 2, row 1", "peak load", "N", 4.0, 5.0, Criterion(0.25, "digitised"),
+                  "predicted", note="n")
+    assert row == {"item": "Table 2, row 1", "quantity": "peak load", "unit": "N", "paper": 4.0,
+                   "model": 5.0, "rel_error": 0.25, "tolerance": 0.25,
+                   "tolerance_reason": "digitised", "check": "within", "kind": "predicted",
+                   "status": "reproduced", "note": "n"}
+    assert rec.rows == [row] and list(row) == COLUMNS
+
+
+def test_counts_add_up_and_an_empty_record_keeps_its_columns():
+    rec = ReproductionRecord("999")
+    assert list(rec.to_dataframe().columns) == COLUMNS
+    for _ in range(3):
+        rec.add("T", "q", "m", 4.0, 5.0, Criterion(0.25, "r"), "derived")
+    assert rec.counts()["reproduced"] == 3 and rec.counts()["derived"] == 3
+
+
 def test_absolute_check_is_labelled():
     rec = ReproductionRecord("999")
     row = rec.add("T", "q", "-", 0.1, 0.12, Criterion(0.05, "r", check="at most",

@@ -146,3 +146,66 @@ def test_invalid_two_stage_names_parameter(field, value, unit):
     kw[field] = value
     with pytest.raises(ValueError, match=rf"{field} = .* \[{re.escape(unit)}\]"):
         TwoStageGasSpring(**kw)
+
+
+@pytest.mark.parametrize("field,unit", [("p_low0", "Pa"), ("p_high0", "Pa"),
+                                        ("static_load", "N"), ("p_static", "Pa"),
+                                        ("static_stroke", "m"), ("p_max", "Pa"),
+                                        ("max_stroke", "m")])
+def test_from_sizing_names_a_non_positive_input(field, unit):
+    with pytest.raises(ValueError, match=rf"^{field} = 0.0 \[{unit}\] must be > 0$"):
+        TwoStageGasSpring.from_sizing(**{**SIZING, field: 0.0})
+
+
+@pytest.mark.parametrize("change,match", [
+    ({"p_static": 110 * u.bar}, "p_high0 < p_static < p_max"),
+    ({"p_static": 220 * u.bar}, "p_high0 < p_static < p_max"),
+    ({"static_stroke": 0.55}, r"static_stroke = 0.55 \[m\] must be below max_stroke"),
+    # the static point too far down the stroke for the pressures: a negative high chamber
+    ({"static_stroke": 0.54}, r"no positive chamber volumes \(v_low0 = 0.03278 m\^3, "
+                              r"v_high0 = -0.01423 m\^3\)"),
+    # a static point too early: a negative low chamber
+    ({"static_stroke": 0.1}, r"no positive chamber volumes \(v_low0 = -0.06226 m\^3"),
+])
+def test_from_sizing_boundaries_are_errors(change, match):
+    with pytest.raises(ValueError, match=match):
+        TwoStageGasSpring.from_sizing(**{**SIZING, **change})
+
+
+@pytest.mark.xfail(strict=True, raises=ZeroDivisionError,
+                   reason="lgmodels bug: from_sizing divides by p_high0^(1/n) - p_low0^(1/n) "
+                          "before checking p_high0 > p_low0, so equal pressures raise "
+                          "ZeroDivisionError instead of a ValueError naming p_high0")
+def test_from_sizing_equal_stage_pressures_is_a_value_error():
+    with pytest.raises(ValueError, match="p_high0"):
+        TwoStageGasSpring.from_sizing(**{**SIZING, "p_low0": 110 * u.bar})
+
+
+@pytest.mark.parametrize("n", [0.99, 1.68])
+def test_exponent_range_is_named(n):
+    with pytest.raises(ValueError, match=rf"^n = {n} \[-\] must be in \[1.0, 1.67\]$"):
+        GasSpring(p0=1e6, v0=0.01, area=0.01, n=n)
+    with pytest.raises(ValueError, match=rf"^n = {n} \[-\] must be in \[1.0, 1.67\]$"):
+        TwoStageGasSpring(p_low0=2e6, v_low0=0.01, p_high0=5e6, v_high0=0.004, area=0.01, n=n)
+
+
+def test_exponent_range_ends_are_valid():
+    assert GasSpring(p0=1e6, v0=0.01, area=0.01, n=1.67).n == 1.67
+    assert TwoStageGasSpring(2e6, 0.01, 5e6, 0.004, 0.01, n=1.67).n == 1.67
+
+
+def test_equal_stage_pressures_are_an_error():
+    with pytest.raises(ValueError, match=r"p_high0 = 2000000.0 \[Pa\] must exceed p_low0"):
+        TwoStageGasSpring(p_low0=2e6, v_low0=0.01, p_high0=2e6, v_high0=0.004, area=0.01)
+
+
+def test_two_stage_pressure_is_the_low_chamber():
+    spring = TwoStageGasSpring(p_low0=2e6, v_low0=0.01, p_high0=5e6, v_high0=0.004, area=0.01)
+    # stage 1: the pneumatic area sees the low chamber, not the high one's 5 MPa
+    assert spring.pressure(0.2) == pytest.approx(2e6 * (0.01 / 0.008) ** 1.3, rel=1e-12)
+    assert spring.force(0.2) == pytest.approx(2e6 * (0.01 / 0.008) ** 1.3 * 0.01, rel=1e-12)
+
+
+def test_static_stroke_needs_a_positive_load():
+    with pytest.raises(ValueError, match=r"^load = 0.0 \[N\] must be > 0$"):
+        GasSpring(p0=1e6, v0=0.01, area=0.01).static_stroke(0.0)

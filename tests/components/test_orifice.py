@@ -26,6 +26,9 @@ def test_metering_pin_scales_area_with_stroke():
     assert o.area(0.25, 0.01) == pytest.approx(0.75e-3, rel=1e-12)
     assert o.area(0.25, -0.01) == pytest.approx(0.75 * 4e-4, rel=1e-12)
     assert o.area(0.6, 0.01) == pytest.approx(0.5e-3, rel=1e-12)       # held past the table
+    # the pressure drop sees the pinned area at that stroke: ½ ρ (Q / (Cd a))^2, Cd 0.7
+    assert o.pressure_drop(0.01, 0.25, 850.0) == pytest.approx(
+        0.5 * 850.0 * (0.01 / (0.7 * 0.75e-3)) ** 2, rel=1e-12)
 
 
 def test_pressure_drop_is_the_orifice_equation():
@@ -47,7 +50,7 @@ def test_pressure_drop_is_the_orifice_equation():
      r"discharge_coefficient = 0.0 \[-\] must be in \(0.0, 1.0\]"),
     ({"area_compression": 1e-3, "discharge_coefficient": 1.01}, "discharge_coefficient"),
     ({"area_compression": 1e-3, "pin_stroke": (0.0, 0.1), "pin_factor": (1.0,)},
-     r"pin_stroke and pin_factor \[m, -\] must have the same length"),
+     r"^pin_stroke and pin_factor \[m, -\] must have the same length$"),
     ({"area_compression": 1e-3, "pin_stroke": (0.0, 0.0), "pin_factor": (1.0, 0.5)},
      r"pin_stroke = \(0.0, 0.0\) \[m\] must increase"),
     ({"area_compression": 1e-3, "pin_stroke": (0.0, 0.1), "pin_factor": (1.0, 0.0)},

@@ -188,3 +188,51 @@ def test_oleo_strut_defaults():
     assert (s.oil_density, s.seal_friction, s.friction_speed, s.stop_stiffness,
             s.stop_damping) == (850.0, 0.0, 1e-3, 1e9, 1e6)
     assert s.recoil_orifice is None and s.forces(0.1, 1.0).friction == 0.0
+
+
+def test_metering_pins_act_at_the_current_stroke():
+    # both orifices pinned to half their area at 0.4 m: the damping grows 4x (ΔP ∝ 1/a^2)
+    pin = dict(pin_stroke=(0.0, 0.4), pin_factor=(1.0, 0.5))
+    gas = GasSpring(p0=50e5, v0=0.02, area=AP, n=1.3)
+    strut = OleoStrut(gas=gas, area_inner=AI, area_recoil=AE,
+                      main_orifice=Orifice(MAIN_C, MAIN_R, CD, **pin),
+                      recoil_orifice=Orifice(REC_C, REC_R, CD, **pin), stroke_max=0.5)
+    open_, pinned = strut.forces(0.0, 2.0).damping, strut.forces(0.4, 2.0).damping
+    assert pinned == pytest.approx(4 * open_, rel=1e-12)
+    hand = (0.5 * RHO * (AI * 2.0 / (CD * 0.5 * MAIN_C)) ** 2 * AI
+            + 0.5 * RHO * (AE * 2.0 / (CD * 0.5 * REC_C)) ** 2 * AE)
+    assert pinned == pytest.approx(hand, rel=1e-12)
+
+
+def test_small_seal_friction_is_not_dropped():
+    gas = GasSpring(p0=50e5, v0=0.02, area=AP)
+    strut = OleoStrut.simple(gas, Orifice(MAIN_C), stroke_max=0.5, seal_friction=1.0)
+    assert strut.forces(0.1, 1.0).friction == pytest.approx(math.tanh(1e3), rel=1e-12)
+
+
+def test_stroke_max_at_the_gas_volume_end_is_rejected():
+    gas = GasSpring(p0=50e5, v0=0.015, area=0.03)           # max stroke 0.5 m
+    with pytest.raises(ValueError, match=r"stroke_max = 0.5 \[m\] reaches the gas"):
+        OleoStrut.simple(gas, Orifice(1e-3), stroke_max=0.5)
+
+
+def test_linear_strut_with_friction_and_stops():
+    s = LinearStrut(stiffness=1e5, damping=1e3, stroke_max=0.3, seal_friction=200.0,
+                    friction_speed=0.01, stop_stiffness=1e8, stop_damping=1e5)
+    # 1 mm in the bump stop at 0.02 m/s: spring 3.01e4, damper 20, friction 200 tanh 2,
+    # stop 1e5 + 2e3 N
+    f = s.forces(0.301, 0.02)
+    assert f.friction == pytest.approx(200.0 * math.tanh(2.0), rel=1e-12)
+    assert f.stops == pytest.approx(1e8 * 0.001 + 1e5 * 0.02, rel=1e-12)
+    assert f.total == pytest.approx(1e5 * 0.301 + 20.0 + 200.0 * math.tanh(2.0) + 1.02e5,
+                                    rel=1e-12)
+    # at zero stroke (fully extended, at rest) the pressures are zeros, not NaN
+    f0 = s.forces(0.0, 0.0)
+    assert (f0.p_low, f0.p_high, f0.total) == (0.0, 0.0, 0.0)
+
+
+@pytest.mark.parametrize("field,unit", [("damping", "N s/m"), ("preload", "N")])
+def test_linear_strut_negative_inputs_are_named(field, unit):
+    kw = dict(stiffness=1e5, damping=1e3, stroke_max=0.3)
+    with pytest.raises(ValueError, match=rf"^{field} = -1.0 \[{unit}\] must be >= 0$"):
+        LinearStrut(**{**kw, field: -1.0})

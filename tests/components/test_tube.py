@@ -4,6 +4,7 @@ Tolerances ``rel=1e-12``: hand values of the same arithmetic in another order.
 """
 
 import math
+import re
 
 import pytest
 
@@ -69,3 +70,12 @@ def test_material_values_and_errors():
         Material(71.7e9, 572e6, 572e6, 16.0, 2810.0)
     with pytest.raises(ValueError, match=r"density = 0.0 \[kg/m\^3\]"):
         Material(71.7e9, 503e6, 572e6, 16.0, 0.0)
+
+
+@pytest.mark.parametrize("field,unit", [("modulus", "Pa"), ("sigma_02", "Pa"),
+                                        ("ultimate", "Pa"), ("exponent", "-"),
+                                        ("density", "kg/m^3")])
+def test_material_names_a_non_positive_input(field, unit):
+    kw = dict(modulus=71.7e9, sigma_02=503e6, ultimate=572e6, exponent=16.0, density=2810.0)
+    with pytest.raises(ValueError, match=rf"^{field} = 0.0 \[{re.escape(unit)}\] must be > 0$"):
+        Material(**{**kw, field: 0.0})

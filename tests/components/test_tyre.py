@@ -23,6 +23,7 @@ def test_linear_tyre():
     assert t.force(0.01) == pytest.approx(4e4, rel=1e-12)
     assert t.energy(0.01) == pytest.approx(0.5 * 4e6 * 0.01**2, rel=1e-12)
     assert (t.exponent, t.max_deflection) == (1.0, 0.1)
+    assert Tyre.linear(2e6).count == 1 and Tyre.linear(2e6).max_deflection is None
     assert Tyre(rated_load=1e5, rated_deflection=0.08).count == 1
     with pytest.raises(ValueError, match=r"stiffness = 0.0 \[N/m\]"):
         Tyre.linear(0.0)
@@ -34,6 +35,7 @@ def test_linear_tyre():
                                       ({"count": 1.5}, r"count = 1.5 \[-\] must be a whole"),
                                       ({"exponent": 5.0}, r"exponent = 5.0 \[-\]"),
                                       ({"exponent": 0.4}, r"exponent = 0.4 \[-\]"),
+                                      ({"exponent": 3.5}, r"exponent = 3.5 \[-\]"),
                                       ({"max_deflection": 0.0}, r"max_deflection = 0.0 \[m\]")])
 def test_invalid_tyre(kw, match):
     base = dict(rated_load=1e5, rated_deflection=0.08)

@@ -1,3 +1,9 @@
+"""Certification drop-test conditions against the rules' own numbers.
+
+The rules quote inches and ft/s to 2-3 digits, exact after conversion:
+``pytest.approx``'s default ``rel=1e-6`` is rounding only.
+"""
+
 import pytest
 
 from lgmodels import units as u

@@ -65,3 +65,9 @@ def test_euler_equations_hand_value():
     inertia = np.diag([1.0, 2.0, 3.0])
     dw = euler_rigid_body(np.ones(3), inertia, np.linalg.inv(inertia), np.array([1.0, 0, 0]))
     assert dw == pytest.approx([0.0, 1.0, -1 / 3], abs=1e-15)
+
+
+def test_quaternion_rate_at_identity_is_half_the_body_rate():
+    # q' = ½ q ⊗ (0, ω): at q = 1 it is (0, ω/2), each body axis in its own slot
+    np.testing.assert_array_equal(quat_derivative((1.0, 0.0, 0.0, 0.0), (2.0, -4.0, 6.0)),
+                                  (0.0, 1.0, -2.0, 3.0))

@@ -1,3 +1,9 @@
+"""Brake and actuator sizing laws against hand values.
+
+Hand values are written out from the power and energy balances; ``pytest.approx``'s
+default ``rel=1e-6`` is far below any wrong factor (2π, a gear ratio, an efficiency).
+"""
+
 import math
 
 import pytest
