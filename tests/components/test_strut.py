@@ -1,3 +1,10 @@
+"""Shock struts: hand values with three different areas, n = 1.3, both flow directions.
+
+Tolerances ``rel=1e-12``: hand values of the same arithmetic in another order;
+``rtol=1e-5`` for a central difference (h = 1e-8 m: truncation ~1e-14, rounding
+~1e-16 E/(h F) ~ 1e-7; a force off its energy is off by 1e-2 or more).
+"""
+
 import math
 
 import numpy as np
@@ -16,8 +23,8 @@ def strut():
 
 def test_static_force_is_gas_pressure_times_pneumatic_area(strut):
     for s in (0.0, 0.2, 0.45):
-        assert strut.force(s, 0.0) == pytest.approx(strut.gas.pressure(s) * 0.03)
-    assert strut.area_low == pytest.approx(0.035)
+        assert strut.force(s, 0.0) == pytest.approx(strut.gas.pressure(s) * 0.03, rel=1e-12)
+    assert strut.area_low == pytest.approx(0.035, rel=1e-12)
 
 
 def test_damping_resists_motion_both_ways_and_recoil_is_stiffer(strut):
@@ -54,7 +61,7 @@ def test_stroke_beyond_gas_volume_is_rejected():
 
 def test_linear_strut_and_errors():
     s = LinearStrut(stiffness=1e5, damping=1e3, stroke_max=0.3, preload=10.0)
-    assert s.force(0.1, 0.5) == pytest.approx(10 + 1e4 + 500)
+    assert s.force(0.1, 0.5) == pytest.approx(10 + 1e4 + 500, rel=1e-12)
     with pytest.raises(ValueError, match=r"stiffness = -1.0 \[N/m\]"):
         LinearStrut(stiffness=-1.0, damping=0.0, stroke_max=0.3)
     with pytest.raises(ValueError, match=r"stroke_max = 0.0 \[m\]"):

@@ -18,13 +18,13 @@ E, S02, N, SU = 71.7e9, 503e6, 16.0, 572e6
 
 def test_section_and_plastic_moment_hand_calculation():
     area, inertia, z = beam.tube_section(0.08, 0.068)
-    assert area == pytest.approx(math.pi / 4 * (0.08**2 - 0.068**2))
-    assert z == pytest.approx(inertia / 0.04)
-    assert beam.plastic_moment(0.08, 0.068, 500e6) == pytest.approx(500e6 * (0.08**3 - 0.068**3) / 6)
+    assert area == pytest.approx(math.pi / 4 * (0.08**2 - 0.068**2), rel=1e-12)
+    assert z == pytest.approx(inertia / 0.04, rel=1e-12)
+    assert beam.plastic_moment(0.08, 0.068, 500e6) == pytest.approx(500e6 * (0.08**3 - 0.068**3) / 6, rel=1e-12)
 
 
 def test_ramberg_osgood_round_trip_and_offset():
-    assert beam.ramberg_osgood_strain(S02, E, S02, N) == pytest.approx(S02 / E + 0.002)
+    assert beam.ramberg_osgood_strain(S02, E, S02, N) == pytest.approx(S02 / E + 0.002, rel=1e-12)
     for eps in (0.001, 0.008, -0.02):
         sig = beam.ramberg_osgood_stress(eps, E, S02, N, SU)
         assert beam.ramberg_osgood_strain(sig, E, S02, N) == pytest.approx(eps, rel=1e-6)
@@ -82,7 +82,7 @@ def test_hinge_return_map_unloads_elastically_and_dissipates():
         work += m * (th - prev)
         prev = th
     # back at zero rotation: the moment is -k theta_p and the work done is positive (dissipated)
-    assert theta_p > 0 and m == pytest.approx(-k * theta_p)
+    assert theta_p > 0 and m == pytest.approx(-k * theta_p, rel=1e-12)
     assert work > 0
     # the peak moment followed the hardened yield line
     m_peak, *_ = beam.hinge_return_map(0.05, 0.0, 0.0, k, my, h)

@@ -54,8 +54,8 @@ def test_end_stops_work_on_arrays_as_on_floats():
 
 
 def test_friction_opposes_motion():
-    assert coulomb_friction(1.0, 100.0, 1e-3) == pytest.approx(100.0)
-    assert coulomb_friction(-1.0, 100.0, 1e-3) == pytest.approx(-100.0)
+    assert coulomb_friction(1.0, 100.0, 1e-3) == pytest.approx(100.0, rel=1e-12)
+    assert coulomb_friction(-1.0, 100.0, 1e-3) == pytest.approx(-100.0, rel=1e-12)
     assert coulomb_friction(0.0, 100.0, 1e-3) == 0.0
     # inside the smoothing band: F tanh(v / v_s) at v = v_s / 2, tanh(0.5) = 0.46212
     assert coulomb_friction(0.5e-3, 100.0, 1e-3) == pytest.approx(
