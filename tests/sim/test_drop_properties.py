@@ -1,20 +1,18 @@
 """Property-based checks of the drop test over random valid gears.
 
-The examples come from the hypothesis profile that ``tests/conftest.py`` loads:
-``ci`` (deterministic, the default) or ``fuzz`` (``make fuzz``). Each property
+The examples, and how many, come from the hypothesis profile that
+``tests/conftest.py`` loads: ``ci`` (deterministic, the default) or ``fuzz``
+(``make fuzz``). Each property
 states a physical fact that holds for every gear in the sampled space; a
 property true only "usually" is a flaky test, not a check.
 """
 
 import numpy as np
-from hypothesis import example, given, settings
+from hypothesis import example, given
 from hypothesis import strategies as st
 
 from lgmodels.components import GasSpring, OleoStrut, Orifice, Tyre
 from lgmodels.sim import DropTest
-
-#: a drop run costs a few milliseconds, two per example here: half the profile's examples
-SLOW_EXAMPLES = max(1, settings.default.max_examples // 2)
 
 gears = st.fixed_dictionaries({
     "p0": st.floats(5e5, 5e6), "v0": st.floats(2e-3, 2e-2), "area": st.floats(2e-3, 2e-2),
@@ -48,7 +46,6 @@ def first_impact_peak(res) -> float:
     return float(np.max(res.tyre_force[window]))
 
 
-@settings(max_examples=SLOW_EXAMPLES)
 @given(gears)
 def test_energy_closes_and_forces_are_finite(g):
     """Energy put in (kinetic + gravity) equals kinetic + stored + dissipated.
@@ -64,7 +61,6 @@ def test_energy_closes_and_forces_are_finite(g):
     assert np.all(np.isfinite(res.strut_force)) and np.all(np.isfinite(res.tyre_force))
 
 
-@settings(max_examples=SLOW_EXAMPLES)
 @given(damped_gears, st.floats(0.5, 0.95))
 @example({**BOUNCING_GEAR, "orifice": 0.05 * BOUNCING_GEAR["area"]}, 0.8)
 def test_first_impact_peak_grows_with_sink_speed(g, fraction):
