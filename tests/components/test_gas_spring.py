@@ -209,3 +209,10 @@ def test_two_stage_pressure_is_the_low_chamber():
 def test_static_stroke_needs_a_positive_load():
     with pytest.raises(ValueError, match=r"^load = 0.0 \[N\] must be > 0$"):
         GasSpring(p0=1e6, v0=0.01, area=0.01).static_stroke(0.0)
+
+
+def test_gas_force_curve_default_resolution():
+    from lgmodels.components.gas_spring import gas_force_curve
+
+    x, f = gas_force_curve(GasSpring(p0=10 * u.bar, v0=0.01, area=0.01), 0.5)
+    assert len(x) == len(f) == 200
