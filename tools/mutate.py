@@ -11,7 +11,8 @@ mutated function. The shared mutmut settings are ``[tool.mutmut]`` in
 It prints, per module and in total, the mutants killed (a test failed or the
 mutant timed out), survived, and with no covering test, and the diff of every
 survivor, marking those argued equivalent in :data:`EQUIVALENT`. The score is
-``killed / (total - equivalent)``. The report goes to ``.mutmut/report.md``.
+``killed / (total - equivalent)``, shown beside ``killed / total``. The report
+goes to ``.mutmut/report.md``; ``--report-only`` rebuilds it from the last run.
 
 Extend it by adding ``"lgmodels/sim/drop.py": ["tests/sim/test_drop.py"]`` to
 :data:`MODULE_TESTS`. Run at low priority (``nice``) and one run at a time:
@@ -155,7 +156,7 @@ def staged_pyproject(module: str, tests: list[str]) -> str:
 
 def stage(module: str, tests: list[str], keep: bool) -> Path:
     """A fresh copy of the package, the tests and the narrowed pyproject for one module."""
-    work = WORK / module.replace("/", "_").removesuffix(".py")
+    work = staged(module)
     if work.exists() and not keep:
         shutil.rmtree(work)
     work.mkdir(parents=True, exist_ok=True)
@@ -189,10 +190,22 @@ def statuses(work: Path) -> dict[str, str]:
     return out
 
 
-def run_module(module: str, tests: list[str], jobs: int, keep: bool) -> dict:
-    """Mutate one module; returns its counts and its survivors' diffs."""
-    work = stage(module, tests, keep)
-    mutmut(work, "run", "--max-children", str(jobs))
+def staged(module: str) -> Path:
+    """The staging folder of one module."""
+    return WORK / module.replace("/", "_").removesuffix(".py")
+
+
+def run_module(module: str, tests: list[str], jobs: int, keep: bool,
+               report_only: bool = False) -> dict:
+    """Mutate one module (or, ``report_only``, read its last run); returns its counts and
+    its survivors' diffs."""
+    if report_only:
+        work = staged(module)
+        if not work.exists():
+            raise SystemExit(f"{module}: no previous run in {work}")
+    else:
+        work = stage(module, tests, keep)
+        mutmut(work, "run", "--max-children", str(jobs))
     st = statuses(work)
     survivors = {n: mutmut(work, "show", n) for n, s in sorted(st.items()) if s not in KILLED}
     return {"module": module, "total": len(st),
@@ -204,20 +217,22 @@ def run_module(module: str, tests: list[str], jobs: int, keep: bool) -> dict:
 def report(results: list[dict]) -> str:
     """The score table and the survivors, as Markdown."""
     lines = ["| module | mutants | killed | survived, argued equivalent | survived, unexplained |"
-             " score |", "| --- | ---: | ---: | ---: | ---: | ---: |"]
+             " killed / all | score |", "| --- | ---: | ---: | ---: | ---: | ---: | ---: |"]
     tot = {"total": 0, "killed": 0, "equivalent": 0}
     for r in results:
         unexplained = r["total"] - r["killed"] - r["equivalent"]
         denom = r["total"] - r["equivalent"]
         score = 100.0 * r["killed"] / denom if denom else 100.0
+        raw = 100.0 * r["killed"] / r["total"] if r["total"] else 100.0
         lines.append(f"| `{r['module']}` | {r['total']} | {r['killed']} | {r['equivalent']} |"
-                     f" {unexplained} | {score:.1f} % |")
+                     f" {unexplained} | {raw:.1f} % | {score:.1f} % |")
         for k in tot:
             tot[k] += r[k]
     denom = tot["total"] - tot["equivalent"]
     score = 100.0 * tot["killed"] / denom if denom else 100.0
+    raw = 100.0 * tot["killed"] / tot["total"] if tot["total"] else 100.0
     lines.append(f"| **all** | {tot['total']} | {tot['killed']} | {tot['equivalent']} |"
-                 f" {denom - tot['killed']} | {score:.1f} % |")
+                 f" {denom - tot['killed']} | {raw:.1f} % | {score:.1f} % |")
     lines += ["", "Survivors:", ""]
     for r in results:
         for name, diff in r["survivors"].items():
@@ -236,6 +251,8 @@ def main(argv=None) -> int:
                     help="mutmut workers (default 1, or $MUTATE_JOBS)")
     ap.add_argument("--keep", action="store_true",
                     help="reuse the staged sessions' cached results (default: start afresh)")
+    ap.add_argument("--report-only", action="store_true",
+                    help="no run: rebuild the report from the last run's staged results")
     args = ap.parse_args(argv)
     modules = args.modules or list(MODULE_TESTS)
     unknown = [m for m in modules if m not in MODULE_TESTS]
@@ -243,8 +260,9 @@ def main(argv=None) -> int:
         ap.error(f"not in MODULE_TESTS: {unknown}")
     results = []
     for m in modules:
-        print(f"mutating {m} against {' '.join(MODULE_TESTS[m])}", flush=True)
-        r = run_module(m, MODULE_TESTS[m], args.jobs, args.keep)
+        verb = "reading" if args.report_only else "mutating"
+        print(f"{verb} {m} against {' '.join(MODULE_TESTS[m])}", flush=True)
+        r = run_module(m, MODULE_TESTS[m], args.jobs, args.keep, args.report_only)
         print(f"  {r['killed']}/{r['total']} killed, {len(r['survivors'])} survived", flush=True)
         results.append(r)
     text = report(results)
