@@ -66,7 +66,10 @@ def test_record_rows_and_counts(tmp_path):
     rec = ReproductionRecord("999")
     rec.add("Table 1", "x", "m", 2.0, 2.01, Criterion(0.01, "r"), "predicted")
     rec.add("Table 1", "y", "m", 2.0, 3.0, Criterion(0.01, "r"), "calibrated")
-    rec.add("Fig. 3", "z", "m", 1.0, None, Criterion(0.01, "r"), "predicted", note="no data")
+    row = rec.add("Fig. 3", "z", "m", 1.0, None, Criterion(0.01, "r"), "predicted",
+                  note="no data")
+    # a not-reproducible row holds NaN for the model (a number column), never None
+    assert math.isnan(row["model"]) and math.isnan(row["rel_error"])
     assert rec.seed == "999"
     df = rec.to_dataframe()
     assert list(df.columns) == COLUMNS
