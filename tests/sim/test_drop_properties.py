@@ -8,7 +8,7 @@ property true only "usually" is a flaky test, not a check.
 """
 
 import numpy as np
-from hypothesis import example, given
+from hypothesis import assume, example, given
 from hypothesis import strategies as st
 
 from lgmodels.components import GasSpring, OleoStrut, Orifice, Tyre
@@ -39,11 +39,20 @@ def build(g, v=None):
                     duration=0.4)
 
 
-def first_impact_peak(res) -> float:
-    """Largest tyre load [N] of the first contact, before any lift-off or bottoming."""
-    ends = [e.time for e in res.events if e.name in ("lift-off", "bottoming")]
-    window = res.time < min(ends, default=np.inf)
-    return float(np.max(res.tyre_force[window]))
+def event_time(res, name) -> float:
+    """Time [s] of the first event called ``name``, infinity if none."""
+    return min((e.time for e in res.events if e.name == name), default=np.inf)
+
+
+def compression_stays_on_the_ground(res) -> bool:
+    """The tyre stays in contact and the strut off its bump stop until the maximum stroke."""
+    t_max = event_time(res, "maximum stroke")
+    return event_time(res, "lift-off") > t_max and not res.bottomed
+
+
+def first_compression_peak(res) -> float:
+    """Largest tyre load [N] up to the maximum stroke."""
+    return float(np.max(res.tyre_force[res.time <= event_time(res, "maximum stroke")]))
 
 
 @given(gears)
@@ -63,9 +72,9 @@ def test_energy_closes_and_forces_are_finite(g):
 
 @given(damped_gears, st.floats(0.5, 0.95))
 @example({**BOUNCING_GEAR, "orifice": 0.05 * BOUNCING_GEAR["area"]}, 0.8)
-def test_first_impact_peak_grows_with_sink_speed(g, fraction):
-    """During the first contact, before the tyre lifts off or the strut bottoms, a
-    faster touchdown loads the tyre at least as much.
+def test_first_compression_peak_grows_with_sink_speed(g, fraction):
+    """In a first compression that keeps the tyre on the ground and the strut off its bump
+    stop, a faster touchdown loads the tyre at least as much.
 
     Why: with more kinetic energy to absorb, the tyre deflects further and the
     orifice (``F ∝ ṡ|ṡ|``) resists harder at every stroke the slow drop
@@ -76,12 +85,20 @@ def test_first_impact_peak_grows_with_sink_speed(g, fraction):
     first contact is a wheel hop of the unsprung mass on the tyre, ended by a
     lift-off whose timing, not the sink speed, sets the peak (``make fuzz``
     found 2,828 N at 0.25 m/s against 2,634 N at 0.5 m/s, m2 = 20 kg, orifice
-    98 % of the piston area). So the gears here are damped ones.
-    Compared exactly: the slow peak must not exceed the fast one.
+    98 % of the piston area), and a light damped gear can hop too (4,051 N at
+    0.25 m/s against 4,046 N at 0.5 m/s, orifice 9 % of the area). So the gears
+    are damped ones, and the property is stated for the compressions it is about:
+    those that reach their maximum stroke before any lift-off or bottoming.
+    Tolerance 1e-3 relative: the peak is read from the 0.2 ms output grid, and at
+    the wheel-hop frequency sqrt(k_t/m2) <= 390 rad/s of these gears a sampled peak
+    lies up to (ω dt/2)^2/2 = 7.5e-4 below the true one (fuzzing found two equal
+    peaks 1e-7 apart); the effect guarded, the growth of the peak from half the
+    sink speed to the full one, is of order 1.
     """
     slow = build(g, fraction * g["v"]).run()
     fast = build(g).run()
-    assert first_impact_peak(fast) >= first_impact_peak(slow)
+    assume(compression_stays_on_the_ground(slow) and compression_stays_on_the_ground(fast))
+    assert first_compression_peak(fast) >= (1 - 1e-3) * first_compression_peak(slow)
 
 
 def test_drop_is_deterministic():
