@@ -94,6 +94,12 @@ def test_first_compression_peak_grows_with_sink_speed(g, fraction):
     lies up to (ω dt/2)^2/2 = 7.5e-4 below the true one (fuzzing found two equal
     peaks 1e-7 apart); the effect guarded, the growth of the peak from half the
     sink speed to the full one, is of order 1.
+
+    Open: ``make fuzz`` still finds rare gears where the fast peak is 0.1 % below
+    the slow one (22,584 N against 22,606 N at half the speed, orifice 1.6 % of
+    the area), likely the unsprung mass's oscillation adding to the peak with a
+    phase that depends on the sink speed. The CI examples are fixed and pass; a
+    sharper statement of the property is still to be found.
     """
     slow = build(g, fraction * g["v"]).run()
     fast = build(g).run()
