@@ -83,7 +83,7 @@ def test_first_compression_peak_grows_with_sink_speed(g, fraction):
     the first one ended, not on the sink speed alone (see BOUNCING_GEAR).
     Nor is it one for an undamped strut (orifice near the piston area): its
     first contact is a wheel hop of the unsprung mass on the tyre, ended by a
-    lift-off whose timing, not the sink speed, sets the peak (``make fuzz``
+    lift-off whose timing, not the sink speed, sets the peak (the ``fuzz`` profile
     found 2,828 N at 0.25 m/s against 2,634 N at 0.5 m/s, m2 = 20 kg, orifice
     98 % of the piston area), and a light damped gear can hop too (4,051 N at
     0.25 m/s against 4,046 N at 0.5 m/s, orifice 9 % of the area). So the gears
@@ -95,7 +95,7 @@ def test_first_compression_peak_grows_with_sink_speed(g, fraction):
     peaks 1e-7 apart); the effect guarded, the growth of the peak from half the
     sink speed to the full one, is of order 1.
 
-    Open: ``make fuzz`` still finds rare gears where the fast peak is 0.1 % below
+    Open: the fuzz profile still finds rare gears where the fast peak is 0.1 % below
     the slow one (22,584 N against 22,606 N at half the speed, orifice 1.6 % of
     the area), likely the unsprung mass's oscillation adding to the peak with a
     phase that depends on the sink speed. The CI examples are fixed and pass; a
