@@ -1,63 +1,170 @@
-"""Command line: ``lgmodels reproduce [PAPER ...] [-p NAME VALUE ...]``, ``lgmodels report``,
-``lgmodels drop SPEC.toml [--out DIR]``."""
+"""Command line: ``lgmodels reproduce [PAPER ...] [-p NAME VALUE ...] [--results DIR]``,
+``lgmodels report [--results DIR] [--readme]``, ``lgmodels drop SPEC.toml [--out DIR]``.
+
+Exit codes of ``lgmodels drop``: 0 the drop ran and nothing bottomed; 1 the strut
+or a tyre bottomed; 2 a bad spec or output folder (nothing simulated, nothing
+written); 3 an internal error (one line on stderr). ``reproduce`` and ``report``
+exit 0 on success and 1 on a failed notebook or an unusable results folder;
+any command exits 130 after Ctrl-C (one line, its kernel shut down).
+"""
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
+import tempfile
+from pathlib import Path
+
+EXIT_OK, EXIT_BOTTOMED, EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
+
+
+def version_text() -> str:
+    """``lgmodels <version> (git <commit>[, dirty])``."""
+    from lgmodels import __version__
+    from lgmodels.reproduce import code_version
+
+    code = code_version()
+    dirty = ", uncommitted changes" if code["dirty"] else ""
+    return f"lgmodels {__version__} (git {code['commit'][:12]}{dirty})"
+
+
+class _Version(argparse.Action):
+    """``--version`` computed only when asked (it runs git)."""
+
+    def __init__(self, option_strings, dest=argparse.SUPPRESS, default=argparse.SUPPRESS,
+                 help="print the version and git commit, then exit"):
+        super().__init__(option_strings, dest, nargs=0, default=default, help=help)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        print(version_text())
+        parser.exit()
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="lgmodels", description=__doc__)
+    parser = argparse.ArgumentParser(prog="lgmodels", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--version", action=_Version)
     sub = parser.add_subparsers(dest="command", required=True)
     rep = sub.add_parser("reproduce", help="run the papers' notebooks into results/")
     rep.add_argument("papers", nargs="*", help="seeds (004) or notebook names; default all")
     rep.add_argument("-p", "--parameter", nargs=2, action="append", default=[],
                      metavar=("NAME", "VALUE"), help="papermill parameter (repeatable)")
-    sub.add_parser("report", help="write results/summary.csv and index.html from results/")
+    rep.add_argument("--results", type=Path, default=None,
+                     help="results folder (default: the checkout's results/, or $LGMODELS_RESULTS)")
+    rpt = sub.add_parser("report", help="write results/summary.csv and index.html from results/")
+    rpt.add_argument("--results", type=Path, default=None, help="results folder (as reproduce)")
+    rpt.add_argument("--readme", action="store_true",
+                     help="also rewrite README.md's findings between its record markers")
     drop = sub.add_parser("drop", help="drop test of a gear described in a TOML file")
     drop.add_argument("spec", help="TOML specification (see data/examples/)")
-    drop.add_argument("--out", default="results/drops", help="folder for the CSV and figure")
+    drop.add_argument("--out", type=Path, default=None,
+                      help="folder for the CSV and figure (default: results/drops)")
     return parser
 
 
-def _drop(spec: str, out: str) -> int:
-    from pathlib import Path
+class OutputError(OSError):
+    """An output folder that cannot be used."""
 
+
+def check_output_folder(folder: Path) -> Path:
+    """Create ``folder`` if needed and prove it writable, before anything runs.
+
+    Raises
+    ------
+    OutputError  naming the folder and why (a file, under a file, not writable)
+    """
+    if folder.exists() and not folder.is_dir():
+        raise OutputError(f"--out {folder}: is a file, not a folder")
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=folder):
+            pass
+    except OSError as exc:
+        raise OutputError(f"--out {folder}: cannot be created or written "
+                          f"({exc.strerror or exc})") from None
+    return folder
+
+
+def _bottomed(res) -> list[str]:
+    """What bottomed: the strut on its bump stop, a tyre on its rim (``max_deflection``)."""
+    hit = ["strut"] if res.bottomed else []
+    if any(e.name == "tyre bottoming" for e in res.events):
+        hit.append("tyre")
+    return hit
+
+
+def _write_outputs(res, name: str, folder: Path, stem: str) -> list[Path]:
+    """The time series CSV and the figure, both or neither (temporary files renamed last)."""
     from lgmodels.plotting import save
-    from lgmodels.spec import SpecError, run_spec
+
+    targets = [folder / f"{stem}_timeseries.csv", folder / f"{stem}.png"]
+    temps = []
+    try:
+        for target in targets:
+            fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{target.name}.", suffix=target.suffix)
+            os.close(fd)
+            temps.append(Path(tmp))
+        res.to_dataframe().to_csv(temps[0], index=False)
+        # a '$' in a name is text, not matplotlib mathtext
+        save(res.plot(label=name.replace("$", r"\$")), temps[1])
+        for tmp, target in zip(temps, targets):
+            tmp.chmod(0o644)
+            os.replace(tmp, target)
+    finally:
+        for tmp in temps:
+            tmp.unlink(missing_ok=True)
+    return targets
+
+
+def _drop(spec_path: str, out: Path | None) -> int:
+    from lgmodels.paths import results_dir
+    from lgmodels.spec import SpecError, load
 
     try:
-        name, res = run_spec(spec)
-    except SpecError as exc:
-        print(f"lgmodels drop: {spec}: {exc}", file=sys.stderr)
-        return 2
-    folder = Path(out)
-    folder.mkdir(parents=True, exist_ok=True)
-    stem = Path(spec).stem
-    res.to_dataframe().to_csv(folder / f"{stem}_timeseries.csv", index=False)
-    save(res.plot(label=name), folder / f"{stem}.png")
-    print(f"{name}\n{res.report()}\n")
+        spec = load(spec_path)
+        folder = check_output_folder(out if out is not None else results_dir() / "drops")
+        res = spec.run()
+    except (SpecError, OutputError) as exc:
+        print(f"lgmodels drop: {spec_path}: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    hit = _bottomed(res)
+    print(f"{spec.name}\n{res.report()}")
+    print(f"  bottomed (strut or tyre): {' and '.join(hit) if hit else 'no'}\n")
     for event in res.events:
         print(f"  {event}")
-    print(f"\n{res.audit}\n\nwrote {folder / (stem + '_timeseries.csv')} and {folder / (stem + '.png')}")
-    return 1 if res.bottomed else 0
+    print(f"\n{res.audit}\n")
+    csv, png = _write_outputs(res, spec.name, folder, Path(spec_path).stem)
+    print(f"wrote {csv} and {png}")
+    return EXIT_BOTTOMED if hit else EXIT_OK
+
+
+def _reproduce(args) -> int:
+    from lgmodels.reproduce import parse_value, reproduce
+
+    params = {name: parse_value(value) for name, value in args.parameter}
+    return reproduce(args.papers, params, results=args.results)
+
+
+def _report(args) -> int:
+    from lgmodels.report import report
+
+    return report(results=args.results, readme=args.readme)
 
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
-    if args.command == "reproduce":
-        from lgmodels.reproduce import parse_value, reproduce
-
-        params = {name: parse_value(value) for name, value in args.parameter}
-        return reproduce(args.papers, params)
-    if args.command == "report":
-        from lgmodels.reproduce import report
-
-        return report()
-    if args.command == "drop":
-        return _drop(args.spec, args.out)
-    return 2  # pragma: no cover - argparse rejects unknown commands
+    command = {"reproduce": _reproduce, "report": _report,
+               "drop": lambda a: _drop(a.spec, a.out)}[args.command]
+    try:
+        return command(args)
+    except KeyboardInterrupt:
+        print(f"lgmodels {args.command}: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except Exception as exc:  # noqa: BLE001 - the promise is one line, not a traceback
+        print(f"lgmodels {args.command}: internal error: {type(exc).__name__}: {exc}",
+              file=sys.stderr)
+        return EXIT_INTERNAL
 
 
 if __name__ == "__main__":

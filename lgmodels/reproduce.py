@@ -1,30 +1,49 @@
-"""Run the papers' notebooks with papermill and write the study's summary and report.
+"""Run the papers' notebooks with papermill, each into a staging folder swapped in on success.
 
-Each notebook ``notebooks/<seed>_<topic>.ipynb`` is executed into
-``results/<seed>/`` where it writes ``reproduction.csv`` and its figures; the
-executed notebook is also rendered as HTML. ``results/summary.csv`` and
-``results/index.html`` are then written atomically, and only when every chosen
-notebook succeeded, so a failed run never leaves a half-written summary.
+Each notebook ``notebooks/<seed>_<topic>.ipynb`` runs with
+``$LGMODELS_OUTPUT_DIR`` (and, while the notebooks still take one, its
+``output_dir`` parameter) pointing at ``results/.<seed>.staging-<pid>/``, where
+it writes ``reproduction.csv``, ``assumptions.csv`` and its figures; the
+executed notebook and its HTML go there too, then ``manifest.json``
+(parameters, code version, input hashes, library versions, time, and the hash
+of every file). Only then is the staging folder swapped into
+``results/<seed>/``: a failed or interrupted run leaves the previous
+generation whole (a failed run's folder is kept in ``results/.failed/<seed>/``
+for inspection; an interrupted one is removed). ``results/summary.csv`` and
+``index.html`` are rewritten (:mod:`lgmodels.report`) only when every chosen
+notebook succeeded.
+
+Where the results go is an option of the command (``--results DIR``), never a
+notebook parameter: ``-p output_dir ...`` is refused.
 """
 
 from __future__ import annotations
 
 import ast
-import html
+import datetime as _dt
+import hashlib
+import importlib.metadata
+import json
 import os
+import platform
+import shutil
+import signal
+import subprocess
 import sys
-import tempfile
 import time
+import uuid
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
-import pandas as pd
+from lgmodels import paths
+from lgmodels.report import MANIFEST, report, sha256, write_atomic
 
-ROOT = Path(__file__).resolve().parents[1]
-NOTEBOOKS = ROOT / "notebooks"
-RESULTS = ROOT / "results"
-STATUS_COLOURS = {"reproduced": "#d4f4d4", "differs": "#ffe0b3",
-                  "not reproducible": "#f4d4d4"}
+#: the notebooks' transitional parameter; the folder is the command's ``--results`` option
+OUTPUT_PARAMETER = "output_dir"
+#: library versions recorded in each manifest
+LIBRARIES = ("numpy", "scipy", "pandas", "matplotlib", "pymunk", "papermill", "nbclient",
+             "ipykernel", "dask", "distributed", "pint")
 
 
 class ReproduceError(RuntimeError):
@@ -42,13 +61,14 @@ class Study:
     seed: str
     path: Path
 
-    @property
-    def results(self) -> Path:
-        return RESULTS / self.seed
+    def results(self, results: Path | None = None) -> Path:
+        """Its folder under ``results`` (default :func:`lgmodels.paths.results_dir`)."""
+        return (Path(results) if results is not None else paths.results_dir()) / self.seed
 
 
-def studies(notebooks: Path = NOTEBOOKS) -> list[Study]:
+def studies(notebooks: Path | None = None) -> list[Study]:
     """Every ``<seed>_*.ipynb`` notebook, by seed."""
+    notebooks = notebooks if notebooks is not None else paths.notebooks_dir()
     found = sorted(p for p in notebooks.glob("[0-9][0-9][0-9]_*.ipynb"))
     return [Study(p.name[:3], p) for p in found]
 
@@ -75,178 +95,240 @@ def parse_value(text: str):
         return text
 
 
-def check_parameters(study: Study, params: dict) -> None:
-    """Raise if ``params`` names a parameter the notebook's parameters cell does not define."""
+def notebook_parameters(study: Study) -> dict:
+    """The names papermill finds in the notebook's parameters cell."""
     import papermill as pm
 
-    known = pm.inspect_notebook(str(study.path))
+    return dict(pm.inspect_notebook(str(study.path)))
+
+
+def check_parameters(study: Study, params: dict) -> None:
+    """Raise if ``params`` names a parameter the notebook does not take, or ``output_dir``."""
+    if OUTPUT_PARAMETER in params:
+        raise UnknownParameterError(
+            f"-p {OUTPUT_PARAMETER}: output locations are options of the command, not notebook "
+            "parameters: use 'lgmodels reproduce --results DIR'")
+    known = notebook_parameters(study)
     unknown = sorted(set(params) - set(known))
     if unknown:
         raise UnknownParameterError(
             f"{study.path.name}: unknown parameter(s) {', '.join(unknown)}; "
-            f"it takes: {', '.join(sorted(known))}")
+            f"it takes: {', '.join(sorted(set(known) - {OUTPUT_PARAMETER}))}")
 
 
-def run_study(study: Study, params: dict, log=print, position: str = "") -> Path:
-    """Execute one notebook into ``results/<seed>/``; returns the executed notebook's path."""
-    import papermill as pm
-    from papermill.exceptions import PapermillExecutionError
-
-    check_parameters(study, params)
-    study.results.mkdir(parents=True, exist_ok=True)
-    out = study.results / study.path.name
-    t0 = time.perf_counter()
-    log(f"{position}[{study.seed}] running {study.path.name} ...")
+# -- the manifest ---------------------------------------------------------------------------
+def code_version() -> dict:
+    """``{"commit": sha or "unknown", "dirty": bool}`` of the checkout."""
+    def git(*args):
+        return subprocess.run(["git", "-C", str(paths.ROOT), *args], capture_output=True,
+                              text=True, timeout=20)
     try:
-        pm.execute_notebook(str(study.path), str(out), parameters=params,
-                            cwd=str(study.path.parent), progress_bar=False,
-                            kernel_name="python3", log_output=False)
-    except PapermillExecutionError as exc:
-        raise ReproduceError(
-            f"{study.path.name} failed in cell {exc.cell_index} (execution count "
-            f"{exc.exec_count}): {exc.ename}: {exc.evalue}; executed copy: {out}") from None
-    log(f"[{study.seed}] done in {time.perf_counter() - t0:.1f} s")
-    render_html(out)
+        head = git("rev-parse", "HEAD")
+        status = git("status", "--porcelain", "--untracked-files=no")
+    except (OSError, subprocess.SubprocessError):
+        return {"commit": "unknown", "dirty": True}
+    if head.returncode != 0:
+        return {"commit": "unknown", "dirty": True}
+    return {"commit": head.stdout.strip(), "dirty": bool(status.stdout.strip())}
+
+
+def package_hash() -> str:
+    """One hash over the lgmodels package's source files (names and contents)."""
+    h = hashlib.sha256()
+    pkg = Path(__file__).resolve().parent
+    for f in sorted(pkg.rglob("*.py")):
+        h.update(str(f.relative_to(pkg)).encode())
+        h.update(f.read_bytes())
+    return h.hexdigest()
+
+
+def input_hashes(study: Study) -> dict:
+    """The notebook, ``data/<seed>/*.csv`` and the package source, by sha256."""
+    out = {f"notebooks/{study.path.name}": sha256(study.path)}
+    for csv in sorted((paths.data_dir() / study.seed).glob("*.csv")):
+        out[f"data/{study.seed}/{csv.name}"] = sha256(csv)
+    out["lgmodels (package source)"] = package_hash()
     return out
 
 
+def library_versions() -> dict:
+    out = {"python": platform.python_version()}
+    for name in LIBRARIES:
+        try:
+            out[name] = importlib.metadata.version(name)
+        except importlib.metadata.PackageNotFoundError:
+            out[name] = "not installed"
+    return out
+
+
+def build_manifest(study: Study, params: dict, folder: Path, started: str,
+                   seconds: float) -> dict:
+    """What made ``folder``: parameters, code, inputs, libraries, time, and every file's hash."""
+    files = {p.name: sha256(p) for p in sorted(folder.iterdir())
+             if p.is_file() and p.name != MANIFEST}
+    return {"seed": study.seed, "run_id": uuid.uuid4().hex, "time": started,
+            "seconds": round(seconds, 2), "parameters": params, "code": code_version(),
+            "inputs": input_hashes(study), "libraries": library_versions(), "files": files}
+
+
+# -- running --------------------------------------------------------------------------------
+def _ipc_kernel_manager():
+    """A kernel manager on IPC sockets in a private temporary folder: no TCP ports, hence no
+    ipykernel "running over TCP without encryption" warning, and nothing left in the working
+    directory (the socket files are removed at kernel shutdown)."""
+    import tempfile
+
+    from jupyter_client import AsyncKernelManager
+    from traitlets import default
+
+    class IPCKernelManager(AsyncKernelManager):
+        @default("transport")
+        def _transport_default(self):
+            return "ipc"
+
+        @default("ip")
+        def _ip_default(self):
+            return os.path.join(tempfile.gettempdir(), f"lgmodels-kernel-{uuid.uuid4().hex[:8]}")
+
+    return IPCKernelManager
+
+
+def _progress(seed: str) -> dict:
+    """papermill's per-cell progress bar (a bar on a terminal, a line every 10 s in a log)."""
+    tty = sys.stderr.isatty()
+    return {"desc": f"[{seed}] cells", "unit": "cell", "file": sys.stderr, "leave": False,
+            "mininterval": 0.5 if tty else 10.0, "ascii": not tty}
+
+
+class Interrupted(KeyboardInterrupt):
+    """SIGTERM, turned into the same clean stop as Ctrl-C."""
+
+
+@contextmanager
+def _terminate_as_interrupt():
+    """While running, SIGTERM unwinds like Ctrl-C so the kernel is shut down and staging removed."""
+    def handler(signum, frame):
+        raise Interrupted(f"signal {signum}")
+    try:
+        previous = signal.signal(signal.SIGTERM, handler)
+    except ValueError:  # not the main thread: leave signals alone
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def swap_in(staging: Path, target: Path) -> None:
+    """Replace ``target`` by ``staging`` (two renames on one file system; the old one removed)."""
+    old = target.with_name(f".{target.name}.old-{os.getpid()}")
+    if target.exists():
+        os.replace(target, old)
+    os.replace(staging, target)
+    shutil.rmtree(old, ignore_errors=True)
+
+
+def _keep_failed(staging: Path, results: Path, seed: str) -> Path:
+    failed = results / ".failed" / seed
+    shutil.rmtree(failed, ignore_errors=True)
+    failed.parent.mkdir(parents=True, exist_ok=True)
+    os.replace(staging, failed)
+    return failed
+
+
+def run_study(study: Study, params: dict, results: Path | None = None, log=print,
+              position: str = "") -> Path:
+    """Execute one notebook through a staging folder into ``results/<seed>/``.
+
+    Returns the executed notebook's path in ``results/<seed>/``.
+
+    Raises
+    ------
+    ReproduceError     if a cell fails (``results/<seed>/`` is left as it was)
+    KeyboardInterrupt  on Ctrl-C or SIGTERM (the kernel is shut down, staging removed)
+    """
+    import papermill as pm
+    from papermill.exceptions import PapermillExecutionError
+
+    results = Path(results) if results is not None else paths.results_dir()
+    check_parameters(study, params)
+    results.mkdir(parents=True, exist_ok=True)
+    staging = results / f".{study.seed}.staging-{os.getpid()}"
+    shutil.rmtree(staging, ignore_errors=True)
+    staging.mkdir()
+    run_params = dict(params)
+    if OUTPUT_PARAMETER in notebook_parameters(study):
+        run_params[OUTPUT_PARAMETER] = str(staging)
+    out = staging / study.path.name
+    started = _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
+    t0 = time.perf_counter()
+    log(f"{position}[{study.seed}] running {study.path.name} ...")
+    env = {paths.OUTPUT_ENV: str(staging), paths.RESULTS_ENV: str(results.resolve())}
+    saved = {k: os.environ.get(k) for k in env}
+    os.environ.update(env)   # the kernel inherits the environment
+    try:
+        pm.execute_notebook(str(study.path), str(out), parameters=run_params,
+                            cwd=str(study.path.parent), progress_bar=_progress(study.seed),
+                            kernel_name="python3", log_output=False,
+                            kernel_manager_class=_ipc_kernel_manager())
+    except PapermillExecutionError as exc:
+        failed = _keep_failed(staging, results, study.seed)
+        raise ReproduceError(
+            f"{study.path.name} failed in cell {exc.cell_index} (execution count "
+            f"{exc.exec_count}): {exc.ename}: {exc.evalue}; results/{study.seed} left as it "
+            f"was; the failed run is in {failed}") from None
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+    try:
+        seconds = time.perf_counter() - t0
+        render_html(out)
+        for f in staging.iterdir():
+            f.chmod(0o644)
+        manifest = build_manifest(study, params, staging, started, seconds)
+        write_atomic(staging / MANIFEST, json.dumps(manifest, indent=1, sort_keys=True))
+        swap_in(staging, study.results(results))
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+    log(f"[{study.seed}] done in {seconds:.1f} s")
+    return study.results(results) / study.path.name
+
+
 def render_html(notebook: Path) -> Path:
-    """The executed notebook as a standalone HTML page beside it."""
+    """The executed notebook as a standalone HTML page beside it (mode 644)."""
     import nbformat
     from nbconvert import HTMLExporter
 
     body, _ = HTMLExporter().from_notebook_node(nbformat.read(str(notebook), as_version=4))
-    target = notebook.with_suffix(".html")
-    _write_atomic(target, body)
-    return target
+    return write_atomic(notebook.with_suffix(".html"), body)
 
 
-def _write_atomic(path: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
-    with os.fdopen(fd, "w", encoding="utf-8") as fh:
-        fh.write(text)
-    os.replace(tmp, path)
+def reproduce(papers: list[str], params: dict, results: Path | None = None, log=print) -> int:
+    """Run the chosen notebooks, then write the summary; returns a process exit code.
 
-
-def collect(results: Path = RESULTS) -> pd.DataFrame:
-    """All ``results/<seed>/reproduction.csv`` tables, with a ``seed`` column."""
-    frames = []
-    for csv in sorted(results.glob("[0-9][0-9][0-9]/reproduction.csv")):
-        df = pd.read_csv(csv, dtype={"item": str})
-        df.insert(0, "seed", csv.parent.name)
-        frames.append(df)
-    if not frames:
-        raise ReproduceError(f"no reproduction.csv under {results}")
-    return pd.concat(frames, ignore_index=True)
-
-
-def headline(summary: pd.DataFrame) -> dict:
-    """Counts for the report's front page."""
-    s = summary["status"].value_counts()
-    k = summary["kind"].value_counts()
-    return {"numbers addressed": len(summary),
-            "reproduced": int(s.get("reproduced", 0)), "differs": int(s.get("differs", 0)),
-            "not reproducible": int(s.get("not reproducible", 0)),
-            "predicted": int(k.get("predicted", 0)), "calibrated": int(k.get("calibrated", 0)),
-            "derived": int(k.get("derived", 0)), "assumed": int(k.get("assumed", 0))}
-
-
-def write_summary(results: Path = RESULTS) -> tuple[Path, Path]:
-    """Write ``summary.csv`` and ``index.html`` (each atomically)."""
-    summary = collect(results)
-    _write_atomic(results / "summary.csv", summary.to_csv(index=False))
-    _write_atomic(results / "index.html", index_html(summary, results))
-    return results / "summary.csv", results / "index.html"
-
-
-#: records console errors and, once loaded, broken images and table rows in <body data-*>,
-#: so a headless browser's DOM dump shows whether the page rendered (tests/test_report_browser.py)
-SELF_CHECK = """<script>
-window.__errors = [];
-var __origError = console.error;
-console.error = function () { window.__errors.push(Array.from(arguments).join(' '));
-                              __origError.apply(console, arguments); };
-window.addEventListener('error', function (e) { window.__errors.push(String(e.message)); }, true);
-window.addEventListener('load', function () {
-  var imgs = Array.from(document.images);
-  document.body.dataset.images = imgs.length;
-  document.body.dataset.brokenImages = imgs.filter(function (i) { return !(i.naturalWidth > 0); }).length;
-  document.body.dataset.errors = window.__errors.length;
-  document.body.dataset.rows = Array.from(document.querySelectorAll('table.record')).map(
-    function (t) { return t.id + ':' + (t.rows.length - 1); }).join(',');
-  document.body.dataset.checked = 'yes';
-});
-</script>"""
-
-
-def index_html(summary: pd.DataFrame, results: Path) -> str:
-    """A static page: headline counts, then each paper's coloured table, figures and notebook."""
-    head = headline(summary)
-    kinds = summary.groupby(["kind", "status"]).size().unstack(fill_value=0)
-    parts = ["<!doctype html><html><head><meta charset='utf-8'>",
-             "<title>lgmodels reproduction study</title>", SELF_CHECK, "<style>",
-             "body{font-family:sans-serif;margin:2em;max-width:1200px}",
-             "table{border-collapse:collapse;font-size:13px}",
-             "td,th{border:1px solid #bbb;padding:3px 6px}",
-             "img{max-width:560px;margin:4px;border:1px solid #ddd}</style></head><body>",
-             "<h1>lgmodels: landing-gear papers reproduced</h1><table>"]
-    parts += [f"<tr><th>{html.escape(k)}</th><td>{v}</td></tr>" for k, v in head.items()]
-    parts.append("</table><h3>Status by kind</h3>" + kinds.to_html(border=0))
-    parts.append("<p>" + " ".join(f"<a href='#paper-{s}'>paper {s}</a>"
-                                  for s in sorted(summary["seed"].unique())) + "</p>")
-    cols = ["item", "quantity", "unit", "paper", "model", "rel_error", "tolerance",
-            "kind", "status", "note"]
-    for seed, df in summary.groupby("seed"):
-        parts.append(f"<h2 id='paper-{seed}'>Paper {seed}</h2>")
-        for nb in sorted((results / seed).glob("*.html")):
-            parts.append(f"<p><a href='{seed}/{nb.name}'>executed notebook: "
-                         f"{html.escape(nb.stem)}</a></p>")
-        parts.append(f"<table class='record' id='record-{seed}'><tr>"
-                     + "".join(f"<th>{c}</th>" for c in cols) + "</tr>")
-        for _, r in df.iterrows():
-            colour = STATUS_COLOURS.get(r["status"], "#fff")
-            cells = "".join(f"<td>{html.escape(_fmt(r[c]))}</td>" for c in cols)
-            parts.append(f"<tr style='background:{colour}'>{cells}</tr>")
-        parts.append("</table>")
-        assumptions = results / seed / "assumptions.csv"
-        if assumptions.exists():
-            parts.append("<h3>Assumptions</h3>"
-                         + pd.read_csv(assumptions).to_html(index=False, border=0))
-        parts.append("<h3>Figures</h3>")
-        parts += [f"<img src='{seed}/{png.name}' alt='{html.escape(png.stem)}'>"
-                  for png in sorted((results / seed).glob("*.png"))]
-    parts.append("</body></html>")
-    return "\n".join(parts)
-
-
-def _fmt(v) -> str:
-    if isinstance(v, float):
-        return "" if v != v else f"{v:.4g}"
-    return str(v)
-
-
-def report(log=print, command: str = "report") -> int:
-    """Write the summary and report from ``results/``; returns a process exit code."""
-    try:
-        csv, page = write_summary()
-    except ReproduceError as exc:
-        print(f"lgmodels {command}: {exc}", file=sys.stderr)
-        return 1
-    log(f"summary: {csv}\nreport:  {page}")
-    return 0
-
-
-def reproduce(papers: list[str], params: dict, log=print) -> int:
-    """Run the chosen notebooks, then write the summary; returns a process exit code."""
-    try:
-        chosen = select(papers, studies())
-        if not chosen:
-            raise ReproduceError(f"no notebooks found in {NOTEBOOKS}")
-        for study in chosen:
-            check_parameters(study, params)
-        for i, study in enumerate(chosen, 1):
-            run_study(study, params, log, position=f"({i}/{len(chosen)}) ")
-    except ReproduceError as exc:
-        print(f"lgmodels reproduce: {exc}", file=sys.stderr)
-        return 1
-    return report(log, command="reproduce")
+    Raises
+    ------
+    KeyboardInterrupt  on Ctrl-C or SIGTERM, after the running notebook's kernel stopped
+    """
+    results = Path(results) if results is not None else paths.results_dir()
+    with _terminate_as_interrupt():
+        try:
+            chosen = select(papers, studies())
+            if not chosen:
+                raise ReproduceError(f"no notebooks found in {paths.notebooks_dir()}")
+            for study in chosen:
+                check_parameters(study, params)
+            for i, study in enumerate(chosen, 1):
+                run_study(study, params, results, log, position=f"({i}/{len(chosen)}) ")
+        except ReproduceError as exc:
+            print(f"lgmodels reproduce: {exc}", file=sys.stderr)
+            return 1
+    return report(results, log=log, command="reproduce")
