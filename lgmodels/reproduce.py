@@ -41,6 +41,8 @@ from lgmodels.report import MANIFEST, report, sha256, write_atomic
 
 #: the notebooks' transitional parameter; the folder is the command's ``--results`` option
 OUTPUT_PARAMETER = "output_dir"
+#: the kernel process's stderr, kept with a failed run only
+KERNEL_LOG = ".kernel-stderr.log"
 #: library versions recorded in each manifest
 LIBRARIES = ("numpy", "scipy", "pandas", "matplotlib", "pymunk", "papermill", "nbclient",
              "ipykernel", "dask", "distributed", "pint")
@@ -172,16 +174,28 @@ def build_manifest(study: Study, params: dict, folder: Path, started: str,
 
 
 # -- running --------------------------------------------------------------------------------
-def _ipc_kernel_manager():
+def _ipc_kernel_manager(started: list, stderr_log: Path):
     """A kernel manager on IPC sockets in a private temporary folder: no TCP ports, hence no
-    ipykernel "running over TCP without encryption" warning, and nothing left in the working
-    directory (the socket files are removed at kernel shutdown)."""
+    ipykernel "running over TCP without encryption" warning. The kernel process's own
+    stderr (its log, and the tracebacks of a kernel stopped mid-cell) goes to
+    ``stderr_log``, not the console; the cells' output is in the notebook as always.
+    Each instance is appended to ``started`` so that an interrupted run can stop its
+    kernel (:func:`_stop_kernels`)."""
     import tempfile
 
     from jupyter_client import AsyncKernelManager
     from traitlets import default
 
     class IPCKernelManager(AsyncKernelManager):
+        def __init__(self, *args, **kwargs):
+            super().__init__(*args, **kwargs)
+            started.append(self)
+
+        async def _async_launch_kernel(self, kernel_cmd, **kw):
+            with open(stderr_log, "ab") as log:
+                kw["stderr"] = log
+                await super()._async_launch_kernel(kernel_cmd, **kw)
+
         @default("transport")
         def _transport_default(self):
             return "ipc"
@@ -191,6 +205,28 @@ def _ipc_kernel_manager():
             return os.path.join(tempfile.gettempdir(), f"lgmodels-kernel-{uuid.uuid4().hex[:8]}")
 
     return IPCKernelManager
+
+
+def _stop_kernels(started: list) -> None:
+    """Kill each kernel's process group (its Dask workers too) and remove its connection and
+    socket files. An interrupt unwinds papermill's event loop before its own clean-up runs,
+    so this is done here, synchronously."""
+    while started:
+        km = started.pop()
+        proc = getattr(getattr(km, "provisioner", None), "process", None)
+        if proc is not None and proc.poll() is None:
+            try:
+                # the kernel leads its own session; SIGKILL, because a kernel stopped
+                # mid-cell by SIGTERM prints its own tracebacks and it holds nothing to save
+                os.killpg(proc.pid, signal.SIGKILL)
+                proc.wait(timeout=5)
+            except (ProcessLookupError, PermissionError, subprocess.TimeoutExpired):
+                pass
+        for cleanup in (km.cleanup_connection_file, km.cleanup_ipc_files):
+            try:
+                cleanup()
+            except OSError:
+                pass
 
 
 def _progress(seed: str) -> dict:
@@ -267,18 +303,21 @@ def run_study(study: Study, params: dict, results: Path | None = None, log=print
     env = {paths.OUTPUT_ENV: str(staging), paths.RESULTS_ENV: str(results.resolve())}
     saved = {k: os.environ.get(k) for k in env}
     os.environ.update(env)   # the kernel inherits the environment
+    kernels: list = []
     try:
         pm.execute_notebook(str(study.path), str(out), parameters=run_params,
                             cwd=str(study.path.parent), progress_bar=_progress(study.seed),
                             kernel_name="python3", log_output=False,
-                            kernel_manager_class=_ipc_kernel_manager())
+                            kernel_manager_class=_ipc_kernel_manager(kernels, staging / KERNEL_LOG))
     except PapermillExecutionError as exc:
+        _stop_kernels(kernels)
         failed = _keep_failed(staging, results, study.seed)
         raise ReproduceError(
             f"{study.path.name} failed in cell {exc.cell_index} (execution count "
             f"{exc.exec_count}): {exc.ename}: {exc.evalue}; results/{study.seed} left as it "
             f"was; the failed run is in {failed}") from None
     except BaseException:
+        _stop_kernels(kernels)
         shutil.rmtree(staging, ignore_errors=True)
         raise
     finally:
@@ -289,6 +328,7 @@ def run_study(study: Study, params: dict, results: Path | None = None, log=print
                 os.environ[k] = v
     try:
         seconds = time.perf_counter() - t0
+        (staging / KERNEL_LOG).unlink(missing_ok=True)
         render_html(out)
         for f in staging.iterdir():
             f.chmod(0o644)

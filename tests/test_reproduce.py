@@ -1,8 +1,51 @@
+"""The reproduce pipeline: staging, swap on success, manifests, refused parameters, interrupts."""
+
+import glob
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
 import nbformat
-import pandas as pd
 import pytest
 
-from lgmodels import cli, reproduce as rp
+from lgmodels import cli, paths, reproduce as rp
+from lgmodels.report import folder_problems, sha256
+
+RECORD = ("item,quantity,unit,paper,model,rel_error,tolerance,tolerance_reason,check,kind,"
+          "status,note\\nT1,q,m,1.0,{model},0,0.1,r,within,predicted,reproduced,\\n")
+
+
+def toy_notebook(path: Path) -> Path:
+    """A notebook that writes a record (model = x) and a marker, sleeps ``wait`` s, fails if
+    ``fail``; it keeps the transitional ``output_dir`` parameter and prints it."""
+    nb = nbformat.v4.new_notebook()
+    params = nbformat.v4.new_code_cell("x = 1.0\nwait = 0.0\nfail = False\n"
+                                       "output_dir = '../results/123'")
+    params.metadata["tags"] = ["parameters"]
+    nb.cells = [params, nbformat.v4.new_code_cell(
+        "import os, pathlib, time\nout = pathlib.Path(os.environ['LGMODELS_OUTPUT_DIR'])\n"
+        f"(out / 'reproduction.csv').write_text('{RECORD}'.format(model=x))\n"
+        "(out / 'assumptions.csv').write_text(f'assumption,value\\\\nx,{x}\\\\n')\n"
+        "(out / 'started').write_text('')"),
+        nbformat.v4.new_code_cell("time.sleep(wait)\nif fail:\n    raise RuntimeError('boom')"),
+        nbformat.v4.new_code_cell("print(output_dir)")]
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
+                                 "language": "python"}
+    nbformat.write(nb, path)
+    return path
+
+
+@pytest.fixture
+def toy(tmp_path):
+    return rp.Study("123", toy_notebook(tmp_path / "123_toy.ipynb"))
+
+
+def snapshot(folder: Path) -> dict:
+    return {p.name: sha256(p) for p in sorted(folder.iterdir())}
 
 
 def test_parse_value():
@@ -30,31 +73,80 @@ def test_cli_reports_unknown_parameter_without_running(capsys):
     assert "bogus" in capsys.readouterr().err
 
 
-def test_summary_and_index_from_records(tmp_path):
-    seed = tmp_path / "123"
-    seed.mkdir()
-    pd.DataFrame([{"item": "Table 1", "quantity": "q", "unit": "m", "paper": 1.0, "model": 1.0,
-                   "rel_error": 0.0, "tolerance": 0.1, "tolerance_reason": "r",
-                   "check": "within", "kind": "predicted", "status": "reproduced",
-                   "note": ""}]).to_csv(seed / "reproduction.csv", index=False)
-    (seed / "fig.png").write_bytes(b"")
-    csv, page = rp.write_summary(tmp_path)
-    assert pd.read_csv(csv)["seed"].astype(str).tolist() == ["123"]
-    text = page.read_text()
-    assert "Paper 123" in text and "fig.png" in text and "reproduced" in text
-    assert not list(tmp_path.glob("*.tmp"))
+def test_output_dir_parameter_is_refused_with_the_option_to_use(capsys, tmp_path):
+    assert cli.main(["reproduce", "004", "-p", "output_dir", str(tmp_path / "x"),
+                     "--results", str(tmp_path / "r")]) == 1
+    err = capsys.readouterr().err
+    assert "-p output_dir" in err and "--results DIR" in err
+    assert not (tmp_path / "x").exists() and not (tmp_path / "r").exists()
 
 
-def test_failing_notebook_names_the_cell(tmp_path, monkeypatch):
-    nb = nbformat.v4.new_notebook()
-    params = nbformat.v4.new_code_cell("x = 1")
-    params.metadata["tags"] = ["parameters"]
-    nb.cells = [params, nbformat.v4.new_code_cell("raise RuntimeError('boom')")]
-    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
-                                 "language": "python"}
-    path = tmp_path / "123_fail.ipynb"
-    nbformat.write(nb, path)
-    monkeypatch.setattr(rp, "RESULTS", tmp_path / "results")
-    study = rp.Study("123", path)
-    with pytest.raises(rp.ReproduceError, match=r"123_fail.ipynb failed in cell .*boom"):
-        rp.run_study(study, {"x": 2}, log=lambda *a: None)
+def test_run_is_staged_swapped_in_and_carries_a_manifest(toy, tmp_path, capsys):
+    results = tmp_path / "results"
+    executed = rp.run_study(toy, {"x": 2.0}, results, log=lambda *a: None)
+    folder = results / "123"
+    assert executed == folder / "123_toy.ipynb"
+    assert sorted(p.name for p in results.iterdir()) == ["123"]      # no staging left
+    manifest = json.loads((folder / "manifest.json").read_text())
+    assert manifest["parameters"] == {"x": 2.0}
+    assert set(manifest["code"]) == {"commit", "dirty"}
+    assert "notebooks/123_toy.ipynb" in manifest["inputs"]
+    assert "lgmodels (package source)" in manifest["inputs"]
+    assert manifest["libraries"]["pint"] and manifest["time"]
+    assert folder_problems(folder) == []
+    assert {oct(p.stat().st_mode & 0o777) for p in folder.iterdir()} == {"0o644"}
+    # the transitional output_dir parameter was pointed at the staging folder too
+    out = [o for c in nbformat.read(executed, 4).cells if c.cell_type == "code"
+           for o in c.get("outputs", []) if o.get("name") == "stdout"]
+    assert ".123.staging-" in out[-1]["text"]
+    assert "cells" in capsys.readouterr().err                         # per-cell progress
+
+
+def test_failed_run_leaves_the_previous_generation_whole(toy, tmp_path):
+    results = tmp_path / "results"
+    rp.run_study(toy, {"x": 2.0}, results, log=lambda *a: None)
+    before = snapshot(results / "123")
+    with pytest.raises(rp.ReproduceError, match=r"123_toy.ipynb failed in cell .*boom.*left"):
+        rp.run_study(toy, {"x": 3.0, "fail": True}, results, log=lambda *a: None)
+    assert snapshot(results / "123") == before
+    assert (results / ".failed" / "123" / "123_toy.ipynb").exists()
+    assert folder_problems(results / "123") == []
+
+
+def test_kernel_uses_ipc_so_no_tcp_warning(tmp_path):
+    km = rp._ipc_kernel_manager([], tmp_path / "log")()
+    assert km.transport == "ipc" and os.path.isabs(km.ip)
+
+
+DRIVER = """
+import sys
+from pathlib import Path
+from lgmodels import cli, reproduce as rp
+rp.studies = lambda notebooks=None: [rp.Study('123', Path(sys.argv[1]))]
+sys.exit(cli.main(['reproduce', '123', '-p', 'x', '5.0', '-p', 'wait', '60.0',
+                   '--results', sys.argv[2]]))
+"""
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+def test_interrupt_prints_one_line_stops_its_kernel_and_keeps_the_old_results(
+        toy, tmp_path, sig):
+    results = tmp_path / "results"
+    rp.run_study(toy, {"x": 2.0}, results, log=lambda *a: None)
+    before = snapshot(results / "123")
+    leftovers = set(glob.glob("/tmp/lgmodels-kernel-*"))
+    proc = subprocess.Popen([sys.executable, "-c", DRIVER, str(toy.path), str(results)],
+                            stderr=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
+                            env={**os.environ, "PYTHONPATH": str(paths.ROOT)})
+    deadline = time.monotonic() + 60
+    while not list(results.glob(".123.staging-*/started")) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert list(results.glob(".123.staging-*/started")), "the notebook never started"
+    staging = next(results.glob(".123.staging-*"))
+    proc.send_signal(sig)
+    _, err = proc.communicate(timeout=60)
+    lines = [l for l in err.replace("\r", "\n").splitlines() if l.strip() and "cells" not in l]
+    assert proc.returncode == 130 and lines == ["lgmodels reproduce: interrupted"]
+    assert snapshot(results / "123") == before and not staging.exists()
+    assert set(glob.glob("/tmp/lgmodels-kernel-*")) <= leftovers      # sockets removed
+    assert not (results / "summary.csv").exists()                     # no summary rebuilt
