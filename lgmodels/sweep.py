@@ -3,9 +3,11 @@
 Designs are pandas tables with one row per run (``run`` id plus one column per
 input). :func:`run_sweep` maps a model function over them on a
 ``dask.distributed`` cluster: an embedded local cluster by default, or the
-scheduler at ``scheduler`` / ``$LGMODELS_DASK_SCHEDULER``. A run that raises,
-or returns a non-finite output, is recorded with its error and the sweep goes
-on. Results come back sorted by run id, so a re-run of the same seeded design
+scheduler at ``scheduler`` / ``$LGMODELS_DASK_SCHEDULER``, or in this process
+(``scheduler="synchronous"``, for small sweeps where a cluster's start would
+dominate). A run that raises, returns a non-finite output, kills its worker or
+overruns its timeout is recorded with its status and reason, and the sweep
+goes on. Results come back sorted by run id, so a re-run of the same seeded design
 gives the same table.
 """
 
@@ -14,6 +16,7 @@ from __future__ import annotations
 import itertools
 import math
 import os
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -105,7 +108,7 @@ class SweepResult:
 
     @property
     def failed(self) -> pd.DataFrame:
-        """Rows whose run raised or gave a non-finite output."""
+        """Rows whose run raised, gave a non-finite output, was killed or timed out."""
         return self.table[self.table["status"] != "ok"]
 
     def save(self, path) -> Path:
@@ -120,62 +123,234 @@ class SweepResult:
         return path
 
 
+#: seconds to wait for a scheduler at an address before giving up (an address that points at
+#: something else, an HTTP server say, would otherwise hang)
+CONNECT_TIMEOUT = 10.0
+#: a single run whose worker dies this many times is recorded as killed: a worker also dies
+#: under a neighbour's run, so the second attempt runs alone on the cluster
+KILL_ATTEMPTS = 2
+GUARD_HINT = ("a script that starts a local cluster must call run_sweep under "
+              "'if __name__ == \"__main__\":' (the worker processes re-import the script), "
+              "or use scheduler='synchronous'")
+
+
+class SweepSetupError(RuntimeError):
+    """The sweep could not reach or start its cluster (the message says what to do)."""
+
+
+def _killed(exc) -> dict:
+    return {"status": "killed", "error": f"the worker running this run died ({type(exc).__name__}:"
+            f" {exc}); an out-of-memory kill or a crash in native code does this"}
+
+
+def _timed_out(seconds: float) -> dict:
+    return {"status": "timeout", "error": f"timed out after {seconds:g} s (timeout = "
+            f"{seconds:g} s per run); its worker was restarted"}
+
+
+def _connect(address: str, connect_timeout: float):
+    from dask.distributed import Client
+
+    try:
+        return Client(address, timeout=connect_timeout)
+    except (OSError, TimeoutError) as exc:
+        raise SweepSetupError(
+            f"no Dask scheduler answered at {address!r} within {connect_timeout:g} s "
+            f"({type(exc).__name__}: {exc}); check the address (tcp://host:8786) or "
+            f"${SCHEDULER_ENV}") from None
+
+
+def _local_client(n_workers: int | None):
+    import multiprocessing
+
+    import dask
+    from dask.distributed import Client, LocalCluster
+
+    if multiprocessing.parent_process() is not None and \
+            getattr(sys.modules.get("__main__"), "__name__", "") == "__mp_main__":
+        # we are a worker process re-importing a script that calls run_sweep at top level
+        raise SweepSetupError(f"run_sweep called while a worker process imports the script: "
+                              f"{GUARD_HINT}")
+    try:
+        # the sweep isolates a run that kills its worker itself (see KILL_ATTEMPTS), so the
+        # scheduler should not re-run it on further workers first
+        with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
+            # dashboard_address=None still binds the scheduler's HTTP server to 8787 (and
+            # fails, warnings being errors, when another cluster holds it): any free port
+            cluster = LocalCluster(n_workers=n_workers or os.cpu_count(), threads_per_worker=1,
+                                   processes=True, dashboard_address=":0")
+    except Exception as exc:  # noqa: BLE001 - every start failure gets the same advice
+        raise SweepSetupError(f"the local Dask cluster did not start ({type(exc).__name__}: "
+                              f"{exc}); {GUARD_HINT}") from None
+    return Client(cluster), cluster
+
+
+def _run_synchronous(model, inputs: list[dict], progress: bool) -> list[dict]:
+    from tqdm.auto import tqdm
+
+    return [_call(model, x) for x in tqdm(inputs, disable=not progress, desc="sweep", unit="run")]
+
+
+def _run_on_cluster(client, model, inputs: list[dict], batch_size: int, timeout: float | None,
+                    progress: bool) -> list[dict]:
+    """Every run's output; a batch whose worker dies or that overruns is re-run one run at a
+    time, so only the run that kills its worker or hangs is recorded as failed."""
+    import collections
+    import time
+
+    from dask.distributed import wait
+    from tqdm.auto import tqdm
+
+    outputs: list = [None] * len(inputs)
+    queue = collections.deque((list(range(i, min(i + batch_size, len(inputs)))), 1)
+                              for i in range(0, len(inputs), batch_size))
+    deaths = collections.Counter()
+    flying: dict = {}
+    bar = tqdm(total=len(inputs), disable=not progress, desc="sweep", unit="run")
+
+    def capacity() -> int:
+        # with a per-run timeout only as many batches fly as there are threads, so a batch's
+        # clock starts when it starts running
+        if timeout is None:
+            return len(inputs)
+        info = client.scheduler_info(n_workers=-1)["workers"]
+        return max(sum(w.get("nthreads", 1) for w in info.values()), 1)
+
+    def split(runs: list[int]) -> None:
+        queue.extendleft([([i], 1) for i in reversed(runs)])
+
+    def finish(runs: list[int], outs: list[dict]) -> None:
+        for i, out in zip(runs, outs):
+            outputs[i] = out
+        bar.update(len(runs))
+
+    suspects = collections.deque()   # single runs whose worker died: re-run each alone
+
+    def submit(runs: list[int]) -> None:
+        fut = client.submit(_run_batch, model, [inputs[i] for i in runs], pure=False)
+        flying[fut] = (runs, time.monotonic())
+
+    try:
+        while queue or flying or suspects:
+            if suspects and not flying:
+                # alone on the cluster, a run that dies again is the one that kills its worker
+                submit(suspects.popleft())
+            room = capacity() - len(flying)
+            while queue and room > 0 and not suspects:
+                submit(queue.popleft()[0])
+                room -= 1
+            try:
+                done, _ = wait(list(flying), timeout=0.5 if timeout is not None else None,
+                               return_when="FIRST_COMPLETED")
+            except TimeoutError:   # nothing finished in this poll: check the clocks
+                done = set()
+            for fut in done:
+                runs, _ = flying.pop(fut)
+                try:
+                    finish(runs, fut.result())
+                except Exception as exc:  # noqa: BLE001 - KilledWorker, lost connection...
+                    if len(runs) > 1:
+                        split(runs)
+                        continue
+                    deaths[runs[0]] += 1
+                    if deaths[runs[0]] >= KILL_ATTEMPTS:
+                        finish(runs, [_killed(exc)])
+                    else:
+                        suspects.append(runs)
+            if timeout is None:
+                continue
+            now = time.monotonic()
+            late = [f for f, (runs, t0) in flying.items() if now - t0 > timeout * len(runs)]
+            if late:
+                where = client.processing()
+                busy = [w for w, keys in where.items() if any(f.key in keys for f in late)]
+                for fut in late:
+                    runs, _ = flying.pop(fut)
+                    fut.cancel()
+                    if len(runs) > 1:
+                        split(runs)
+                    else:
+                        finish(runs, [_timed_out(timeout)])
+                if busy:
+                    # a hung run cannot be stopped inside its worker: restart the worker
+                    client.restart_workers(busy, raise_for_error=False)
+    finally:
+        bar.close()
+        for fut in flying:
+            fut.cancel()
+    return outputs
+
+
 def run_sweep(model, design: pd.DataFrame, *, scheduler: str | None = None,
               n_workers: int | None = None, max_runs: int = MAX_RUNS,
               confirm: bool = False, progress: bool = True,
-              batch_size: int = 25) -> SweepResult:
-    """Run ``model(**inputs)`` for every row of ``design`` on a Dask cluster.
+              batch_size: int = 25, timeout: float | None = None,
+              connect_timeout: float = CONNECT_TIMEOUT) -> SweepResult:
+    """Run ``model(**inputs)`` for every row of ``design`` on a Dask cluster, or in-process.
+
+    Which scheduler: ``"synchronous"`` runs in this process, one run after another, with no
+    cluster to start (about 2.5 s here): use it for small sweeps inside a notebook, where the
+    start would dominate, and for debugging (tracebacks and breakpoints work). It offers no
+    per-run timeout and no protection from a run that crashes the interpreter. Otherwise the
+    runs go to the scheduler at ``scheduler`` / ``$LGMODELS_DASK_SCHEDULER``, else to an
+    embedded local cluster of ``n_workers`` processes: use it for sweeps longer than a few
+    seconds. A script that starts the local cluster must call ``run_sweep`` under
+    ``if __name__ == "__main__":`` (the workers re-import the script); without it the
+    error says so.
+
+    Failures never stop the sweep: a run that raises or returns a non-finite output has
+    ``status`` ``"error"``; one whose worker dies (an out-of-memory kill) ``"killed"``; one
+    that overruns ``timeout`` ``"timeout"`` (its worker is restarted). Each has its reason
+    in ``error``, and every other run comes back.
 
     Parameters
     ----------
     model : callable  top-level (picklable) function returning a dict of outputs
     design : DataFrame  with a ``run`` column and one column per model argument
-    scheduler : str  address of a running scheduler; default ``$LGMODELS_DASK_SCHEDULER``,
-                else an embedded local cluster of ``n_workers`` processes (default: the cores)
+    scheduler : str  ``"synchronous"``, or the address of a running scheduler; default
+                ``$LGMODELS_DASK_SCHEDULER``, else an embedded local cluster
+    n_workers : int  local cluster size (default: the cores)
     max_runs, confirm : a design larger than ``max_runs`` needs ``confirm=True``
     progress : show a progress bar; batch_size : runs per Dask task
+    timeout : float [s]  per run (default none); connect_timeout : float [s]  to reach a
+              scheduler at an address
 
     Returns
     -------
     SweepResult
+
+    Raises
+    ------
+    SweepSetupError  when no scheduler answers at the address, or the local cluster does not
+                     start (with the ``__main__`` guard advice)
     """
     import time
-
-    from dask.distributed import Client, LocalCluster, as_completed
-    from tqdm.auto import tqdm
 
     if "run" not in design.columns:
         raise ValueError("design needs a 'run' column (use the design functions)")
     if len(design) > max_runs and not confirm:
         raise ValueError(f"design has {len(design)} runs, more than max_runs = {max_runs}: "
                          "pass confirm=True to run it")
+    if timeout is not None and not (timeout > 0 and math.isfinite(timeout)):
+        raise ValueError(f"timeout = {timeout!r} [s] must be > 0")
+    if int(batch_size) != batch_size or batch_size < 1:
+        raise ValueError(f"batch_size = {batch_size!r} [-] must be a whole number >= 1")
     inputs = design.drop(columns=["run", "varied"], errors="ignore").to_dict("records")
-    batches = [list(range(i, min(i + batch_size, len(inputs))))
-               for i in range(0, len(inputs), batch_size)]
     address = scheduler or os.environ.get(SCHEDULER_ENV)
     t0 = time.perf_counter()
-    cluster = None
-    if address:
-        client = Client(address)
+    if address == "synchronous":
+        outputs = _run_synchronous(model, inputs, progress)
+        workers = 0
     else:
-        cluster = LocalCluster(n_workers=n_workers or os.cpu_count(), threads_per_worker=1,
-                               processes=True, dashboard_address=None)
-        client = Client(cluster)
-    try:
-        workers = len(client.scheduler_info(n_workers=-1)["workers"])
-        futures = {client.submit(_run_batch, model, [inputs[i] for i in b], pure=False): b
-                   for b in batches}
-        outputs = [None] * len(inputs)
-        bar = tqdm(total=len(inputs), disable=not progress, desc="sweep", unit="run")
-        for fut in as_completed(futures):
-            for i, out in zip(futures[fut], fut.result()):
-                outputs[i] = out
-            bar.update(len(futures[fut]))
-        bar.close()
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+        client, cluster = (_connect(address, connect_timeout), None) if address \
+            else _local_client(n_workers)
+        try:
+            workers = len(client.scheduler_info(n_workers=-1)["workers"])
+            outputs = _run_on_cluster(client, model, inputs, int(batch_size), timeout, progress)
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
     table = pd.concat([design.reset_index(drop=True), pd.DataFrame(outputs)], axis=1)
     return SweepResult(table, workers, time.perf_counter() - t0)
 

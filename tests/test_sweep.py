@@ -1,4 +1,5 @@
 import math
+import time
 
 import pandas as pd
 import pytest
@@ -62,8 +63,92 @@ def test_scheduler_address_from_the_environment(monkeypatch):
     from dask.distributed import LocalCluster
 
     with LocalCluster(n_workers=1, threads_per_worker=1, processes=False,
-                      dashboard_address=None) as cluster:
+                      dashboard_address=":0") as cluster:
         monkeypatch.setenv(sweep.SCHEDULER_ENV, cluster.scheduler_address)
         res = sweep.run_sweep(model, sweep.full_factorial({"a": [1.0], "b": [2.0]}),
                               progress=False)
         assert res.workers == 1 and list(res.table["y"]) == [2.0]
+
+
+def fragile(a, b):
+    """Kills its worker process for a == 13 (as an out-of-memory kill would), hangs for a == 7."""
+    import os
+    import time
+
+    if a == 13:
+        os._exit(1)
+    if a == 7:
+        time.sleep(600)
+    return {"y": a * b}
+
+
+def test_a_run_that_kills_its_worker_is_recorded_and_the_others_come_back():
+    design = sweep.full_factorial({"a": [1.0, 2.0, 13.0, 3.0], "b": [2.0]})
+    res = sweep.run_sweep(fragile, design, n_workers=2, progress=False, batch_size=2)
+    t = res.table.set_index("a")
+    assert t.loc[13.0, "status"] == "killed" and "worker running this run died" in t.loc[13.0, "error"]
+    assert list(res.ok["y"]) == [2.0, 4.0, 6.0]
+
+
+def test_a_run_that_overruns_its_timeout_is_recorded_and_the_others_come_back():
+    design = sweep.full_factorial({"a": [1.0, 7.0, 2.0, 3.0], "b": [2.0]})
+    t0 = time.monotonic()
+    res = sweep.run_sweep(fragile, design, n_workers=2, progress=False, batch_size=1,
+                          timeout=1.5)
+    assert time.monotonic() - t0 < 200   # not the 600 s of the hung run (under load)
+    t = res.table.set_index("a")
+    assert t.loc[7.0, "status"] == "timeout" and "timed out after 1.5 s" in t.loc[7.0, "error"]
+    assert list(res.ok["y"]) == [2.0, 4.0, 6.0]
+
+
+def test_a_scheduler_address_that_is_no_scheduler_fails_clearly_and_quickly():
+    import http.server
+    import threading
+
+    server = http.server.HTTPServer(("127.0.0.1", 0), http.server.BaseHTTPRequestHandler)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    try:
+        t0 = time.monotonic()
+        with pytest.raises(sweep.SweepSetupError, match="no Dask scheduler answered at"):
+            sweep.run_sweep(model, sweep.full_factorial({"a": [1.0], "b": [2.0]}),
+                            scheduler=f"tcp://127.0.0.1:{server.server_port}",
+                            connect_timeout=2, progress=False)
+        assert time.monotonic() - t0 < 15
+    finally:
+        server.shutdown()
+
+
+def test_synchronous_scheduler_runs_in_process_with_the_same_table():
+    design = sweep.full_factorial({"a": [-1.0, 1.0, 2.0], "b": [3.0, 10.0]})
+    res = sweep.run_sweep(model, design, scheduler="synchronous", progress=False)
+    assert res.workers == 0 and list(res.ok["y"]) == [3.0, 6.0]
+    assert (res.table.loc[res.table["a"] < 0, "status"] == "error").all()
+
+
+GUARDLESS = """
+import pathlib, sys
+sys.path.insert(0, {tests!r})
+from lgmodels import sweep
+from test_sweep import model
+res = sweep.run_sweep(model, sweep.full_factorial({{"a": [1.0], "b": [2.0]}}), n_workers=1,
+                      progress=False)
+print("ran", list(res.table["y"]))
+"""
+
+
+def test_a_script_without_the_main_guard_is_told_about_it(tmp_path):
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    script = tmp_path / "no_guard.py"
+    script.write_text(GUARDLESS.format(tests=str(Path(__file__).parent)))
+    root = Path(sweep.__file__).resolve().parents[1]
+    proc = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
+                          timeout=120, env={**os.environ, "PYTHONPATH": str(root)})
+    if proc.returncode == 0:
+        # the fork start method re-imports nothing: the script works as it is
+        assert "ran [2.0]" in proc.stdout
+    else:
+        assert 'if __name__ == "__main__":' in proc.stderr, proc.stderr[-3000:]
