@@ -25,7 +25,8 @@ test: $(STAMP) browser
 	$(PY) -m pytest tests
 	$(PY) -m pytest --nbval-lax -p no:cacheprovider notebooks
 	$(MAKE) reproduce
-	LGMODELS_REPORT=results/index.html $(PY) -m pytest -p no:cacheprovider tests/test_report_browser.py
+	LGMODELS_REPORT=results/index.html LGMODELS_RECORD_CHECK=1 $(PY) -m pytest -p no:cacheprovider \
+	  tests/test_report_browser.py tests/test_readme_record.py
 
 ## Debian's headless Chromium for the report test (skipped, with its reason, if unavailable)
 browser:

@@ -52,8 +52,15 @@ class ReportError(RuntimeError):
 # -- reading --------------------------------------------------------------------------------
 def read_record(csv: Path) -> pd.DataFrame:
     """One reproduction record with every DESIGN.md column (missing ones empty)."""
-    df = pd.read_csv(csv, dtype={"item": str, "row_id": str, "duplicate_of": str,
-                                 "deciding_assumption": str, "note": str})
+    return read_record_frame(pd.read_csv(csv, dtype={
+        "item": str, "row_id": str, "duplicate_of": str, "deciding_assumption": str,
+        "note": str}))
+
+
+def read_record_frame(rows) -> pd.DataFrame:
+    """A record (DataFrame or list of row dicts) with every DESIGN.md column, numbers as
+    floats and missing text as empty strings."""
+    df = pd.DataFrame(rows).copy()
     for col in RECORD_COLUMNS:
         if col not in df.columns:
             df[col] = math.nan if col in NUMERIC else ""

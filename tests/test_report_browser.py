@@ -15,11 +15,11 @@ import matplotlib.pyplot as plt
 import pandas as pd
 import pytest
 
-from lgmodels import reproduce as rp
+from lgmodels import report as rpt
 
 BROWSER = next((shutil.which(b) for b in ("chromium", "chromium-browser", "google-chrome")
                 if shutil.which(b)), None)
-FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+FLAGS = ["--headless", "--window-size=1600,1200", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
          "--disable-background-networking", "--disable-component-update", "--disable-sync",
          "--allow-file-access-from-files", "--virtual-time-budget=3000"]
 
@@ -34,11 +34,13 @@ def small_report(folder: Path) -> Path:
                    "rel_error": 0.5, "tolerance": 0.1, "tolerance_reason": "r",
                    "check": "within", "kind": "calibrated", "status": "differs", "note": ""}]
                  ).to_csv(seed / "reproduction.csv", index=False)
-    fig, ax = plt.subplots()
-    ax.plot([0, 1], [0, 1])
-    fig.savefig(seed / "figure.png")
+    # a multi-panel figure as the notebooks save them (1100 px wide)
+    fig, axes = plt.subplots(2, 2, figsize=(10, 7))
+    for ax in axes.ravel():
+        ax.plot([0, 1], [0, 1])
+    fig.savefig(seed / "fig5_7_adjustment_drop.png", dpi=110)
     plt.close(fig)
-    return rp.write_summary(folder)[1]
+    return rpt.write_summary(folder)[1]
 
 
 def run_browser(*args, user_dir):
@@ -61,7 +63,16 @@ def test_report_renders_with_every_image_and_table(tmp_path):
     rows = dict(item.split(":") for item in data["rows"].split(","))
     for seed, n in summary.groupby("seed").size().items():
         assert int(rows[f"record-{seed}"]) == n
+    # the columns that make a row's verdict readable are on the page
+    columns = data["columns"].split("|")
+    for col in ("paper", "model", "model_low", "model_high", "tolerance", "check",
+                "tolerance_reason", "status", "deciding_assumption", "range"):
+        assert col in columns, columns
+    # figures are legible: shown at their own width up to the page's (not shrunk to 560 px)
+    for pair in data["figure-widths"].split(","):
+        shown, natural = (int(v) for v in pair.split("/"))
+        assert shown >= min(natural, 1100) - 2, data["figure-widths"]
     shot = page.parent / "report_screenshot.png"
-    run_browser(f"--screenshot={shot}", "--window-size=1280,2400", page.resolve().as_uri(),
+    run_browser(f"--screenshot={shot}", "--window-size=1600,2400", page.resolve().as_uri(),
                 user_dir=tmp_path / "profile2")
     assert shot.exists() and shot.stat().st_size > 10_000
