@@ -37,9 +37,9 @@ STATUSES = ("reproduced", "depends", "differs", "not reproducible")
 STATUS_COLOURS = {"reproduced": "#d4f4d4", "depends": "#fff4b3", "differs": "#ffe0b3",
                   "not reproducible": "#f4d4d4"}
 #: the columns of each paper's table in the report (the range bar is drawn beside them)
-SHOWN = ["item", "quantity", "unit", "paper", "model", "model_low", "model_high", "rel_error",
-         "tolerance", "check", "tolerance_reason", "kind", "status", "deciding_assumption",
-         "null_model", "discriminating", "duplicate_of", "note"]
+SHOWN = ["item", "quantity", "unit", "paper", "model", "model_low", "model_high", "range",
+         "rel_error", "tolerance", "check", "tolerance_reason", "kind", "status",
+         "deciding_assumption", "null_model", "discriminating", "duplicate_of", "note"]
 MANIFEST = "manifest.json"
 README_BEGIN, README_END = "<!-- record:begin -->", "<!-- record:end -->"
 FILE_MODE = 0o644
@@ -179,7 +179,7 @@ def tolerance_band(row) -> tuple[float, float] | None:
     return paper - allowed, paper + allowed
 
 
-def range_bar(row, width: int = 220, height: int = 22) -> str:
+def range_bar(row, width: int = 160, height: int = 22) -> str:
     """Inline SVG: the tolerance band (green), the model range (bar), the model point (dot),
     the paper value (black tick). Empty when the row has no model value."""
     model, paper = row["model"], row["paper"]
@@ -259,7 +259,7 @@ window.addEventListener('load', function () {
 STYLE = """<style>
 body{font-family:sans-serif;margin:2em;max-width:1500px}
 table{border-collapse:collapse;font-size:13px;margin:6px 0}
-td,th{border:1px solid #bbb;padding:3px 6px;vertical-align:top}
+td,th{border:1px solid #bbb;padding:3px 6px;vertical-align:top;max-width:18em}
 figure{margin:12px 0}
 figure img{max-width:100%;height:auto;border:1px solid #ddd}
 figcaption{font-size:14px;color:#333}
@@ -270,7 +270,7 @@ figcaption{font-size:14px;color:#333}
 
 def manifest_html(manifest: dict | None) -> str:
     if manifest is None:
-        return "<p class='flag'>No manifest: this folder was not written by lgmodels reproduce.</p>"
+        return ""   # flagged with the folder's problems
     code = manifest.get("code", {})
     rows = [("run", manifest.get("time", "")),
             ("code", f"git {code.get('commit', '?')}" + (" (uncommitted changes)"
@@ -318,11 +318,12 @@ def index_html(summary: pd.DataFrame, results: Path, problems: dict | None = Non
             parts.append(f"<p><a href='{seed}/{nb.name}'>executed notebook: "
                          f"{html.escape(nb.stem)}</a></p>")
         parts.append(f"<table class='record' id='record-{seed}'><tr>"
-                     + "".join(f"<th>{c}</th>" for c in SHOWN) + "<th>range</th></tr>")
+                     + "".join(f"<th>{c}</th>" for c in SHOWN) + "</tr>")
         for _, r in df.iterrows():
             colour = STATUS_COLOURS.get(r["status"], "#fff")
-            cells = "".join(f"<td>{html.escape(fmt(r[c]))}</td>" for c in SHOWN)
-            parts.append(f"<tr style='background:{colour}'>{cells}<td>{range_bar(r)}</td></tr>")
+            cells = "".join(f"<td>{range_bar(r)}</td>" if c == "range"
+                            else f"<td>{html.escape(fmt(r[c]))}</td>" for c in SHOWN)
+            parts.append(f"<tr style='background:{colour}'>{cells}</tr>")
         parts.append("</table>")
         assumptions = folder / "assumptions.csv"
         if assumptions.exists():

@@ -111,6 +111,9 @@ def test_failed_run_leaves_the_previous_generation_whole(toy, tmp_path):
     assert snapshot(results / "123") == before
     assert (results / ".failed" / "123" / "123_toy.ipynb").exists()
     assert folder_problems(results / "123") == []
+    # the kernel's own log, kept with the failed run, has no TCP-without-encryption warning
+    log = (results / ".failed" / "123" / rp.KERNEL_LOG).read_text()
+    assert "without encryption" not in log
 
 
 def test_kernel_uses_ipc_so_no_tcp_warning(tmp_path):

@@ -147,8 +147,6 @@ def test_a_script_without_the_main_guard_is_told_about_it(tmp_path):
     root = Path(sweep.__file__).resolve().parents[1]
     proc = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
                           timeout=120, env={**os.environ, "PYTHONPATH": str(root)})
-    if proc.returncode == 0:
-        # the fork start method re-imports nothing: the script works as it is
-        assert "ran [2.0]" in proc.stdout
-    else:
-        assert 'if __name__ == "__main__":' in proc.stderr, proc.stderr[-3000:]
+    # dask's workers start by spawning, which re-imports the script
+    assert proc.returncode != 0 and "ran" not in proc.stdout
+    assert 'if __name__ == "__main__":' in proc.stderr, proc.stderr[-3000:]
