@@ -230,6 +230,8 @@ def _run_on_cluster(client, model, inputs: list[dict], batch_size: int, timeout:
         fut = client.submit(_run_batch, model, [inputs[i] for i in runs], pure=False)
         flying[fut] = (runs, time.monotonic())
 
+    if timeout is not None:
+        _warm(client, model)
     try:
         while queue or flying or suspects:
             if suspects and not flying:
@@ -274,6 +276,7 @@ def _run_on_cluster(client, model, inputs: list[dict], batch_size: int, timeout:
                 if busy:
                     # a hung run cannot be stopped inside its worker: restart the worker
                     client.restart_workers(busy, raise_for_error=False)
+                    _warm(client, model)
     finally:
         bar.close()
         for fut in flying:
@@ -353,6 +356,16 @@ def run_sweep(model, design: pd.DataFrame, *, scheduler: str | None = None,
                 cluster.close()
     table = pd.concat([design.reset_index(drop=True), pd.DataFrame(outputs)], axis=1)
     return SweepResult(table, workers, time.perf_counter() - t0)
+
+
+def _loaded(model) -> None:
+    """Nothing: receiving ``model`` makes a worker import its module."""
+
+
+def _warm(client, model) -> None:
+    """Have every worker import the model's module before any run's clock starts (a fresh
+    worker's first import can take seconds under load and is no part of a run's time)."""
+    client.run(_loaded, model)
 
 
 def _run_batch(model, batch: list[dict]) -> list[dict]:

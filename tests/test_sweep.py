@@ -94,10 +94,10 @@ def test_a_run_that_overruns_its_timeout_is_recorded_and_the_others_come_back():
     design = sweep.full_factorial({"a": [1.0, 7.0, 2.0, 3.0], "b": [2.0]})
     t0 = time.monotonic()
     res = sweep.run_sweep(fragile, design, n_workers=2, progress=False, batch_size=1,
-                          timeout=1.5)
+                          timeout=4.0)
     assert time.monotonic() - t0 < 200   # not the 600 s of the hung run (under load)
     t = res.table.set_index("a")
-    assert t.loc[7.0, "status"] == "timeout" and "timed out after 1.5 s" in t.loc[7.0, "error"]
+    assert t.loc[7.0, "status"] == "timeout" and "timed out after 4 s" in t.loc[7.0, "error"]
     assert list(res.ok["y"]) == [2.0, 4.0, 6.0]
 
 
