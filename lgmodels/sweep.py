@@ -148,9 +148,51 @@ def _timed_out(seconds: float) -> dict:
             f"{seconds:g} s per run); its worker was restarted"}
 
 
+def _ask_identity(address: str, seconds: float):
+    """The scheduler's ``identity`` reply, or the exception; bounded by ``seconds`` in all.
+
+    ``Client(address, timeout=...)`` does not bound the handshake: an address that accepts
+    the connection but speaks another protocol (an HTTP server) hangs it. This asks in a
+    thread of its own (it has its own event loop, so it works inside a notebook's kernel).
+    """
+    import asyncio
+    import threading
+
+    from distributed.comm import connect
+
+    async def ask():
+        comm = await connect(address, timeout=seconds)
+        try:
+            await comm.write({"op": "identity", "reply": True})
+            return await comm.read()
+        finally:
+            comm.abort()
+
+    answer: list = []
+
+    def target():
+        try:
+            answer.append(asyncio.run(asyncio.wait_for(ask(), seconds)))
+        except BaseException as exc:  # noqa: BLE001 - handed to the caller
+            answer.append(exc)
+
+    thread = threading.Thread(target=target, daemon=True, name="lgmodels-scheduler-probe")
+    thread.start()
+    thread.join(seconds + 2.0)
+    return answer[0] if answer else TimeoutError(f"no answer in {seconds:g} s")
+
+
 def _connect(address: str, connect_timeout: float):
     from dask.distributed import Client
 
+    reply = _ask_identity(address, connect_timeout)
+    if isinstance(reply, BaseException) or not isinstance(reply, dict) \
+            or reply.get("type") != "Scheduler":
+        why = (f"{type(reply).__name__}" + (f": {reply}" if str(reply) else ", no answer")
+               if isinstance(reply, BaseException) else "it answered, but not as a scheduler")
+        raise SweepSetupError(
+            f"no Dask scheduler answered at {address!r} within {connect_timeout:g} s ({why}); "
+            f"check the address (tcp://host:8786) or ${SCHEDULER_ENV}")
     try:
         return Client(address, timeout=connect_timeout)
     except (OSError, TimeoutError) as exc:

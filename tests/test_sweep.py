@@ -105,7 +105,9 @@ def test_a_scheduler_address_that_is_no_scheduler_fails_clearly_and_quickly():
     import http.server
     import threading
 
-    server = http.server.HTTPServer(("127.0.0.1", 0), http.server.BaseHTTPRequestHandler)
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0),
+                                             http.server.BaseHTTPRequestHandler)
+    server.daemon_threads = True
     threading.Thread(target=server.serve_forever, daemon=True).start()
     try:
         t0 = time.monotonic()
@@ -116,6 +118,7 @@ def test_a_scheduler_address_that_is_no_scheduler_fails_clearly_and_quickly():
         assert time.monotonic() - t0 < 15
     finally:
         server.shutdown()
+        server.server_close()
 
 
 def test_synchronous_scheduler_runs_in_process_with_the_same_table():
