@@ -90,3 +90,16 @@ def test_ranges_are_checked():
         Range(0.0, 1.0, " ")
     table = Toy().table()
     assert list(table.columns) == ["assumption", "value", "low", "high", "source", "reason"]
+
+
+def test_evaluate_runs_every_scenario_through_the_sweep():
+    from lgmodels.robust import evaluate
+
+    robust = evaluate(toy_build, Toy(), lhs=6, seed=2, scheduler="synchronous")
+    assert len(robust.scenarios) == 4 + 6 and (robust.scenarios["status"] == "ok").all()
+    near = robust.record.row("near")
+    # the hypercube samples a inside [0.5, 1.5], so the range is within the one-at-a-time ends
+    assert near["model_low"] == pytest.approx(5.0) and near["model_high"] == pytest.approx(15.0)
+    assert near["status"] == "depends"
+    table = robust.tornado("near")
+    assert list(table["assumption"]) == ["a", "b"] and table["span"].iloc[0] == pytest.approx(10.0)
