@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -11,7 +12,45 @@ from scipy.optimize import brentq
 from lgmodels.laws import gas
 from lgmodels.validation import require_in_range, require_positive
 
-__all__ = ["GasSpring", "TwoStageGasSpring", "gas_force_curve"]
+__all__ = ["GasSpring", "TwoStageGasSpring", "gas_force_curve", "gas_pressures_scalar",
+           "gas_energy_scalar"]
+
+#: ``kernel_params()`` of a gas spring: ``(p_low0 [Pa], v_low0 [m^3], p_high0 [Pa],
+#: v_high0 [m^3], area [m^2], n [-], v_e [m^3], two_stage [0/1])``; a single chamber is a
+#: low chamber whose second stage never engages (``v_e = -inf``).
+GAS_PARAMS = 8
+
+
+def gas_pressures_scalar(stroke, p_low0, v_low0, p_high0, v_high0, area, n, v_e, two_stage):
+    """``(p_low, p_high)`` [Pa] of a gas spring at ``stroke`` [m], on floats.
+
+    The branch of :func:`lgmodels.laws.gas.two_stage_pressures` taken with an
+    ``if`` (a single chamber: ``v_e = -inf``, ``two_stage = 0``); plain float
+    code, so the Python right-hand sides and the compiled ones
+    (:mod:`lgmodels.sim.integrate`) run this one function. Arguments as
+    :meth:`TwoStageGasSpring.kernel_params` (``[Pa]``, ``[m^3]``, ``[m^2]``, ``[-]``).
+    """
+    v_low = v_low0 - area * stroke
+    if v_low < v_e:
+        p = gas.polytropic_pressure(p_high0, v_e + v_high0, v_low + v_high0, n)
+        return p, p
+    p = gas.polytropic_pressure(p_low0, v_low0, v_low, n)
+    return p, (p_high0 if two_stage else p)
+
+
+def gas_energy_scalar(stroke, p_low0, v_low0, p_high0, v_high0, area, n, v_e, two_stage):
+    """Energy [J] stored from zero stroke to ``stroke`` [m], on floats.
+
+    The branch of :func:`lgmodels.laws.gas.two_stage_energy` taken with an
+    ``if``: the second stage's work is exactly zero before it engages, so one
+    :func:`~lgmodels.laws.gas.polytropic_work` is evaluated in stage 1 and two
+    in stage 2 (tested equal to the law). Arguments as :func:`gas_pressures_scalar`.
+    """
+    v_low = v_low0 - area * stroke
+    if v_low < v_e:
+        return (gas.polytropic_work(p_low0, v_low0, v_e, n)
+                + gas.polytropic_work(p_high0, v_e + v_high0, v_low + v_high0, n))
+    return gas.polytropic_work(p_low0, v_low0, v_low, n)
 
 
 @dataclass(frozen=True)
@@ -51,11 +90,14 @@ class GasSpring:
         """Gas pressure at ``stroke`` [m] -> [Pa]."""
         return self.pressures(stroke)[0]
 
+    def kernel_params(self) -> tuple:
+        """Parameters of :func:`gas_pressures_scalar` (a stage that never engages) [SI]."""
+        return (self.p0, self.v0, self.p0, 0.0, self.area, self.n, -math.inf, 0.0)
+
     def scalar_pressure(self):
         """A float-only ``stroke [m] -> pressure [Pa]`` for an integrator (same law)."""
-        p0, v0, area, n = self.p0, self.v0, self.area, self.n
-        law = gas.polytropic_pressure
-        return lambda stroke: law(p0, v0, v0 - area * stroke, n)
+        q = self.kernel_params()
+        return lambda stroke: gas_pressures_scalar(stroke, *q)[0]
 
     def force(self, stroke):
         """Gas force ``P A`` at ``stroke`` [m] -> [N]."""
@@ -180,24 +222,21 @@ class TwoStageGasSpring:
         """Pressure acting on the pneumatic area (the low chamber's) [Pa]."""
         return self.pressures(stroke)[0]
 
+    def kernel_params(self) -> tuple:
+        """Parameters of :func:`gas_pressures_scalar` [SI]."""
+        v_e = gas.two_stage_engagement_volume(self.p_low0, self.v_low0, self.p_high0, self.n)
+        return (self.p_low0, self.v_low0, self.p_high0, self.v_high0, self.area, self.n,
+                v_e, 1.0)
+
     def scalar_pressure(self):
         """A float-only ``stroke [m] -> low-chamber pressure [Pa]`` for an integrator.
 
-        The branch of :func:`lgmodels.laws.gas.two_stage_pressures` taken with
-        an ``if`` instead of evaluating both stages (tested equal to it).
+        :func:`gas_pressures_scalar`: the branch of
+        :func:`lgmodels.laws.gas.two_stage_pressures` taken with an ``if``
+        instead of evaluating both stages (tested equal to it).
         """
-        p_low0, v_low0, p_high0, v_high0, area, n = (self.p_low0, self.v_low0, self.p_high0,
-                                                     self.v_high0, self.area, self.n)
-        v_e = gas.two_stage_engagement_volume(p_low0, v_low0, p_high0, n)
-        law = gas.polytropic_pressure
-
-        def pressure(stroke):
-            v_low = v_low0 - area * stroke
-            if v_low < v_e:
-                return law(p_high0, v_e + v_high0, v_low + v_high0, n)
-            return law(p_low0, v_low0, v_low, n)
-
-        return pressure
+        q = self.kernel_params()
+        return lambda stroke: gas_pressures_scalar(stroke, *q)[0]
 
     def force(self, stroke):
         """Gas force at ``stroke`` [m] -> [N]."""

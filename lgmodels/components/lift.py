@@ -7,7 +7,16 @@ from dataclasses import dataclass
 from lgmodels.laws.lift import dumped_lift_fraction
 from lgmodels.validation import require_in_range, require_non_negative, require_positive
 
-__all__ = ["Lift"]
+__all__ = ["Lift", "lift_fraction_scalar"]
+
+
+def lift_fraction_scalar(t, ratio, dump_ratio, dump_delay, dump_time, dumped):
+    """``L/W`` [-] at ``t`` [s] on floats (:meth:`Lift.fraction`; ``dumped`` 0: constant
+    ``ratio``); plain float code shared by the Python and compiled right-hand sides.
+    ``dump_delay``, ``dump_time`` [s]; ``ratio``, ``dump_ratio`` [-]."""
+    if dumped:
+        return dumped_lift_fraction(t, ratio, dump_ratio, dump_delay, dump_time)
+    return ratio
 
 
 @dataclass(frozen=True)
@@ -47,8 +56,11 @@ class Lift:
 
     def scalar_fraction(self):
         """A float-only ``t [s] -> L/W [-]`` for an integrator's right-hand side (same law)."""
-        if self.dump_ratio is None:
-            ratio = self.ratio
-            return lambda t: ratio
-        args = (self.ratio, self.dump_ratio, self.dump_delay, self.dump_time)
-        return lambda t: dumped_lift_fraction(t, *args)
+        q = self.kernel_params()
+        return lambda t: lift_fraction_scalar(t, *q)
+
+    def kernel_params(self) -> tuple:
+        """Parameters of :func:`lift_fraction_scalar` (floats)."""
+        dumped = self.dump_ratio is not None
+        return (float(self.ratio), float(self.dump_ratio) if dumped else 0.0,
+                float(self.dump_delay), float(self.dump_time), 1.0 if dumped else 0.0)

@@ -11,7 +11,23 @@ from lgmodels.laws import _xp as xp
 from lgmodels.laws.hydraulics import orifice_pressure_drop, pressure_drop_coefficient
 from lgmodels.validation import require_in_range, require_positive
 
-__all__ = ["Orifice"]
+__all__ = ["Orifice", "orifice_drop_scalar"]
+
+
+def orifice_drop_scalar(flow, area_compression, area_recoil, k_s, density):
+    """Pressure drop [Pa] of an orifice without a metering pin, on floats.
+
+    :func:`lgmodels.laws.hydraulics.orifice_pressure_drop` with the area of
+    the flow's direction; plain float code, run by the Python and the compiled
+    right-hand sides alike.
+
+    Parameters
+    ----------
+    flow : float [m^3/s]; area_compression, area_recoil : float [m^2]
+    k_s : float [-]; density : float [kg/m^3]
+    """
+    return orifice_pressure_drop(flow, area_compression if flow >= 0.0 else area_recoil,
+                                 density, k_s)
 
 
 @dataclass(frozen=True)
@@ -66,18 +82,22 @@ class Orifice:
         """Pressure drop [Pa] for ``flow`` [m^3/s] at ``stroke`` [m], oil ``density`` [kg/m^3]."""
         return orifice_pressure_drop(flow, self.area(stroke, flow), density, self.k_s)
 
+    def kernel_params(self) -> tuple:
+        """``(area_compression [m^2], area_recoil [m^2], k_s [-])`` of
+        :func:`orifice_drop_scalar` (the metering pin is not included)."""
+        a_c = self.area_compression
+        return (a_c, a_c if self.area_recoil is None else self.area_recoil, self.k_s)
+
     def scalar_pressure_drop(self, density: float):
         """A float-only ``(flow [m^3/s], stroke [m]) -> pressure drop [Pa]`` for an integrator.
 
         Same law as :meth:`pressure_drop` with the oil ``density`` [kg/m^3] bound.
         """
-        a_c = self.area_compression
-        a_r = a_c if self.area_recoil is None else self.area_recoil
-        k_s = self.k_s
+        a_c, a_r, k_s = self.kernel_params()
         pin_s, pin_f = np.asarray(self.pin_stroke, float), np.asarray(self.pin_factor, float)
         law = orifice_pressure_drop
         if not self.pin_stroke:
-            return lambda flow, stroke: law(flow, a_c if flow >= 0.0 else a_r, density, k_s)
+            return lambda flow, stroke: orifice_drop_scalar(flow, a_c, a_r, k_s, density)
 
         def drop(flow, stroke):
             a = (a_c if flow >= 0.0 else a_r) * float(np.interp(stroke, pin_s, pin_f))

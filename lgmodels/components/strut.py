@@ -12,16 +12,93 @@ from typing import Callable, NamedTuple, Protocol, runtime_checkable
 
 from lgmodels.laws import _xp as xp
 
-from lgmodels.components.gas_spring import GasSpring, TwoStageGasSpring
-from lgmodels.components.orifice import Orifice
+from lgmodels.components.gas_spring import (GasSpring, TwoStageGasSpring, gas_energy_scalar,
+                                            gas_pressures_scalar)
+from lgmodels.components.orifice import Orifice, orifice_drop_scalar
 from lgmodels.laws.strut import (coulomb_friction, end_stop_energy, end_stop_force,
                                  two_chamber_strut_force)
 from lgmodels.validation import require_non_negative, require_positive
 
-__all__ = ["Strut", "StrutForces", "OleoStrut", "LinearStrut"]
+__all__ = ["Strut", "StrutForces", "OleoStrut", "LinearStrut", "strut_forces_scalar",
+           "strut_energy_scalar", "stop_elastic_force"]
 
 #: ``(stroke [m], rate [m/s]) -> (force [N], dissipated power [W])`` on floats
 ScalarStrutLaw = Callable[[float, float], tuple[float, float]]
+
+#: first entry of a strut's ``kernel_params()``: which force balance it is
+KIND_LINEAR, KIND_OLEO = 0.0, 1.0
+
+
+def stop_elastic_force(stroke, stroke_max, stiffness):
+    """Elastic part ``k (max(s - s_max, 0) - max(-s, 0))`` [N] of the end-stop force
+    (:func:`lgmodels.laws.strut.end_stop_force`) at ``stroke`` [m]; ``stroke_max`` [m],
+    ``stiffness`` [N/m]; floats or arrays."""
+    return stiffness * (xp.maximum(stroke - stroke_max, 0.0) - xp.maximum(-stroke, 0.0))
+
+
+def linear_spring_force(stroke, preload, stiffness):
+    """Linear spring ``F_0 + k s`` [N] at ``stroke`` [m] (``preload`` [N], ``stiffness`` [N/m])."""
+    return preload + stiffness * stroke
+
+
+def linear_spring_energy(stroke, preload, stiffness):
+    """Energy ``F_0 s + ½ k s^2`` [J] of :func:`linear_spring_force` from zero ``stroke`` [m]."""
+    return preload * stroke + 0.5 * stiffness * stroke**2
+
+
+def strut_forces_scalar(stroke, rate, q):
+    """Force breakdown of a strut on floats, from its ``kernel_params()`` ``q``.
+
+    The float twin of :meth:`OleoStrut.forces` / :meth:`LinearStrut.forces`:
+    the same laws in the same order (tested equal on random states), plain
+    float code that the Python right-hand sides call and
+    :mod:`lgmodels.sim.integrate` compiles, so both run one source.
+
+    Parameters
+    ----------
+    stroke : float [m]; rate : float [m/s]; q : sequence of floats  ``kernel_params()``
+
+    Returns
+    -------
+    (total [N], dissipated power [W], spring [N], damping [N], p_low [Pa], p_high [Pa])
+    """
+    smax, k_stop, c_stop, level, speed = q[1], q[2], q[3], q[4], q[5]
+    stop = end_stop_force(stroke, rate, smax, k_stop, c_stop)
+    friction = 0.0 if level == 0.0 else coulomb_friction(rate, level, speed)
+    if q[0] == KIND_LINEAR:
+        spring = linear_spring_force(stroke, q[6], q[7])
+        damping = q[8] * rate
+        hydro, p_low, p_high = spring + damping, 0.0, 0.0
+    else:
+        a_p, a_low, a_i, a_e, density = q[6], q[7], q[8], q[9], q[10]
+        p_low, p_high = gas_pressures_scalar(stroke if stroke < smax else smax, q[11], q[12],
+                                             q[13], q[14], q[15], q[16], q[17], q[18])
+        dp_i = orifice_drop_scalar(a_i * rate, q[19], q[20], q[21], density)
+        dp_e = 0.0 if q[22] == 0.0 else \
+            -orifice_drop_scalar(a_e * rate, q[23], q[24], q[25], density)
+        hydro = two_chamber_strut_force(p_low, p_low, dp_i, dp_e, a_low, a_i, a_e)
+        spring = p_low * a_p
+        damping = hydro - spring
+    total = hydro + friction + stop
+    power = (total - spring - stop_elastic_force(stroke, smax, k_stop)) * rate
+    return total, power, spring, damping, p_low, p_high
+
+
+def strut_energy_scalar(stroke, q):
+    """Elastic energy [J] stored from zero ``stroke`` [m] (spring plus stops), on floats:
+    the float twin of :meth:`_EndStops.stored_energy` for ``kernel_params()`` ``q``."""
+    smax = q[1]
+    stops = end_stop_energy(stroke, smax, q[2])
+    if q[0] == KIND_LINEAR:
+        return linear_spring_energy(stroke, q[6], q[7]) + stops
+    if stroke <= smax:
+        return gas_energy_scalar(stroke, q[11], q[12], q[13], q[14], q[15], q[16], q[17],
+                                 q[18]) + stops
+    # past the bump stop the gas is frozen at stroke_max; its force works on the excess
+    frozen = gas_pressures_scalar(smax, q[11], q[12], q[13], q[14], q[15], q[16], q[17],
+                                  q[18])[0] * q[15]
+    return gas_energy_scalar(smax, q[11], q[12], q[13], q[14], q[15], q[16], q[17], q[18]) \
+        + frozen * (stroke - smax) + stops
 
 
 class StrutForces(NamedTuple):
@@ -100,38 +177,24 @@ class _EndStops:
             return 0.0
         return coulomb_friction(rate, self.seal_friction, self.friction_speed)
 
-    def _scalar_stops(self):
-        """Float-only ``(stroke, rate) -> (stop force, its elastic part)`` [N].
+    def _common_params(self, kind: float) -> tuple:
+        """The first six entries of ``kernel_params()``: kind, stops, friction [SI]."""
+        return (kind, float(self.stroke_max), float(self.stop_stiffness),
+                float(self.stop_damping), float(self.seal_friction), float(self.friction_speed))
 
-        :func:`lgmodels.laws.strut.end_stop_force` with the inactive stop
-        skipped by an ``if`` (tested equal to the law).
+    def scalar_force_and_dissipation(self) -> ScalarStrutLaw:
+        """:meth:`force_and_dissipation` on floats, its parameters bound once.
+
+        :func:`strut_forces_scalar` (tested equal to :meth:`forces` on random
+        states); an ODE right-hand side calls it about a thousand times per
+        drop, where the dataclass and NamedTuple layers would dominate.
         """
-        smax, k, c = self.stroke_max, self.stop_stiffness, self.stop_damping
-
-        def stops(stroke, rate):
-            if stroke > smax:
-                pen = stroke - smax
-                f = k * pen + c * rate
-                return (f if f > 0.0 else 0.0), k * pen
-            if stroke < 0.0:
-                pen = -stroke
-                f = k * pen - c * rate
-                return -(f if f > 0.0 else 0.0), -(k * pen)
-            return 0.0, 0.0
-
-        return stops
-
-    def _scalar_friction(self):
-        """Float-only seal friction ``rate [m/s] -> force [N]`` (the same law)."""
-        if self.seal_friction == 0.0:
-            return lambda rate: 0.0
-        level, speed = self.seal_friction, self.friction_speed
-        return lambda rate: coulomb_friction(rate, level, speed)
+        q = self.kernel_params()
+        return lambda stroke, rate: strut_forces_scalar(stroke, rate, q)[:2]
 
     def stop_elastic_force(self, stroke):
         """Elastic part of the end-stop force at ``stroke`` [m] -> [N]."""
-        return self.stop_stiffness * (xp.maximum(stroke - self.stroke_max, 0.0)
-                                      - xp.maximum(-stroke, 0.0))
+        return stop_elastic_force(stroke, self.stroke_max, self.stop_stiffness)
 
     def force(self, stroke, rate):
         """Total strut force [N] at ``stroke`` [m] and ``rate`` [m/s]."""
@@ -239,29 +302,59 @@ class OleoStrut(_EndStops):
         return StrutForces(spring, damping, friction, stops,
                            total_hydro + friction + stops, p_low, p_high)
 
+    def kernel_params(self) -> tuple:
+        """Parameters of :func:`strut_forces_scalar` (floats, SI): kind, stops, friction,
+        ``A_p, A_L, A_I, A_E, ρ``, the gas spring's ``kernel_params()``, the main orifice's,
+        a recoil flag and the recoil orifice's.
+
+        Raises
+        ------
+        ValueError  for an orifice with a metering pin (its table is not a fixed-size
+                    parameter; :meth:`Orifice.scalar_pressure_drop` serves it)
+        """
+        for name in ("main_orifice", "recoil_orifice"):
+            orifice = getattr(self, name)
+            if orifice is not None and orifice.pin_stroke:
+                raise ValueError(f"{name} has a metering pin (pin_stroke = "
+                                 f"{orifice.pin_stroke!r} [m]): no float kernel parameters")
+        recoil = (0.0, 1.0, 1.0, 1.0) if self.recoil_orifice is None \
+            else (1.0,) + self.recoil_orifice.kernel_params()
+        return tuple(float(x) for x in (
+            self._common_params(KIND_OLEO)
+            + (self.gas.area, self.area_low, self.area_inner, self.area_recoil,
+               self.oil_density)
+            + self.gas.kernel_params() + self.main_orifice.kernel_params() + recoil))
+
+    def has_kernel(self) -> bool:
+        """True if :meth:`kernel_params` exists (no metering pin)."""
+        return not (self.main_orifice.pin_stroke
+                    or (self.recoil_orifice is not None and self.recoil_orifice.pin_stroke))
+
     def scalar_force_and_dissipation(self) -> ScalarStrutLaw:
         """:meth:`force_and_dissipation` on floats, its constants bound once.
 
-        The same laws in the same order (tested equal to :meth:`forces` on
-        random states); an ODE right-hand side calls it about a thousand times
-        per drop, where the dataclass and NamedTuple layers would dominate.
+        :func:`strut_forces_scalar` (a metering pin: the same laws in a closure;
+        both tested equal to :meth:`forces` on random states).
         """
+        if self.has_kernel():
+            return super().scalar_force_and_dissipation()
         pressure = self.gas.scalar_pressure()
         main = self.main_orifice.scalar_pressure_drop(self.oil_density)
         recoil = None if self.recoil_orifice is None \
             else self.recoil_orifice.scalar_pressure_drop(self.oil_density)
-        stops, friction = self._scalar_stops(), self._scalar_friction()
-        smax, a_p, a_low, a_i, a_e = (self.stroke_max, self.gas.area, self.area_low,
-                                      self.area_inner, self.area_recoil)
+        smax, k, c, level, speed = (self.stroke_max, self.stop_stiffness, self.stop_damping,
+                                    self.seal_friction, self.friction_speed)
+        a_p, a_low, a_i, a_e = self.gas.area, self.area_low, self.area_inner, self.area_recoil
         law = two_chamber_strut_force
 
         def force_and_dissipation(stroke, rate):
             p = pressure(stroke if stroke < smax else smax)
             dp_i = main(a_i * rate, stroke)
             dp_e = 0.0 if recoil is None else -recoil(a_e * rate, stroke)
-            stop, elastic = stops(stroke, rate)
-            total = law(p, p, dp_i, dp_e, a_low, a_i, a_e) + friction(rate) + stop
-            return total, (total - p * a_p - elastic) * rate
+            friction = 0.0 if level == 0.0 else coulomb_friction(rate, level, speed)
+            total = law(p, p, dp_i, dp_e, a_low, a_i, a_e) + friction \
+                + end_stop_force(stroke, rate, smax, k, c)
+            return total, (total - p * a_p - stop_elastic_force(stroke, smax, k)) * rate
 
         return force_and_dissipation
 
@@ -291,11 +384,11 @@ class LinearStrut(_EndStops):
 
     def spring_force(self, stroke):
         """Spring force ``F_0 + k s`` [N]."""
-        return self.preload + self.stiffness * stroke
+        return linear_spring_force(stroke, self.preload, self.stiffness)
 
     def spring_energy(self, stroke):
         """Spring energy ``F_0 s + ½ k s^2`` [J]."""
-        return self.preload * stroke + 0.5 * self.stiffness * stroke**2
+        return linear_spring_energy(stroke, self.preload, self.stiffness)
 
     def forces(self, stroke, rate) -> StrutForces:
         """Force breakdown at ``stroke`` [m] and ``rate`` [m/s] (no gas: pressures are NaN-free zeros)."""
@@ -307,15 +400,12 @@ class LinearStrut(_EndStops):
         return StrutForces(spring, damping, friction, stops,
                            spring + damping + friction + stops, zero, zero)
 
-    def scalar_force_and_dissipation(self) -> ScalarStrutLaw:
-        """:meth:`force_and_dissipation` on floats, its constants bound once (tested equal)."""
-        stops, friction = self._scalar_stops(), self._scalar_friction()
-        f0, k, c = self.preload, self.stiffness, self.damping
+    def kernel_params(self) -> tuple:
+        """Parameters of :func:`strut_forces_scalar` (floats, SI): kind, stops, friction,
+        ``F_0, k, c``."""
+        return self._common_params(KIND_LINEAR) + (float(self.preload), float(self.stiffness),
+                                                   float(self.damping))
 
-        def force_and_dissipation(stroke, rate):
-            spring = f0 + k * stroke
-            stop, elastic = stops(stroke, rate)
-            total = spring + c * rate + friction(rate) + stop
-            return total, (total - spring - elastic) * rate
-
-        return force_and_dissipation
+    def has_kernel(self) -> bool:
+        """True: :meth:`kernel_params` always exists."""
+        return True

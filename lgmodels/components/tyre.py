@@ -7,7 +7,19 @@ from dataclasses import dataclass
 from lgmodels.laws.tyre import power_law_tyre_energy, power_law_tyre_force
 from lgmodels.validation import require_in_range, require_positive
 
-__all__ = ["Tyre"]
+__all__ = ["Tyre", "tyre_force_scalar", "tyre_energy_scalar"]
+
+
+def tyre_force_scalar(deflection, count, rated_load, rated_deflection, exponent):
+    """Force [N] of ``count`` tyres at ``deflection`` [m] (``rated_load`` [N],
+    ``rated_deflection`` [m], ``exponent`` [-]): :meth:`Tyre.force` as plain float code
+    that the Python and the compiled right-hand sides share."""
+    return count * power_law_tyre_force(deflection, rated_load, rated_deflection, exponent)
+
+
+def tyre_energy_scalar(deflection, count, rated_load, rated_deflection, exponent):
+    """Elastic energy [J] of :func:`tyre_force_scalar` (arguments the same)."""
+    return count * power_law_tyre_energy(deflection, rated_load, rated_deflection, exponent)
 
 
 @dataclass(frozen=True)
@@ -60,6 +72,10 @@ class Tyre:
 
     def scalar_force(self):
         """A float-only ``deflection [m] -> force [N]`` for an integrator (same law)."""
-        count, load, ref, m = self.count, self.rated_load, self.rated_deflection, self.exponent
-        law = power_law_tyre_force
-        return lambda deflection: count * law(deflection, load, ref, m)
+        count, load, ref, m = self.kernel_params()
+        return lambda deflection: tyre_force_scalar(deflection, count, load, ref, m)
+
+    def kernel_params(self) -> tuple:
+        """``(count [-], rated_load [N], rated_deflection [m], exponent [-])`` as floats."""
+        return (float(self.count), float(self.rated_load), float(self.rated_deflection),
+                float(self.exponent))

@@ -24,23 +24,99 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import NamedTuple
 
 import numpy as np
 from scipy.integrate import odeint
 from scipy.optimize import brentq
 
 from lgmodels import units as u
-from lgmodels.components.lift import Lift
-from lgmodels.components.strut import Strut
-from lgmodels.components.tyre import Tyre
+from lgmodels.components.lift import Lift, lift_fraction_scalar
+from lgmodels.components.strut import Strut, strut_energy_scalar, strut_forces_scalar
+from lgmodels.components.tyre import Tyre, tyre_energy_scalar, tyre_force_scalar
 from lgmodels.components.wheel import SpinUp
 from lgmodels.laws.energy import (equivalent_drop_mass, free_drop_height, reaction_factor,
                                   shock_absorber_efficiency)
+from lgmodels.laws.tyre import magic_formula_friction, slip_ratio
 from lgmodels.sim.result import (EnergyAudit, Event, Peak, TouchdownReport, first_crossing,
                                  refined_peak)
 from lgmodels.validation import require_in_range, require_non_negative, require_positive
 
-__all__ = ["DropTest", "DropResult", "TouchdownReport", "Lift", "SpinUp"]
+__all__ = ["DropTest", "DropResult", "TouchdownReport", "Lift", "SpinUp", "drop_rhs",
+           "drop_series"]
+
+# -- the equations of motion on floats ------------------------------------------------------
+# One source for the Python (LSODA) and the compiled (DOPRI5) paths: plain float code on a
+# parameter vector ``p`` (layout below, :meth:`DropTest.kernel_params`) and the strut's
+# ``kernel_params()`` ``q``; lgmodels.sim.integrate compiles these very functions.
+_M1, _M2, _G, _W_LIFT, _S0, _LIFT, _SPIN, _TYRE = 0, 1, 2, 3, 4, 5, 10, 17
+N_PARAMS = 21
+#: columns of :func:`drop_series`
+SERIES = ("strut_force", "gas_force", "damping_force", "p_low", "p_high", "tyre_force",
+          "lift", "drag", "strut_energy", "tyre_energy")
+
+
+def _tyre_force(deflection, p):
+    return tyre_force_scalar(deflection, p[_TYRE], p[_TYRE + 1], p[_TYRE + 2], p[_TYRE + 3])
+
+
+def _lift(t, p):
+    return p[_W_LIFT] * lift_fraction_scalar(t, p[_LIFT], p[_LIFT + 1], p[_LIFT + 2],
+                                             p[_LIFT + 3], p[_LIFT + 4])
+
+
+def _spin_up_mu(omega, p):
+    """``μ(κ)`` of the spin-up wheel (:meth:`~lgmodels.components.wheel.SpinUp.mu`)."""
+    return magic_formula_friction(slip_ratio(p[_SPIN + 6], omega, p[_SPIN + 4]),
+                                  p[_SPIN + 1], p[_SPIN + 2], p[_SPIN + 3])
+
+
+def drop_rhs(t, y, p, q, dy):
+    """``dy/dt`` of the drop (rows as :meth:`DropTest.rhs_function`) into ``dy``.
+
+    Parameters
+    ----------
+    t : float [s]; y : sequence of 8 floats [SI]; p : :meth:`DropTest.kernel_params`;
+    q : the strut's ``kernel_params()``; dy : mutable sequence of 8 floats (written)
+    """
+    z1, v1, z2, v2, omega = y[0], y[1], y[2], y[3], y[6]
+    f_strut, p_diss, _, _, _, _ = strut_forces_scalar(p[_S0] + z2 - z1, v2 - v1, q)
+    f_tyre = _tyre_force(-z2, p)
+    lift = _lift(t, p)
+    if p[_SPIN] == 0.0:
+        d_omega = p_slip = 0.0
+    else:
+        f_x = _spin_up_mu(omega, p) * f_tyre
+        d_omega = f_x * p[_SPIN + 4] / p[_SPIN + 5]
+        p_slip = f_x * (p[_SPIN + 6] - omega * p[_SPIN + 4])
+    dy[0] = v1
+    dy[1] = (f_strut + lift) / p[_M1] - p[_G]
+    dy[2] = v2
+    dy[3] = (f_tyre - f_strut) / p[_M2] - p[_G]
+    dy[4] = p_diss
+    dy[5] = lift * v1
+    dy[6] = d_omega
+    dy[7] = p_slip
+
+
+def drop_series(t, y, p, q, out):
+    """The recorded quantities (:data:`SERIES`) of one state into ``out`` [SI]:
+    strut force breakdown and pressures, tyre force, lift, spin-up drag, and the
+    strut (from zero stroke) and tyre elastic energies."""
+    z1, z2, omega = y[0], y[2], y[6]
+    s = p[_S0] + z2 - z1
+    total, _, spring, damping, p_low, p_high = strut_forces_scalar(s, y[3] - y[1], q)
+    f_tyre = _tyre_force(-z2, p)
+    out[0] = total
+    out[1] = spring
+    out[2] = damping
+    out[3] = p_low
+    out[4] = p_high
+    out[5] = f_tyre
+    out[6] = _lift(t, p)
+    out[7] = 0.0 if p[_SPIN] == 0.0 else _spin_up_mu(omega, p) * f_tyre
+    out[8] = strut_energy_scalar(s, q)
+    out[9] = tyre_energy_scalar(-z2, p[_TYRE], p[_TYRE + 1], p[_TYRE + 2], p[_TYRE + 3])
 
 
 @dataclass(frozen=True)
@@ -191,30 +267,25 @@ class DropTest:
         ----------
         s0 : float [m]  stroke at touchdown (:meth:`initial_stroke`)
         """
-        strut = self.strut.scalar_force_and_dissipation()
-        tyre = self.tyre.scalar_force()
-        lift_fraction = self.lift.scalar_fraction()
-        w_lift, m1, m2, g = self._lift_weight(), self.mass_sprung, self.mass_unsprung, \
-            self.gravity
-        su = self.spin_up
-        if su is not None:
-            mu, radius, inertia, speed = su.mu, su.radius, su.inertia, su.forward_speed
+        p, q = self.kernel_params(s0), self.strut.kernel_params()
 
         def rhs(t, y):
-            z1, v1, z2, v2, _, _, omega, _ = y
-            f_strut, p_diss = strut(s0 + z2 - z1, v2 - v1)
-            f_tyre = tyre(-z2)
-            lift = lift_fraction(t) * w_lift
-            if su is None:
-                d_omega = p_slip = 0.0
-            else:
-                f_x = mu(omega) * f_tyre
-                d_omega = f_x * radius / inertia
-                p_slip = f_x * (speed - omega * radius)
-            return [v1, (f_strut + lift) / m1 - g, v2, (f_tyre - f_strut) / m2 - g,
-                    p_diss, lift * v1, d_omega, p_slip]
+            dy = [0.0] * 8
+            drop_rhs(t, y, p, q, dy)
+            return dy
 
         return rhs
+
+    def kernel_params(self, s0: float) -> tuple:
+        """The parameter vector of :func:`drop_rhs` (floats, SI) for touchdown stroke
+        ``s0`` [m]: masses, gravity, lift weight, ``s0``, the lift's and the spin-up's
+        parameters (flag first) and the tyre's."""
+        su = self.spin_up
+        spin = (0.0,) * 7 if su is None else \
+            (1.0, su.mu_peak, su.shape, su.stiffness, su.radius, su.inertia, su.forward_speed)
+        p = ((self.mass_sprung, self.mass_unsprung, self.gravity, self._lift_weight(), s0)
+             + self.lift.kernel_params() + spin + self.tyre.kernel_params())
+        return tuple(float(x) for x in p)
 
     # -- integrate --------------------------------------------------------------------
     def integrate(self, y0, t_eval, s0: float) -> np.ndarray:
@@ -228,8 +299,7 @@ class DropTest:
         y0 : sequence of 8 floats [SI]; t_eval : array [s]; s0 : float [m] stroke at touchdown
         """
         rhs = self.rhs_function(s0)
-        # absolute tolerances at rtol 1e-6: 1 µm, 1 µm/s, 1 mJ, 0.01 rad/s
-        atol = np.array([1e-3, 1e-3, 1e-3, 1e-3, 1.0, 1.0, 1e-2, 1.0]) * self.rtol * 1e3
+        atol = self._atol()
         y, info = odeint(lambda t, yy: rhs(t, yy.tolist()), y0, t_eval,
                          rtol=self.rtol, atol=atol, tfirst=True, full_output=True,
                          mxstep=200_000)
@@ -239,11 +309,29 @@ class DropTest:
                                f"{info['message']}")
         return y.T
 
+    def _atol(self) -> np.ndarray:
+        # absolute tolerances at rtol 1e-6: 1 µm, 1 µm/s, 1 mJ, 0.01 rad/s
+        return np.array([1e-3, 1e-3, 1e-3, 1e-3, 1.0, 1.0, 1e-2, 1.0]) * self.rtol * 1e3
+
+    def compiled(self) -> bool:
+        """True if :meth:`run` takes the compiled path (numba importable, the strut has
+        float kernel parameters: no metering pin); else LSODA on the same laws."""
+        from lgmodels.sim import integrate
+
+        has_kernel = getattr(self.strut, "has_kernel", lambda: False)()
+        return has_kernel and integrate.available()
+
     def run(self) -> "DropResult":
-        """Simulate the drop; returns a :class:`DropResult`."""
+        """Simulate the drop; returns a :class:`DropResult`.
+
+        Compiled DOPRI5 with dense output (:mod:`lgmodels.sim.integrate`) when
+        :meth:`compiled`, else LSODA; both integrate :func:`drop_rhs`.
+        """
         s0 = self.initial_stroke()
         y0 = [0.0, -self.sink_speed, 0.0, -self.sink_speed, 0.0, 0.0, 0.0, 0.0]
         t = np.arange(0.0, self.duration + 0.5 * self.output_step, self.output_step)
+        if self.compiled():
+            return DropResult.from_solution(self, t, _Solution.solve(self, y0, t, s0))
         return DropResult.from_states(self, t, self.integrate(y0, t, s0), s0)
 
     def run_many(self, sink_speeds) -> list["DropResult"]:
@@ -257,6 +345,66 @@ class DropTest:
 
         return pd.DataFrame([dataclasses.replace(self, sink_speed=float(v)).run()
                              .report().as_dict() for v in sink_speeds])
+
+
+#: integrator tolerance of the compiled path relative to the test's ``rtol``: DOPRI5 at
+#: ``rtol / 10`` (1.5 times the steps of ``rtol``) lands as close to a tight reference as
+#: LSODA at ``rtol`` or closer (measured at rtol 1e-6: 3e-7 against 2.6e-6, README)
+COMPILED_TOL_FACTOR = 0.1
+
+
+@dataclass(frozen=True)
+class _Solution:
+    """A compiled run: the kernel parameters, the samples and every step's interpolant."""
+
+    p: np.ndarray
+    q: np.ndarray
+    s0: float
+    y: np.ndarray          # (samples, 8)
+    series: np.ndarray     # (samples, len(SERIES))
+    t_steps: np.ndarray
+    y_steps: np.ndarray
+    q_steps: np.ndarray
+    nfev: int
+
+    @classmethod
+    def solve(cls, test: DropTest, y0, t, s0: float) -> "_Solution":
+        from lgmodels.sim import _drop_jit as jit
+        from lgmodels.sim.integrate import STATUS_OK
+
+        p = np.array(test.kernel_params(s0))
+        q = np.array(test.strut.kernel_params())
+        rtol = test.rtol * COMPILED_TOL_FACTOR
+        y, t_steps, y_steps, q_steps, status, nfev = jit.solve(
+            np.array(y0, float), t, p, q, rtol, test._atol() * COMPILED_TOL_FACTOR,
+            np.inf, 200_000)
+        if status != STATUS_OK:
+            raise RuntimeError(f"drop test integration failed near t = {t_steps[-1]:.4g} s "
+                               f"(DOPRI5 status {status})")
+        return cls(p, q, s0, y, jit.series(t, y, p, q), t_steps, y_steps, q_steps, nfev)
+
+    def window(self, times):
+        """States ``(len(times), 8)`` and series at ``times`` [s] from the dense output."""
+        from lgmodels.sim import _drop_jit as jit
+
+        return jit.window(self.t_steps, self.y_steps, self.q_steps, times, self.p, self.q)
+
+
+class _FineWindow(NamedTuple):
+    """The series a peak reads, between two samples, from a compiled run's dense output
+    (the attributes of :class:`DropResult` that :attr:`DropResult.peaks` uses)."""
+
+    time: np.ndarray
+    stroke: np.ndarray
+    strut_force: np.ndarray
+    tyre_force: np.ndarray
+    tyre_deflection: np.ndarray
+    drag: np.ndarray
+
+    @classmethod
+    def of(cls, sol: _Solution, t) -> "_FineWindow":
+        y, ser = sol.window(t)
+        return cls(t, sol.s0 + y[:, 2] - y[:, 0], ser[:, 0], ser[:, 5], -y[:, 2], ser[:, 7])
 
 
 @dataclass(frozen=True)
@@ -296,6 +444,8 @@ class DropResult:
     states: np.ndarray = field(repr=False)
     #: fine re-integrations between samples, by sample window (see :meth:`_window`)
     _windows: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+    #: the compiled run's dense output (None for an LSODA run)
+    solution: _Solution | None = field(default=None, repr=False, compare=False)
 
     # -- record -----------------------------------------------------------------------
     @classmethod
@@ -325,16 +475,44 @@ class DropResult:
                    lift, (fs.total + lift) / m1 - g, (f_tyre - fs.total) / m2 - g, drag, omega,
                    e_slip, audit, y)
 
+    @classmethod
+    def from_solution(cls, test: DropTest, t, sol: _Solution) -> "DropResult":
+        """The result of a compiled run: samples and series from the compiled
+        :func:`drop_series` (the same float laws), vectorised arithmetic only."""
+        y, ser = sol.y, sol.series
+        z1, v1, z2, v2, e_diss, w_lift, omega, e_slip = y.T
+        s0 = sol.s0
+        s = s0 + z2 - z1
+        total, f_tyre, lift = ser[:, 0], ser[:, 5], ser[:, 6]
+        m1, m2, g = test.mass_sprung, test.mass_unsprung, test.gravity
+        audit = EnergyAudit(
+            time=t,
+            kinetic=0.5 * m1 * v1**2 + 0.5 * m2 * v2**2,
+            work_gravity=-g * (m1 * z1 + m2 * z2),
+            work_external=w_lift,
+            stored={"strut": ser[:, 8] - strut_energy_scalar(s0, tuple(sol.q)),
+                    "tyre": ser[:, 9]},
+            dissipated={"strut": e_diss},
+        )
+        return cls(test, t, z1, v1, z2, v2, s, v2 - v1, total, ser[:, 1], ser[:, 2],
+                   f_tyre, -z2, ser[:, 3], ser[:, 4], lift, (total + lift) / m1 - g,
+                   (f_tyre - total) / m2 - g, ser[:, 7], omega, e_slip, audit, y.T,
+                   solution=sol)
+
     #: samples of a fine window between two output samples' neighbours
     _WINDOW_POINTS = 17
 
-    def _window(self, lo: int, hi: int) -> "DropResult":
-        """The run re-integrated from sample ``lo`` to ``hi`` on a fine grid (cached)."""
+    def _window(self, lo: int, hi: int):
+        """The run between samples ``lo`` and ``hi`` on a fine grid (cached): from the
+        dense output of a compiled run, else re-integrated."""
         if (lo, hi) not in self._windows:
             t = np.linspace(self.time[lo], self.time[hi], self._WINDOW_POINTS)
             s0 = float(self.stroke[0])
-            y = self.test.integrate(self.states[:, lo], t, s0)
-            self._windows[lo, hi] = DropResult.from_states(self.test, t, y, s0)
+            if self.solution is not None:
+                self._windows[lo, hi] = _FineWindow.of(self.solution, t)
+            else:
+                y = self.test.integrate(self.states[:, lo], t, s0)
+                self._windows[lo, hi] = DropResult.from_states(self.test, t, y, s0)
         return self._windows[lo, hi]
 
     def _peak(self, name: str, series, unit: str) -> Peak:

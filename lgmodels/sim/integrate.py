@@ -1,0 +1,321 @@
+"""A compiled Dormand-Prince 5(4) integrator with dense output (numba).
+
+The simulations' right-hand sides are plain float functions of the
+components' float laws (``*_scalar`` functions next to each component, which
+call the laws of :mod:`lgmodels.laws`). This module compiles THOSE functions
+with numba, so the Python path and the compiled path run one source per law:
+:func:`jitable` registers a plain function for use inside compiled code
+(numba's ``register_jitable``: it stays an ordinary Python function when
+called from Python), and the float/array helpers of :mod:`lgmodels.laws._xp`
+get scalar implementations here (they dispatch on ``isinstance`` in Python).
+
+The integrator is the embedded Runge-Kutta pair of Dormand and Prince (1980),
+with the coefficients, the error estimate and the fourth-order dense output of
+Shampine (1986) as in scipy's ``RK45``, and the PI step-size control of
+Hairer, Nørsett and Wanner, *Solving ODEs I*, section II.4 (``DOPRI5``: ``β =
+0.04``). Every accepted step's interpolant is kept, so samples, peaks and
+event times come from the solution between the steps.
+
+numba is optional: :data:`AVAILABLE` is False (and :func:`require` warns once)
+when it cannot be imported, and the simulations fall back to scipy's LSODA.
+Compiled code is cached (``cache=True``) in the ``__pycache__`` folders next
+to the sources: the first run in a fresh clone compiles (a few seconds), later
+processes load it.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+
+import numpy as np
+
+try:  # numba is the one optional compiled dependency
+    import numba
+    from numba.extending import overload, register_jitable
+except ImportError as exc:  # pragma: no cover - exercised by monkeypatching in the tests
+    numba = None
+    _IMPORT_ERROR = exc
+else:
+    _IMPORT_ERROR = None
+
+__all__ = ["AVAILABLE", "available", "jitable", "njit", "dopri5", "dense_states",
+           "STATUS_OK", "STATUS_MAX_STEPS", "STATUS_STEP_TOO_SMALL", "STATUS_NOT_FINITE"]
+
+AVAILABLE = numba is not None
+_warned = False
+
+#: return codes of :func:`dopri5`
+STATUS_OK, STATUS_MAX_STEPS, STATUS_STEP_TOO_SMALL, STATUS_NOT_FINITE = 0, 1, 2, 3
+
+
+def available() -> bool:
+    """True if the compiled path can run; warns once (a one-line warning) if not."""
+    global _warned
+    if not AVAILABLE and not _warned:
+        _warned = True
+        warnings.warn(f"numba is not importable ({_IMPORT_ERROR}): lgmodels falls back to "
+                      "scipy's LSODA (slower, same laws)", RuntimeWarning, stacklevel=3)
+    return AVAILABLE
+
+
+def jitable(fn):
+    """Make the plain float function ``fn`` callable from compiled code; returns ``fn``."""
+    if AVAILABLE:
+        register_jitable(fn)
+    return fn
+
+
+def njit(fn):
+    """``numba.njit(cache=True)`` (or ``fn`` itself without numba)."""
+    return numba.njit(cache=True)(fn) if AVAILABLE else fn
+
+
+# -- scalar implementations of lgmodels.laws._xp inside compiled code -------------------
+if AVAILABLE:
+    from numba.core import types as _types
+
+    from lgmodels.laws import _xp
+
+    def _scalar(*args):
+        return all(isinstance(a, (_types.Number, _types.Boolean)) for a in args)
+
+    @overload(_xp.where)
+    def _where(cond, a, b):
+        if _scalar(cond, a, b):
+            return lambda cond, a, b: a if cond else b
+
+    @overload(_xp.maximum)
+    def _maximum(a, b):
+        if _scalar(a, b):
+            return lambda a, b: a if a > b else b
+
+    @overload(_xp.minimum)
+    def _minimum(a, b):
+        if _scalar(a, b):
+            return lambda a, b: a if a < b else b
+
+    for _name, _fn in (("tanh", math.tanh), ("log", math.log), ("sin", math.sin),
+                       ("cos", math.cos), ("arctan", math.atan)):
+        def _make(fn):
+            def impl(x):
+                if _scalar(x):
+                    return lambda x: fn(x)
+            return impl
+        overload(getattr(_xp, _name))(_make(_fn))
+
+
+# -- Dormand-Prince 5(4) tableau (scipy.integrate.RK45) -----------------------------------
+_C = np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0])
+_A = np.array([
+    [0.0, 0.0, 0.0, 0.0, 0.0],
+    [1 / 5, 0.0, 0.0, 0.0, 0.0],
+    [3 / 40, 9 / 40, 0.0, 0.0, 0.0],
+    [44 / 45, -56 / 15, 32 / 9, 0.0, 0.0],
+    [19372 / 6561, -25360 / 2187, 64448 / 6561, -212 / 729, 0.0],
+    [9017 / 3168, -355 / 33, 46732 / 5247, 49 / 176, -5103 / 18656]])
+_B = np.array([35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84])
+_E = np.array([-71 / 57600, 0.0, 71 / 16695, -71 / 1920, 17253 / 339200, -22 / 525, 1 / 40])
+# dense output: y(t + x h) = y + h sum_j Q[:, j] x^(j+1), Q = K^T P (Shampine 1986)
+_P = np.array([
+    [1.0, -8048581381 / 2820520608, 8663915743 / 2820520608, -12715105075 / 11282082432],
+    [0.0, 0.0, 0.0, 0.0],
+    [0.0, 131558114200 / 32700410799, -68118460800 / 10900136933,
+     87487479700 / 32700410799],
+    [0.0, -1754552775 / 470086768, 14199869525 / 1410260304, -10690763975 / 1880347072],
+    [0.0, 127303824393 / 49829197408, -318862633887 / 49829197408,
+     701980252875 / 199316789632],
+    [0.0, -282668133 / 205662961, 2019193451 / 616988883, -1453857185 / 822651844],
+    [0.0, 40617522 / 29380423, -110615467 / 29380423, 69997945 / 29380423]])
+
+_SAFETY, _FAC_MIN, _FAC_MAX, _BETA = 0.9, 0.2, 10.0, 0.04
+
+
+def _error_norm(err, y, y_new, rtol, atol):
+    """RMS of the error over ``atol + rtol max(|y|, |y_new|)`` (scipy's norm)."""
+    total = 0.0
+    for i in range(y.size):
+        scale = atol[i] + rtol * max(abs(y[i]), abs(y_new[i]))
+        total += (err[i] / scale) ** 2
+    return math.sqrt(total / y.size)
+
+
+def _initial_step(rhs, t0, y0, f0, p, q, rtol, atol, span):
+    """Hairer's starting step (scipy's ``select_initial_step``, order 5)."""
+    n = y0.size
+    d0 = d1 = 0.0
+    for i in range(n):
+        scale = atol[i] + rtol * abs(y0[i])
+        d0 += (y0[i] / scale) ** 2
+        d1 += (f0[i] / scale) ** 2
+    d0, d1 = math.sqrt(d0 / n), math.sqrt(d1 / n)
+    h0 = 1e-6 if d0 < 1e-5 or d1 < 1e-5 else 0.01 * d0 / d1
+    h0 = min(h0, span)
+    y1 = y0 + h0 * f0
+    f1 = np.empty(n)
+    rhs(t0 + h0, y1, p, q, f1)
+    d2 = 0.0
+    for i in range(n):
+        scale = atol[i] + rtol * abs(y0[i])
+        d2 += ((f1[i] - f0[i]) / scale) ** 2
+    d2 = math.sqrt(d2 / n) / h0
+    if d1 <= 1e-15 and d2 <= 1e-15:
+        h1 = max(1e-6, h0 * 1e-3)
+    else:
+        h1 = (0.01 / max(d1, d2)) ** (1.0 / 5.0)
+    return min(100.0 * h0, h1, span)
+
+
+def dopri5(rhs, y0, t_out, p, q, rtol, atol, max_step, max_steps):
+    """Integrate ``y' = rhs(t, y)`` from ``t_out[0]`` to ``t_out[-1]`` [s].
+
+    Parameters
+    ----------
+    rhs : compiled ``rhs(t, y, p, q, dy)`` writing ``dy/dt`` into ``dy``
+    y0 : array [SI]          state at ``t_out[0]``
+    t_out : array [s]        increasing output times
+    p, q : arrays            parameters passed through to ``rhs``
+    rtol : float [-]; atol : array [SI]  tolerances (scipy's error norm)
+    max_step : float [s]     largest step; max_steps : int  step budget
+
+    Returns
+    -------
+    (y_out (len(t_out), n), t_steps (m + 1), y_steps (m, n), q_steps (m, n, 4), status, nfev)
+        ``y_out`` are the dense-output samples; the step arrays give the
+        interpolant of every accepted step (:func:`dense_states`).
+    """
+    n = y0.size
+    n_out = t_out.size
+    y_out = np.empty((n_out, n))
+    cap = 256
+    t_steps = np.empty(cap + 1)
+    y_steps = np.empty((cap, n))
+    q_steps = np.empty((cap, n, 4))
+    K = np.empty((7, n))
+    y = y0.copy()
+    y_new = np.empty(n)
+    tmp = np.empty(n)
+    err = np.empty(n)
+    t = t_out[0]
+    t_end = t_out[-1]
+    rhs(t, y, p, q, K[0])
+    nfev = 1
+    h = _initial_step(rhs, t, y, K[0], p, q, rtol, atol, min(max_step, t_end - t))
+    nfev += 1
+    y_out[0] = y
+    j_out = 1
+    m = 0
+    t_steps[0] = t
+    err_old = 1e-4
+    status = STATUS_OK
+    expo = 0.2 - _BETA * 0.75
+    while t < t_end:
+        if m >= max_steps:
+            status = STATUS_MAX_STEPS
+            break
+        if h < 10.0 * np.spacing(t):
+            status = STATUS_STEP_TOO_SMALL
+            break
+        if t + h > t_end:
+            h = t_end - t
+        rejected = False
+        while True:
+            for s in range(1, 6):
+                for i in range(n):
+                    acc = 0.0
+                    for k in range(s):
+                        acc += _A[s, k] * K[k, i]
+                    tmp[i] = y[i] + h * acc
+                rhs(t + _C[s] * h, tmp, p, q, K[s])
+            for i in range(n):
+                acc = 0.0
+                for k in range(6):
+                    acc += _B[k] * K[k, i]
+                y_new[i] = y[i] + h * acc
+            rhs(t + h, y_new, p, q, K[6])
+            nfev += 6
+            for i in range(n):
+                acc = 0.0
+                for k in range(7):
+                    acc += _E[k] * K[k, i]
+                err[i] = h * acc
+            e = _error_norm(err, y, y_new, rtol, atol)
+            if not math.isfinite(e):
+                e = 1e10
+            if e <= 1.0:
+                # PI controller (Hairer's DOPRI5); no growth right after a rejection
+                fac = e ** expo / err_old ** _BETA if e > 0.0 else 1.0 / _FAC_MAX
+                fac = min(1.0 / _FAC_MIN, max(1.0 / _FAC_MAX, fac / _SAFETY))
+                h_next = h / fac
+                if rejected and h_next > h:
+                    h_next = h
+                err_old = max(e, 1e-4)
+                break
+            h = h / min(1.0 / _FAC_MIN, e ** 0.2 / _SAFETY)
+            rejected = True
+            if h < 10.0 * np.spacing(t):
+                break
+        if h < 10.0 * np.spacing(t):
+            status = STATUS_STEP_TOO_SMALL
+            break
+        if m >= cap:  # grow the step store
+            cap *= 2
+            t_new = np.empty(cap + 1)
+            t_new[: m + 1] = t_steps[: m + 1]
+            t_steps = t_new
+            ys_new = np.empty((cap, n))
+            ys_new[:m] = y_steps[:m]
+            y_steps = ys_new
+            qs_new = np.empty((cap, n, 4))
+            qs_new[:m] = q_steps[:m]
+            q_steps = qs_new
+        for i in range(n):
+            y_steps[m, i] = y[i]
+            for j in range(4):
+                acc = 0.0
+                for k in range(7):
+                    acc += K[k, i] * _P[k, j]
+                q_steps[m, i, j] = acc
+        t_next = t + h
+        if t_next >= t_end:
+            t_next = t_end
+        # dense-output samples inside this step
+        while j_out < n_out and t_out[j_out] <= t_next:
+            x = (t_out[j_out] - t) / h
+            for i in range(n):
+                qs = q_steps[m, i]
+                y_out[j_out, i] = y[i] + h * x * (qs[0] + x * (qs[1] + x * (qs[2]
+                                                                         + x * qs[3])))
+            j_out += 1
+        t = t_next
+        m += 1
+        t_steps[m] = t
+        for i in range(n):
+            y[i] = y_new[i]
+            K[0, i] = K[6, i]
+            if not math.isfinite(y[i]):
+                status = STATUS_NOT_FINITE
+        if status != STATUS_OK:
+            break
+        h = min(h_next, max_step)
+    return y_out, t_steps[: m + 1], y_steps[:m], q_steps[:m], status, nfev
+
+
+def dense_states(t_steps, y_steps, q_steps, times):
+    """States at ``times`` [s] from the steps' interpolants (:func:`dopri5`'s output)."""
+    m = y_steps.shape[0]
+    n = y_steps.shape[1]
+    out = np.empty((times.size, n))
+    for j in range(times.size):
+        k = np.searchsorted(t_steps, times[j], side="right") - 1
+        k = min(max(k, 0), m - 1)
+        h = t_steps[k + 1] - t_steps[k]
+        x = (times[j] - t_steps[k]) / h
+        for i in range(n):
+            qs = q_steps[k, i]
+            out[j, i] = y_steps[k, i] + h * x * (qs[0] + x * (qs[1] + x * (qs[2] + x * qs[3])))
+    return out
+
+
+for _fn in (_error_norm, _initial_step, dopri5, dense_states):
+    jitable(_fn)
