@@ -31,7 +31,7 @@ for _fn in (gas.polytropic_pressure, gas.polytropic_work, gas.two_stage_engageme
             strut.linear_spring_energy, strut.strut_forces_scalar,
             strut.strut_energy_scalar, tyre.tyre_force_scalar, tyre.tyre_energy_scalar,
             lift.lift_fraction_scalar, drop._tyre_force, drop._lift, drop._spin_up_mu,
-            drop.drop_rhs, drop.drop_series):
+            drop.drop_motion, drop.drop_rhs, drop.drop_series):
     jitable(_fn)
 
 _rhs = drop.drop_rhs
@@ -62,3 +62,11 @@ def window(t_steps, y_steps, q_steps, times, p, q):
     for j in range(times.size):
         _series(times[j], y[j], p, q, out[j])
     return y, out
+
+
+@njit
+def rhs(t, y, p, q):
+    """:func:`~lgmodels.sim.drop.drop_rhs` compiled, returning ``dy/dt`` (for tests)."""
+    dy = np.empty(y.size)
+    _rhs(t, y, p, q, dy)
+    return dy

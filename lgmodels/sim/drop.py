@@ -43,7 +43,7 @@ from lgmodels.sim.result import (EnergyAudit, Event, Peak, TouchdownReport, firs
 from lgmodels.validation import require_in_range, require_non_negative, require_positive
 
 __all__ = ["DropTest", "DropResult", "TouchdownReport", "Lift", "SpinUp", "drop_rhs",
-           "drop_series"]
+           "drop_motion", "drop_series"]
 
 # -- the equations of motion on floats ------------------------------------------------------
 # One source for the Python (LSODA) and the compiled (DOPRI5) paths: plain float code on a
@@ -79,8 +79,15 @@ def drop_rhs(t, y, p, q, dy):
     t : float [s]; y : sequence of 8 floats [SI]; p : :meth:`DropTest.kernel_params`;
     q : the strut's ``kernel_params()``; dy : mutable sequence of 8 floats (written)
     """
-    z1, v1, z2, v2, omega = y[0], y[1], y[2], y[3], y[6]
-    f_strut, p_diss, _, _, _, _ = strut_forces_scalar(p[_S0] + z2 - z1, v2 - v1, q)
+    f_strut, p_diss, _, _, _, _ = strut_forces_scalar(p[_S0] + y[2] - y[0], y[3] - y[1], q)
+    drop_motion(t, y, p, f_strut, p_diss, dy)
+
+
+def drop_motion(t, y, p, f_strut, p_diss, dy):
+    """The equations of motion given the strut force [N] and its dissipated power [W]
+    (the rest as :func:`drop_rhs`; a strut without kernel parameters computes them
+    with its own float law)."""
+    v1, z2, v2, omega = y[1], y[2], y[3], y[6]
     f_tyre = _tyre_force(-z2, p)
     lift = _lift(t, p)
     if p[_SPIN] == 0.0:
@@ -249,7 +256,11 @@ class DropTest:
         """
         lift0 = float(self.lift.fraction(0.0)) * self._lift_weight()
         target = -lift0 * self.mass_unsprung / self.total_mass
-        f = lambda s: float(self.strut.force(s, 0.0)) - target  # noqa: E731
+        if getattr(self.strut, "has_kernel", lambda: False)():
+            q = self.strut.kernel_params()   # the same law on floats, without the array layers
+            f = lambda s: strut_forces_scalar(s, 0.0, q)[0] - target  # noqa: E731
+        else:
+            f = lambda s: float(self.strut.force(s, 0.0)) - target  # noqa: E731
         if f(0.0) <= 0.0:
             return brentq(f, 0.0, self.strut.stroke_max, xtol=1e-12)
         return brentq(f, -0.05, 0.0, xtol=1e-12)
@@ -267,12 +278,21 @@ class DropTest:
         ----------
         s0 : float [m]  stroke at touchdown (:meth:`initial_stroke`)
         """
-        p, q = self.kernel_params(s0), self.strut.kernel_params()
+        p = self.kernel_params(s0)
+        if getattr(self.strut, "has_kernel", lambda: False)():
+            q = self.strut.kernel_params()
 
-        def rhs(t, y):
-            dy = [0.0] * 8
-            drop_rhs(t, y, p, q, dy)
-            return dy
+            def rhs(t, y):
+                dy = [0.0] * 8
+                drop_rhs(t, y, p, q, dy)
+                return dy
+        else:
+            strut = self.strut.scalar_force_and_dissipation()
+
+            def rhs(t, y):
+                dy = [0.0] * 8
+                drop_motion(t, y, p, *strut(s0 + y[2] - y[0], y[3] - y[1]), dy)
+                return dy
 
         return rhs
 
@@ -515,6 +535,22 @@ class DropResult:
                 self._windows[lo, hi] = DropResult.from_states(self.test, t, y, s0)
         return self._windows[lo, hi]
 
+    def _prefetch_windows(self, series) -> None:
+        """Fill the window cache for the grid maxima of ``series`` in one compiled call."""
+        last = self.time.size - 1
+        keys = sorted({(max(i - 1, 0), min(i + 1, last))
+                       for i in (int(np.argmax(x)) for x in series)} - set(self._windows))
+        if not keys or last < 1:
+            return
+        n = self._WINDOW_POINTS
+        u = np.linspace(0.0, 1.0, n)
+        times = np.concatenate([self.time[lo] + (self.time[hi] - self.time[lo]) * u
+                                for lo, hi in keys])
+        fine = _FineWindow.of(self.solution, times)
+        for k, key in enumerate(keys):
+            part = slice(k * n, (k + 1) * n)
+            self._windows[key] = _FineWindow(*(x[part] for x in fine))
+
     def _peak(self, name: str, series, unit: str) -> Peak:
         """Peak of ``series(result)`` resolved between samples from the solution."""
         def window(lo, hi):
@@ -529,6 +565,10 @@ class DropResult:
         """Named peaks, refined between samples: ground load, strut force, stroke,
         tyre deflection, travel (and spin-up drag with a spin-up)."""
         s0 = float(self.stroke[0])
+        if self.solution is not None:
+            self._prefetch_windows([self.tyre_force, self.strut_force, self.stroke,
+                                    self.tyre_deflection, self.stroke + self.tyre_deflection]
+                                   + ([self.drag] if self.test.spin_up is not None else []))
         out = {
             "ground_load": self._peak("peak ground load", lambda r: r.tyre_force, "N"),
             "strut_force": self._peak("peak strut force", lambda r: r.strut_force, "N"),

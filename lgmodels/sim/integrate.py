@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import math
 import warnings
+from pathlib import Path
 
 import numpy as np
 
@@ -69,6 +70,49 @@ def jitable(fn):
 def njit(fn):
     """``numba.njit(cache=True)`` (or ``fn`` itself without numba)."""
     return numba.njit(cache=True)(fn) if AVAILABLE else fn
+
+
+#: the sources compiled into the cached entry points (besides their own module): numba's
+#: cache checks only the entry point's file, so a change to a law must invalidate it too
+_PACKAGE = Path(__file__).resolve().parents[1]
+_DEPENDENCIES = ("laws", "components", "sim/integrate.py", "sim/drop.py", "sim/landing.py")
+
+
+def _dependency_files() -> list[Path]:
+    files = []
+    for name in _DEPENDENCIES:
+        path = _PACKAGE / name
+        files.extend(sorted(path.glob("*.py")) if path.is_dir() else [path])
+    return [f for f in files if f.exists()]
+
+
+if AVAILABLE:
+    import hashlib
+    import os
+
+    from numba.core import caching as _caching
+
+    _InTree = getattr(_caching, "InTreeCacheLocator", None) \
+        or getattr(_caching, "_InTreeCacheLocator")
+
+    class _DependencyCacheLocator(_InTree):
+        """numba's ``__pycache__`` cache, stamped with the sources of every law it compiled."""
+
+        def get_source_stamp(self):
+            digest = hashlib.sha256()
+            for path in [Path(self._py_file)] + _dependency_files():
+                st = os.stat(path)
+                digest.update(_caching._hash_source_file(str(path), st.st_mtime, st.st_size))
+            return digest.hexdigest()
+
+        @classmethod
+        def from_function(cls, py_func, py_file):
+            if not Path(py_file).resolve().is_relative_to(_PACKAGE):
+                return None
+            return super().from_function(py_func, py_file)
+
+    _impl = getattr(_caching, "CacheImpl", None) or getattr(_caching, "_CacheImpl")
+    _impl._locator_classes.insert(0, _DependencyCacheLocator)
 
 
 # -- scalar implementations of lgmodels.laws._xp inside compiled code -------------------

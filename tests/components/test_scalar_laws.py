@@ -111,3 +111,46 @@ def test_every_strut_satisfies_the_protocol():
 
     for strut in STRUTS.values():
         assert isinstance(strut, Strut)
+
+
+KERNEL_STRUTS = sorted(k for k, s in STRUTS.items() if s.has_kernel())
+
+
+@pytest.mark.parametrize("name", KERNEL_STRUTS)
+def test_strut_kernel_breakdown_and_energy_equal_array_laws(name):
+    from lgmodels.components.strut import strut_energy_scalar, strut_forces_scalar
+
+    strut = STRUTS[name]
+    q = strut.kernel_params()
+    s = RNG.uniform(-0.02, strut.stroke_max + 0.02, 2000)
+    rate = RNG.uniform(-5.0, 5.0, 2000)
+    got = np.array([strut_forces_scalar(float(a), float(b), q) for a, b in zip(s, rate)])
+    ref = strut.forces(s, rate)
+    _, power = strut.force_and_dissipation(s, rate)
+    for k, series in enumerate([ref.total, power, ref.spring, ref.damping, ref.p_low,
+                                ref.p_high]):
+        assert_equal_laws(got[:, k], series + 0.0 * s)
+    energy = [strut_energy_scalar(float(a), q) for a in s]
+    assert (s > strut.stroke_max).any() and (s < 0).any()
+    assert_equal_laws(energy, strut.stored_energy(s))
+
+
+@pytest.mark.parametrize("gas", [GasSpring(p0=20e5, v0=0.012, area=0.01), two_stage()],
+                         ids=["one stage", "two stage"])
+def test_gas_kernel_pressures_and_energy_equal_array_laws(gas):
+    from lgmodels.components.gas_spring import gas_energy_scalar, gas_pressures_scalar
+
+    q = gas.kernel_params()
+    s = RNG.uniform(0.0, 0.95 * gas.max_stroke, 2000)
+    got = np.array([gas_pressures_scalar(float(x), *q) for x in s])
+    p_low, p_high = gas.pressures(s)
+    assert_equal_laws(got[:, 0], p_low)
+    assert_equal_laws(got[:, 1], p_high)
+    assert_equal_laws([gas_energy_scalar(float(x), *q) for x in s], gas.energy(s))
+
+
+def test_metering_pin_has_no_kernel_parameters():
+    strut = STRUTS["oleo metering pin"]
+    assert not strut.has_kernel()
+    with pytest.raises(ValueError, match=r"main_orifice has a metering pin.*\[m\]"):
+        strut.kernel_params()

@@ -1,0 +1,173 @@
+"""The compiled integrator and right-hand side: equal to the laws, right against closed forms.
+
+- the compiled drop right-hand side and recorded series equal the components'
+  array laws (<= 1e-12 relative) on random states;
+- DOPRI5's samples and its dense output between them follow the linear
+  two-mass drop's matrix-exponential solution, and an oleo drop's energy
+  audit closes;
+- without numba the drop falls back to LSODA with one warning.
+"""
+
+import numpy as np
+import pytest
+from scipy.linalg import expm
+
+from lgmodels.components import (GasSpring, LinearStrut, OleoStrut, Orifice, SpinUp, Tyre,
+                                 TwoStageGasSpring)
+from lgmodels.sim import DropTest, Lift, integrate
+from lgmodels.units import g0 as G
+
+pytestmark = pytest.mark.skipif(not integrate.AVAILABLE, reason="numba is not installed")
+
+RNG = np.random.default_rng(20261215)
+RTOL = 1e-12
+
+
+def assert_equal_laws(got, ref):
+    got, ref = np.asarray(got, float), np.asarray(ref, float)
+    scale = np.maximum(np.abs(ref), 1e-12 * np.max(np.abs(ref)) + 1e-300)
+    assert np.max(np.abs(got - ref) / scale) <= RTOL
+
+
+def oleo_two_stage():
+    gas = TwoStageGasSpring(p_low0=20e5, v_low0=0.02, p_high0=60e5, v_high0=0.01, area=0.02)
+    return OleoStrut(gas=gas, area_inner=0.02, area_recoil=0.004,
+                     main_orifice=Orifice(5e-4, 3e-4), recoil_orifice=Orifice(1e-4, 2e-5),
+                     stroke_max=0.9, seal_friction=2e3)
+
+
+TESTS = {
+    "two-stage oleo, spin-up, dumped lift": DropTest(
+        oleo_two_stage(), Tyre(6e4, 0.06, exponent=1.2, count=2), 900.0, 90.0, 2.5,
+        lift=Lift(1.0, 0.3, 0.05, 0.2), spin_up=SpinUp(inertia=2.0, radius=0.3,
+                                                       forward_speed=60.0)),
+    "one-stage oleo": DropTest(
+        OleoStrut.simple(GasSpring(p0=20e5, v0=0.012, area=0.01), Orifice(2e-4),
+                         stroke_max=0.4), Tyre.linear(5e5), 800.0, 80.0, 2.0),
+    "linear strut, preload": DropTest(LinearStrut(2e5, 2e4, stroke_max=0.3, preload=1e3),
+                                      Tyre.linear(1e6), 2000.0, 100.0, 3.0),
+}
+
+
+def random_states(test, n):
+    """States around contact: both end stops, both flow directions, the tyre in the air."""
+    smax = test.strut.stroke_max
+    s0 = test.initial_stroke()
+    y = np.zeros((n, 8))
+    y[:, 2] = RNG.uniform(-0.2, 0.02, n)                       # z2: tyre deflection up to 20 cm
+    y[:, 0] = s0 + y[:, 2] - RNG.uniform(-0.02, smax + 0.02, n)  # z1 from the stroke
+    y[:, 1] = RNG.uniform(-4.0, 2.0, n)
+    y[:, 3] = y[:, 1] + RNG.uniform(-5.0, 5.0, n)
+    y[:, 6] = RNG.uniform(0.0, 250.0, n)
+    return s0, y, RNG.uniform(0.0, 1.0, n)
+
+
+@pytest.mark.parametrize("name", sorted(TESTS))
+def test_compiled_rhs_and_series_equal_the_array_laws(name):
+    from lgmodels.sim import _drop_jit as jit
+
+    test = TESTS[name]
+    s0, y, t = random_states(test, 2000)
+    p, q = np.array(test.kernel_params(s0)), np.array(test.strut.kernel_params())
+    z1, v1, z2, v2, omega = y[:, 0], y[:, 1], y[:, 2], y[:, 3], y[:, 6]
+    s, rate = s0 + z2 - z1, v2 - v1
+    assert (s < 0).any() and (s > test.strut.stroke_max).any() and (z2 > 0).any()
+    force, power = test.strut.force_and_dissipation(s, rate)
+    f_tyre = test.tyre.force(-z2)
+    lift = test.lift.fraction(t) * test._lift_weight()
+    su = test.spin_up
+    f_x = su.mu(omega) * f_tyre if su is not None else 0.0 * t
+    got = np.array([jit.rhs(t[i], y[i], p, q) for i in range(t.size)])
+    m1, m2 = test.mass_sprung, test.mass_unsprung
+    assert_equal_laws(got[:, 1], (force + lift) / m1 - G)
+    assert_equal_laws(got[:, 3], (f_tyre - force) / m2 - G)
+    assert_equal_laws(got[:, 4], power)
+    assert_equal_laws(got[:, 5], lift * v1)
+    if su is not None:
+        assert_equal_laws(got[:, 6], f_x * su.radius / su.inertia)
+        assert_equal_laws(got[:, 7], f_x * (su.forward_speed - omega * su.radius))
+    ser = jit.series(t, y, p, q)
+    fs = test.strut.forces(s, rate)
+    for k, ref in enumerate([fs.total, fs.spring, fs.damping, fs.p_low, fs.p_high, f_tyre,
+                             lift, f_x, test.strut.stored_energy(s), test.tyre.energy(-z2)]):
+        assert_equal_laws(ser[:, k], ref + 0.0 * t)
+
+
+def linear_reference(m1, m2, k, c, kt, v, t):
+    """Closed-form response of the linear two-mass drop (tyre in contact, strut in stroke)."""
+    a = np.array([[0, 1, 0, 0, 0],
+                  [-k / m1, -c / m1, k / m1, c / m1, -G],
+                  [0, 0, 0, 1, 0],
+                  [k / m2, c / m2, -(k + kt) / m2, -c / m2, -G],
+                  [0, 0, 0, 0, 0]])
+    x0 = np.array([0.0, -v, 0.0, -v, 1.0])
+    return np.array([expm(a * ti) @ x0 for ti in t])
+
+
+def test_dopri5_samples_and_dense_output_follow_the_closed_form():
+    m1, m2, k, c, kt, v = 2000.0, 100.0, 2e5, 2e4, 1e6, 3.0
+    test = DropTest(LinearStrut(k, c, stroke_max=1.0), Tyre.linear(kt), m1, m2, v,
+                    duration=0.3, rtol=1e-9, output_step=1e-3)
+    res = test.run()
+    assert res.solution is not None                      # the compiled path ran
+    ref = linear_reference(m1, m2, k, c, kt, v, res.time)
+    assert np.all(ref[1:, 2] < 0) and np.all(ref[1:, 2] - ref[1:, 0] > 0)  # the law holds
+    np.testing.assert_allclose(res.z_sprung, ref[:, 0], atol=1e-9)
+    np.testing.assert_allclose(res.v_unsprung, ref[:, 3], atol=1e-7)
+    # between the samples and the steps: the interpolant, not the grid
+    t_mid = np.sort(RNG.uniform(0.0, 0.3, 200))
+    y_mid, _ = res.solution.window(t_mid)
+    ref_mid = linear_reference(m1, m2, k, c, kt, v, t_mid)
+    np.testing.assert_allclose(y_mid[:, :4], ref_mid[:, :4], atol=2e-8)
+    assert res.audit.rel_error < 1e-8
+    # fewer, longer steps than the output grid: the samples are interpolated
+    assert res.solution.y_steps.shape[0] < res.time.size
+
+
+def test_dopri5_is_fifth_order():
+    # the linear drop's end-state error falls about tenfold per 10x tolerance and stays
+    # near the requested tolerance
+    m1, m2, k, c, kt, v = 2000.0, 100.0, 2e5, 2e4, 1e6, 3.0
+    ref = linear_reference(m1, m2, k, c, kt, v, [0.3])[0]
+    errors = []
+    for rtol in (1e-5, 1e-7, 1e-9):
+        res = DropTest(LinearStrut(k, c, stroke_max=1.0), Tyre.linear(kt), m1, m2, v,
+                       duration=0.3, rtol=rtol).run()
+        errors.append(abs(res.z_unsprung[-1] - ref[2]))
+    assert errors[0] > errors[1] > errors[2]
+    assert errors[2] < 1e-9
+
+
+@pytest.mark.parametrize("name", sorted(TESTS))
+def test_compiled_drop_energy_balance_and_agreement_with_lsoda(name):
+    test = TESTS[name]
+    fast = test.run()
+    assert fast.solution is not None
+    assert fast.audit.rel_error < 1e-5
+    s0 = test.initial_stroke()
+    y0 = [0.0, -test.sink_speed, 0.0, -test.sink_speed, 0.0, 0.0, 0.0, 0.0]
+    slow = type(fast).from_states(test, fast.time, test.integrate(y0, fast.time, s0), s0)
+    for key in ("ground_load", "strut_force", "stroke", "travel"):
+        assert fast.peaks[key].value == pytest.approx(slow.peaks[key].value, rel=2e-5)
+        assert fast.peaks[key].time == pytest.approx(slow.peaks[key].time, abs=2e-5)
+    assert fast.efficiency == pytest.approx(slow.efficiency, rel=2e-5)
+
+
+def test_without_numba_the_drop_falls_back_to_lsoda_with_one_warning(monkeypatch):
+    test = TESTS["one-stage oleo"]
+    compiled = test.run()
+    monkeypatch.setattr(integrate, "AVAILABLE", False)
+    monkeypatch.setattr(integrate, "_warned", False)
+    with pytest.warns(RuntimeWarning, match="falls back to scipy's LSODA") as record:
+        slow = test.run()
+    assert len(record) == 1
+    assert slow.solution is None
+    assert slow.max_stroke == pytest.approx(compiled.max_stroke, rel=1e-5)
+    test.run()                        # a second run does not warn again (warnings are errors)
+
+
+def test_metering_pin_runs_on_lsoda():
+    pin = Orifice(2e-4, pin_stroke=(0.0, 0.2, 0.4), pin_factor=(1.0, 0.6, 0.3))
+    strut = OleoStrut.simple(GasSpring(p0=20e5, v0=0.012, area=0.01), pin, stroke_max=0.4)
+    res = DropTest(strut, Tyre.linear(5e5), 800.0, 80.0, 2.0).run()
+    assert res.solution is None and res.audit.rel_error < 1e-3
