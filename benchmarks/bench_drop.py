@@ -2,10 +2,16 @@
 
 Paper 004's main gear (Table 3 gas spring, orifice 944 mm^2, equivalent mass of
 the MLW 3.05 m/s drop), 0.8 s simulated at rtol 1e-6, the touchdown report
-included (its peaks are re-resolved from the solution). Prints medians; with
-``--old PATH`` (a checkout of the previous code) it times that code in a
-subprocess in turn with this one and prints the ratio. Run: ``make bench``
-(or ``python benchmarks/bench_drop.py [--old PATH]``).
+included (its peaks resolved from the solution). Times this code and the
+previous one (``lgmodels`` at ``benchmarks/_previous.PREVIOUS``, extracted from
+git and imported beside it) in turn in ONE process and prints medians and
+their ratio, with the largest relative difference of the reports' values.
+
+``--cold`` also clones this checkout into a temporary folder (an empty numba
+cache) and times, in fresh processes there: the import, the first drop (the
+compile) and, in a second process, the first drop again (the cache load).
+
+Run: ``make bench`` (or ``PYTHONPATH=. python benchmarks/bench_drop.py [--cold]``).
 """
 
 from __future__ import annotations
@@ -13,83 +19,122 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import functools
-import json
 import os
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _previous import PREVIOUS, previous_package  # noqa: E402
+
 ORIFICE = 9.44e-4      # the notebook's calibrated main orifice area [m^2]
 MASS_E = 22296.0       # equivalent drop mass of the MLW 3.05 m/s drop [kg]
+ROOT = Path(__file__).resolve().parents[1]
+REPORT_KEYS = ("peak_ground_load", "peak_strut_force", "reaction_factor", "max_stroke",
+               "max_tyre_deflection", "efficiency")
 
 
-def timed(fn, repeat):
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return times
-
-
-def measure(sweep: bool = True) -> dict:
-    """Median of one drop with its report [s] and the 1,000-drop sweep [s], in this process."""
-    from lgmodels.papers import p004_parsifal as p004
-    from lgmodels.sim import DropTest
-
+def drop_test(package):
+    """The MLW drop test built from ``package``'s classes (this lgmodels or the previous)."""
+    p004 = __import__(f"{package}.papers.p004_parsifal", fromlist=["Gear"])
+    drop = __import__(f"{package}.sim.drop", fromlist=["DropTest"])
     gear = p004.Gear.build()
-    test = DropTest(gear.strut(ORIFICE), gear.tyre, MASS_E - gear.mass_unsprung,
-                    gear.mass_unsprung, 3.05, duration=0.8, rtol=1e-6)
-    test.run().report()  # warm-up
-    out = {"one": statistics.median(timed(lambda: test.run().report(), 30))}
+    return drop.DropTest(gear.strut(ORIFICE), gear.tyre, MASS_E - gear.mass_unsprung,
+                         gear.mass_unsprung, 3.05, duration=0.8, rtol=1e-6)
+
+
+def interleaved(fns: dict, repeat: int) -> dict:
+    """Median wall time [s] of each function, called in turn ``repeat`` times."""
+    times = {name: [] for name in fns}
+    for _ in range(repeat):
+        for name, fn in fns.items():
+            t0 = time.perf_counter()
+            fn()
+            times[name].append(time.perf_counter() - t0)
+    return {name: statistics.median(ts) for name, ts in times.items()}
+
+
+def compare(repeat: int, sweep: bool) -> None:
+    tests = {"this": drop_test("lgmodels")}
+    if previous_package() is not None:
+        tests["previous"] = drop_test("lgmodels_previous")
+    else:
+        print(f"git or commit {PREVIOUS} missing: timing this code only")
+    reports = {name: t.run().report() for name, t in tests.items()}   # warm-up (and compile)
+    if "previous" in reports:
+        diff = max(abs(getattr(reports["this"], k) / getattr(reports["previous"], k) - 1.0)
+                   for k in REPORT_KEYS)
+        print(f"largest relative difference of the report values, this vs {PREVIOUS} "
+              f"(both at rtol 1e-6): {diff:.1e}")
+    med = interleaved({name: (lambda t=t: t.run().report()) for name, t in tests.items()},
+                      repeat)
+    for name, m in med.items():
+        print(f"{name:8s} one drop + report (0.8 s, rtol 1e-6): {m * 1e3:7.3f} ms (median of "
+              f"{repeat})")
+    if "previous" in med:
+        print(f"ratio previous/this, one drop: {med['previous'] / med['this']:.1f}x")
     if sweep:
         speeds = np.linspace(1.0, 3.7, 1000)
-        (out["sweep"],) = timed(lambda: test.sweep_sink_speed(speeds), 1)
-    return out
+        wall = {}
+        for name, t in tests.items():
+            t0 = time.perf_counter()
+            t.sweep_sink_speed(speeds)
+            wall[name] = time.perf_counter() - t0
+            print(f"{name:8s} 1,000 drops (1.0-3.7 m/s), one process: {wall[name]:.2f} s")
+        if "previous" in wall:
+            print(f"ratio previous/this, 1,000 drops: {wall['previous'] / wall['this']:.1f}x")
+
+
+COLD_CHILD = """
+import time; t0 = time.perf_counter()
+import lgmodels.sim.drop, lgmodels.sim.integrate
+t1 = time.perf_counter()
+import sys; sys.path.insert(0, 'benchmarks'); from bench_drop import drop_test
+test = drop_test('lgmodels'); t2 = time.perf_counter()
+test.run().report(); t3 = time.perf_counter()
+from lgmodels.sim import _drop_jit as jit
+hits = sum(jit.solve.stats.cache_hits.values())
+print(f'{t1 - t0:.3f} {t3 - t2:.3f} {hits}')
+"""
+
+
+def cold() -> None:
+    """Compile and cache-load costs in a fresh clone of this checkout (an empty cache)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        clone = Path(tmp) / "clone"
+        subprocess.run(["git", "clone", "-q", str(ROOT), str(clone)], check=True)
+        env = {**os.environ, "PYTHONPATH": str(clone)}
+        for label in ("empty cache (compiles)", "cache written by the first process"):
+            out = subprocess.run([sys.executable, "-c", COLD_CHILD], cwd=clone, env=env,
+                                 check=True, capture_output=True, text=True).stdout.split()
+            print(f"fresh clone, {label}: import {float(out[0]):.2f} s, first drop + report "
+                  f"{float(out[1]):.2f} s, cache hits {out[2]}")
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--old", help="checkout of the previous lgmodels to compare with")
-    ap.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
-    ap.add_argument("--rounds", type=int, default=3)
-    ap.add_argument("--no-dask", action="store_true", help="skip the Dask sweep")
+    ap.add_argument("--repeat", type=int, default=30)
+    ap.add_argument("--no-sweep", action="store_true", help="skip the 1,000-drop sweeps")
+    ap.add_argument("--cold", action="store_true", help="time the compile in a fresh clone")
+    ap.add_argument("--dask", action="store_true", help="also run the Dask sweep")
     args = ap.parse_args()
-    if args.child:
-        print(json.dumps(measure()))
-        return
-    trees = {"this": os.getcwd()} | ({"old": args.old} if args.old else {})
-    runs = {name: [] for name in trees}
-    for _ in range(args.rounds):          # interleaved: this, old, this, old ...
-        for name, tree in trees.items():
-            env = {**os.environ, "PYTHONPATH": tree}
-            out = subprocess.run([sys.executable, __file__, "--child"], env=env, check=True,
-                                 capture_output=True, text=True, cwd=tree).stdout
-            runs[name].append(json.loads(out.strip().splitlines()[-1]))
-    med = {name: {k: statistics.median(r[k] for r in rs) for k in rs[0]}
-           for name, rs in runs.items()}
-    for name, m in med.items():
-        print(f"{name:5s} one drop + report (0.8 s, rtol 1e-6, LSODA): {m['one'] * 1e3:.2f} ms; "
-              f"1,000 drops (1.0-3.7 m/s), one process: {m['sweep']:.2f} s")
-    if "old" in med:
-        print(f"ratio old/this: one drop {med['old']['one'] / med['this']['one']:.2f}x, "
-              f"1,000 drops {med['old']['sweep'] / med['this']['sweep']:.2f}x")
-    if not args.no_dask:
+    compare(args.repeat, not args.no_sweep)
+    if args.cold:
+        cold()
+    if args.dask:
         dask_sweep()
 
 
 def dask_sweep() -> None:
-    from lgmodels.papers import p004_parsifal as p004
-    from lgmodels.sim import DropTest
     from lgmodels.sweep import run_sweep
 
-    gear = p004.Gear.build()
-    test = DropTest(gear.strut(ORIFICE), gear.tyre, MASS_E - gear.mass_unsprung,
-                    gear.mass_unsprung, 3.05, duration=0.8, rtol=1e-6)
+    test = drop_test("lgmodels")
     speeds = np.linspace(1.0, 3.7, 1000)
     design = pd.DataFrame({"run": np.arange(len(speeds)), "sink_speed": speeds})
     res = run_sweep(functools.partial(drop_report, test), design, n_workers=2, progress=False,

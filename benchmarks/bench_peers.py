@@ -6,8 +6,10 @@ The case of issue 10: sprung mass 2000 kg, unsprung 100 kg, strut 2e5 N/m and
 
 - reference: scipy's DOP853 at rtol 1e-12 on the same component laws, with
   events at the two peaks (ground load at ``ż2 = 0``, stroke at ``ṡ = 0``);
-- lgmodels: :class:`lgmodels.sim.DropTest` (LSODA, peaks re-resolved from the
-  solution), at the rtol that reaches the reference within 1e-6;
+- lgmodels: :class:`lgmodels.sim.DropTest` (compiled DOPRI5, peaks from its
+  dense output), at the rtol that reaches the reference within 1e-6; the
+  previous code (LSODA, ``benchmarks/_previous.PREVIOUS`` from git) in the same
+  process at the same rtol;
 - Exudyn (a C++ multibody engine) with its DOPRI5 at tolerance 1e-10, the
   same two masses, two coordinate spring-dampers and gravity loads. Exudyn is
   *not* a dependency of lgmodels: without it the script says so and compares
@@ -20,7 +22,9 @@ Prints medians of interleaved runs and their ratio. Run:
 from __future__ import annotations
 
 import statistics
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
 from scipy.integrate import solve_ivp
@@ -28,6 +32,9 @@ from scipy.integrate import solve_ivp
 from lgmodels.components import LinearStrut, Tyre
 from lgmodels.sim import DropTest
 from lgmodels.units import g0
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _previous import PREVIOUS, previous_package  # noqa: E402
 
 M, MU, K, C, KT, V = 2000.0, 100.0, 2e5, 2e4, 1e6, 3.0
 T_END = 0.3           # [s] after both peaks (0.08 s, 0.19 s); the tyre never unloads
@@ -54,8 +61,15 @@ def reference():
             "end": sol.y[:, -1]}
 
 
-def ours(rtol):
-    res = DropTest(STRUT, TYRE, M, MU, V, duration=T_END, rtol=rtol, output_step=2e-4).run()
+def ours(rtol, package=None):
+    """Peaks and end state of :class:`DropTest` (``package``: the previous lgmodels)."""
+    if package is None:
+        cls, strut, tyre = DropTest, STRUT, TYRE
+    else:
+        cls = package.sim.drop.DropTest
+        strut = package.components.LinearStrut(K, C, stroke_max=1.0)
+        tyre = package.components.Tyre.linear(KT)
+    res = cls(strut, tyre, M, MU, V, duration=T_END, rtol=rtol, output_step=2e-4).run()
     peaks = res.peaks
     return {"ground_load": peaks["ground_load"].value, "stroke": peaks["stroke"].value,
             "end": np.array([res.z_sprung[-1], res.v_sprung[-1], res.z_unsprung[-1],
@@ -150,10 +164,24 @@ def main() -> None:
         peer, label = (lambda: dop853(1e-10)), "scipy DOP853 (rtol 1e-10)"
     err_peer = np.max(np.abs(peer() - ref["end"]))
     print(f"end-state error: lgmodels {err_ours:.1e}, {label} {err_peer:.1e} [SI]")
-    med = interleaved({"lgmodels": lambda: ours(rtol), label: peer}, 40)
+    fns = {"lgmodels": lambda: ours(rtol), label: peer}
+    previous = previous_package()
+    if previous is not None:
+        import importlib
+
+        for sub in ("sim.drop", "components"):
+            importlib.import_module(f"{previous.__name__}.{sub}")
+        old = ours(rtol, previous)
+        print("previous code, same rtol: relative errors " + ", ".join(
+            f"{k} {abs(old[k] / ref[k] - 1.0):.1e}" for k in ("ground_load", "stroke")))
+        fns[f"previous lgmodels ({PREVIOUS})"] = lambda: ours(rtol, previous)
+    med = interleaved(fns, 40)
     for name, t in med.items():
         print(f"{name:28s} median {t * 1e3:7.3f} ms")
-    print(f"lgmodels / {label}: {med['lgmodels'] / med[label]:.2f} (below 1 is faster)")
+    print(f"lgmodels / {label}: {med['lgmodels'] / med[label]:.2f} (below 1 is faster; "
+          f"{med[label] / med['lgmodels']:.1f}x)")
+    if previous is not None:
+        print(f"previous / lgmodels: {med[f'previous lgmodels ({PREVIOUS})'] / med['lgmodels']:.1f}x")
 
 
 if __name__ == "__main__":
