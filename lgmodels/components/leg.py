@@ -17,13 +17,42 @@ import math
 from dataclasses import dataclass
 from typing import NamedTuple
 
-from lgmodels.components.strut import LinearStrut
-from lgmodels.components.tyre import Tyre
+from lgmodels.components.strut import LinearStrut, linear_spring_force, stop_elastic_force
+from lgmodels.components.tyre import Tyre, tyre_force_scalar
 from lgmodels.components.wheel import Wheel
 from lgmodels.laws import _xp as xp
+from lgmodels.laws.tyre import magic_formula_friction, slip_ratio
 from lgmodels.validation import require_in_range, require_positive
 
-__all__ = ["GearLeg", "LegForces"]
+__all__ = ["GearLeg", "LegForces", "leg_forces_kernel", "LEG_RADIUS", "LEG_INERTIA"]
+
+#: entries of :meth:`GearLeg.kernel_params` the landing reads directly
+LEG_RADIUS, LEG_INERTIA = 5, 6
+
+
+def leg_forces_kernel(z, theta, vx, q, stroke, omega, k):
+    """:meth:`GearLeg.forces` from the leg's ``kernel_params()`` ``k``, as a tuple.
+
+    Written on the ``_xp`` helpers and the laws only, so the one function
+    serves arrays (:meth:`GearLeg.forces`), floats (:meth:`GearLeg.scalar_forces`,
+    the Python right-hand side) and the compiled landing right-hand side
+    (:mod:`lgmodels.sim.integrate`). Arguments as :meth:`GearLeg.forces`.
+    """
+    ax, az, dbx, dbz, length, radius = k[0], k[1], k[2], k[3], k[4], k[5]
+    c, s = xp.cos(theta), xp.sin(theta)
+    dx, dz = dbx * c - dbz * s, dbx * s + dbz * c
+    ell = length - stroke
+    rx, rz = ax * c - az * s + ell * dx, ax * s + az * c + ell * dz
+    f_t = tyre_force_scalar(radius - (z + rz), k[15], k[16], k[17], k[18])
+    # slip from the axle's rigid-body speed (the stroke-rate part, ~1 %, is left out here)
+    v_axle = vx - q * rz
+    drag = magic_formula_friction(slip_ratio(v_axle, omega, radius), k[7], k[8], k[9]) * f_t
+    f_ax = drag * dx - f_t * dz
+    conservative = linear_spring_force(stroke, k[10], k[11]) + stop_elastic_force(stroke, k[13],
+                                                                                  k[14])
+    rate = (f_ax - conservative) / k[12]
+    v_contact = v_axle - rate * dx - omega * radius
+    return f_t, drag, f_ax, rate, conservative, v_contact, rx, rz, dx, dz
 
 
 class LegForces(NamedTuple):
@@ -95,50 +124,23 @@ class GearLeg:
         q : [rad/s] pitch rate; stroke : [m]; omega : [rad/s] wheel speed
         (floats or equal-shaped arrays)
         """
-        rx, rz, dx, dz = self.axle(theta, stroke)
-        radius = self.wheel.radius
-        f_t = self.tyre.force(radius - (z + rz))
-        # slip from the axle's rigid-body speed (the stroke-rate part, ~1 %, is left out here)
-        v_axle = vx - q * rz
-        drag = self.wheel.friction(self.wheel.slip(v_axle, omega)) * f_t
-        f_ax = drag * dx - f_t * dz
-        conservative = self.strut.conservative_force(stroke)
-        rate = (f_ax - conservative) / self.strut.damping
-        v_contact = v_axle - rate * dx - omega * radius
-        return LegForces(f_t, drag, f_ax, rate, conservative, v_contact, rx, rz, dx, dz)
+        return LegForces(*leg_forces_kernel(z, theta, vx, q, stroke, omega,
+                                            self.kernel_params()))
+
+    def kernel_params(self) -> tuple:
+        """Parameters of :func:`leg_forces_kernel` (floats, SI): attachment, axis, length,
+        wheel (radius, inertia, Magic Formula), strut (``F_0, k, c``, stop) and tyre."""
+        strut, wheel = self.strut, self.wheel
+        ax, az = self.attach
+        return tuple(float(x) for x in (
+            ax, az, math.sin(self.angle), -math.cos(self.angle), self.length,
+            wheel.radius, wheel.inertia, wheel.mu_peak, wheel.shape, wheel.stiffness,
+            strut.preload, strut.stiffness, strut.damping, strut.stroke_max,
+            strut.stop_stiffness) + self.tyre.kernel_params())
 
     def scalar_forces(self):
-        """:meth:`forces` on floats, its constants bound once, for an integrator.
-
-        Same laws in the same order (tested equal to :meth:`forces` on random
-        states); returns ``f(z, theta, vx, q, stroke, omega) -> LegForces`` of floats.
-        """
-        tyre = self.tyre.scalar_force()
-        wheel, strut = self.wheel, self.strut
-        radius, mu_peak, shape, stiffness = wheel.radius, wheel.mu_peak, wheel.shape, \
-            wheel.stiffness
-        ax, az = self.attach
-        dbx, dbz = math.sin(self.angle), -math.cos(self.angle)
-        length, f0, k, c = self.length, strut.preload, strut.stiffness, strut.damping
-        smax, k_stop = strut.stroke_max, strut.stop_stiffness
-        cos, sin, atan = math.cos, math.sin, math.atan
-
-        def forces(z, theta, vx, q, stroke, omega):
-            ct, st = cos(theta), sin(theta)
-            dx, dz = dbx * ct - dbz * st, dbx * st + dbz * ct
-            ell = length - stroke
-            rx, rz = ax * ct - az * st + ell * dx, ax * st + az * ct + ell * dz
-            f_t = tyre(radius - (z + rz))
-            v_axle = vx - q * rz
-            speed = abs(v_axle)
-            slip = (v_axle - omega * radius) / (speed if speed > 1e-3 else 1e-3)
-            drag = mu_peak * sin(shape * atan(stiffness * slip)) * f_t
-            f_ax = drag * dx - f_t * dz
-            bump = stroke - smax if stroke > smax else 0.0
-            top = -stroke if stroke < 0.0 else 0.0
-            conservative = f0 + k * stroke + k_stop * (bump - top)
-            rate = (f_ax - conservative) / c
-            return LegForces(f_t, drag, f_ax, rate, conservative,
-                             v_axle - rate * dx - omega * radius, rx, rz, dx, dz)
-
-        return forces
+        """:meth:`forces` on floats, its parameters bound once, for an integrator:
+        :func:`leg_forces_kernel`; returns ``f(z, theta, vx, q, stroke, omega) -> LegForces``."""
+        k = self.kernel_params()
+        return lambda z, theta, vx, q, stroke, omega: LegForces(
+            *leg_forces_kernel(z, theta, vx, q, stroke, omega, k))

@@ -22,7 +22,7 @@ import numpy as np
 from scipy.integrate import odeint
 
 from lgmodels import units as u
-from lgmodels.components.leg import GearLeg
+from lgmodels.components.leg import LEG_INERTIA, LEG_RADIUS, GearLeg, leg_forces_kernel
 from lgmodels.sim.result import EnergyAudit, Event, Peak, first_crossing, refined_peak
 from lgmodels.validation import require_in_range, require_positive
 
@@ -30,6 +30,43 @@ __all__ = ["PlanarLanding", "LandingResult", "LegSeries"]
 
 #: state rows before the per-leg strokes and wheel speeds: x, z, θ, vx, vz, q
 _BODY = 6
+
+
+def landing_rhs(t, y, p, legs, dy):
+    """``dy/dt`` of the landing (rows as :meth:`PlanarLanding._initial_state`) into ``dy``.
+
+    Plain float code on the legs' :func:`~lgmodels.components.leg.leg_forces_kernel`: the
+    Python right-hand side runs it, and :mod:`lgmodels.sim._landing_jit` compiles it.
+
+    Parameters
+    ----------
+    t : float [s]; y : sequence of floats [SI]; p : ``(mass [kg], gravity [m/s^2], lift [N],
+    pitch inertia [kg m^2])``; legs : one ``GearLeg.kernel_params()`` per leg; dy : written
+    """
+    m, g, lift, inertia = p[0], p[1], p[2], p[3]
+    n = len(legs)
+    z, th, vx, vz, q = y[1], y[2], y[3], y[4], y[5]
+    fx = fz = moment = p_damp = p_slip = 0.0
+    for i in range(n):
+        k = legs[i]
+        f_t, drag, f_ax, rate, conservative, v_slip, axle_x, axle_z, _, _ = \
+            leg_forces_kernel(z, th, vx, q, y[_BODY + i], y[_BODY + n + i], k)
+        fx -= drag
+        fz += f_t
+        moment += axle_x * f_t + axle_z * drag
+        dy[_BODY + i] = rate
+        dy[_BODY + n + i] = drag * (k[LEG_RADIUS] / k[LEG_INERTIA])
+        p_damp += (f_ax - conservative) * rate
+        p_slip += drag * v_slip
+    dy[0] = vx
+    dy[1] = vz
+    dy[2] = q
+    dy[3] = fx / m
+    dy[4] = (fz + lift) / m - g
+    dy[5] = moment / inertia
+    dy[_BODY + 2 * n] = p_damp
+    dy[_BODY + 2 * n + 1] = p_slip
+    dy[_BODY + 2 * n + 2] = lift * vz
 
 
 @dataclass(frozen=True)
@@ -94,28 +131,32 @@ class PlanarLanding:
     def rhs_function(self):
         """The right-hand side ``f(t, y) -> dy/dt`` on floats, assembled once from the
         legs' float laws (:meth:`GearLeg.scalar_forces`, tested equal to the array path)."""
-        n = len(self.legs)
-        legs = [(_BODY + i, _BODY + n + i, leg.scalar_forces(),
-                 leg.wheel.radius / leg.wheel.inertia) for i, (_, leg) in enumerate(self.legs)]
-        m, g, lift, inertia = self.mass, self.gravity, self.lift, self.pitch_inertia
+        p, legs = self._kernel_params()
+        from lgmodels.sim import integrate
+
+        if integrate.available():   # the same function compiled: LSODA calls it directly
+            from lgmodels.sim import _landing_jit as jit
+
+            p_arr, legs_arr = np.array(p), np.array(legs)
+
+            def compiled(t, y):
+                return jit.rhs(t, np.asarray(y, dtype=float), p_arr, legs_arr)
+
+            compiled.takes_array = True
+            return compiled
+        size = _BODY + 2 * len(legs) + 3
 
         def rhs(t, y):
-            _, z, th, vx, vz, q = y[:_BODY]
-            fx = fz = moment = p_damp = p_slip = 0.0
-            d_s, d_w = [], []
-            for i_s, i_w, forces, spin in legs:
-                lf = forces(z, th, vx, q, y[i_s], y[i_w])
-                fx -= lf.drag
-                fz += lf.tyre_force
-                moment += lf.axle_x * lf.tyre_force + lf.axle_z * lf.drag
-                d_s.append(lf.stroke_rate)
-                d_w.append(lf.drag * spin)
-                p_damp += (lf.axial_force - lf.conservative) * lf.stroke_rate
-                p_slip += lf.drag * lf.slip_speed
-            return ([vx, vz, q, fx / m, (fz + lift) / m - g, moment / inertia]
-                    + d_s + d_w + [p_damp, p_slip, lift * vz])
+            dy = [0.0] * size
+            landing_rhs(t, y, p, legs, dy)
+            return dy
 
         return rhs
+
+    def _kernel_params(self) -> tuple:
+        """``(p, legs)`` of :func:`landing_rhs` (floats, SI)."""
+        p = (float(self.mass), float(self.gravity), float(self.lift), float(self.pitch_inertia))
+        return p, tuple(leg.kernel_params() for _, leg in self.legs)
 
     # -- integrate --------------------------------------------------------------------
     def integrate(self, y0, t) -> np.ndarray:
@@ -132,7 +173,8 @@ class PlanarLanding:
         scale = [1e-6] * _BODY + [1e-6] * n + [1e-3] * n + [1e-3] * 3
         atol = np.array(scale) * self.rtol / 1e-6
         rhs = self.rhs_function()
-        y, info = odeint(lambda tt, yy: rhs(tt, yy.tolist()), y0, t, rtol=self.rtol,
+        f = rhs if getattr(rhs, "takes_array", False) else (lambda tt, yy: rhs(tt, yy.tolist()))
+        y, info = odeint(f, y0, t, rtol=self.rtol,
                          atol=atol, tfirst=True, full_output=True, mxstep=200_000)
         if info["message"] != "Integration successful." or not np.all(np.isfinite(y)):
             raise RuntimeError(f"landing integration failed: {info['message']}")

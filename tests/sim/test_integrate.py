@@ -171,3 +171,48 @@ def test_metering_pin_runs_on_lsoda():
     strut = OleoStrut.simple(GasSpring(p0=20e5, v0=0.012, area=0.01), pin, stroke_max=0.4)
     res = DropTest(strut, Tyre.linear(5e5), 800.0, 80.0, 2.0).run()
     assert res.solution is None and res.audit.rel_error < 1e-3
+
+
+def uav_landing():
+    from lgmodels.papers import p003_uav as p003
+
+    return p003.landing(20e3, 600.0, 10.0)
+
+
+def test_compiled_landing_rhs_equals_the_python_laws():
+    from lgmodels.sim import _landing_jit as jit
+    from lgmodels.sim.landing import landing_rhs
+
+    landing = uav_landing()
+    p, legs = landing._kernel_params()
+    n = len(legs)
+    y0 = np.array(landing._initial_state())
+    size = y0.size
+    for _ in range(300):
+        y = y0 + RNG.normal(0.0, 1.0, size) * np.r_[[0, 0.05, 0.1, 2, 1, 1],
+                                                     [0.08] * n, [100] * n, [0, 0, 0]]
+        y[6:6 + n] = RNG.uniform(-0.01, 0.16, n)          # both end stops
+        ref = [0.0] * size
+        landing_rhs(0.1, y.tolist(), p, legs, ref)          # the plain-Python run of the laws
+        got = jit.rhs(0.1, y, np.array(p), np.array(legs))
+        np.testing.assert_allclose(got, ref, rtol=RTOL, atol=1e-300)
+    # and the Python kernel equals the legs' array laws
+    y = np.tile(y0[:, None], (1, 50)) + RNG.normal(0.0, 0.01, (size, 50))
+    for i, (_, leg) in enumerate(landing.legs):
+        lf = leg.forces(y[1], y[2], y[3], y[5], y[6 + i], y[6 + n + i])
+        fast = leg.scalar_forces()
+        got = np.array([fast(*map(float, a)) for a in zip(y[1], y[2], y[3], y[5], y[6 + i],
+                                                          y[6 + n + i])])
+        for k, name in enumerate(lf._fields):
+            np.testing.assert_allclose(got[:, k], getattr(lf, name), rtol=RTOL, atol=1e-300)
+
+
+def test_landing_without_numba_runs_the_python_rhs_to_the_same_result(monkeypatch):
+    landing = uav_landing()
+    fast = landing.run()
+    monkeypatch.setattr(integrate, "AVAILABLE", False)
+    monkeypatch.setattr(integrate, "_warned", False)
+    with pytest.warns(RuntimeWarning, match="falls back"):
+        slow = landing.run()
+    for key in ("nose_axial_force", "main_stroke"):
+        assert slow.peaks[key].value == pytest.approx(fast.peaks[key].value, rel=1e-9)
