@@ -13,7 +13,7 @@ from lgmodels.laws import gas
 from lgmodels.validation import require_in_range, require_positive
 
 __all__ = ["GasSpring", "TwoStageGasSpring", "gas_force_curve", "gas_pressures_scalar",
-           "gas_energy_scalar"]
+           "gas_energy_scalar", "gas_energy_at"]
 
 #: ``kernel_params()`` of a gas spring: ``(p_low0 [Pa], v_low0 [m^3], p_high0 [Pa],
 #: v_high0 [m^3], area [m^2], n [-], v_e [m^3], two_stage [0/1])``; a single chamber is a
@@ -39,18 +39,28 @@ def gas_pressures_scalar(stroke, p_low0, v_low0, p_high0, v_high0, area, n, v_e,
 
 
 def gas_energy_scalar(stroke, p_low0, v_low0, p_high0, v_high0, area, n, v_e, two_stage):
-    """Energy [J] stored from zero stroke to ``stroke`` [m], on floats.
+    """Energy [J] stored from zero stroke to ``stroke`` [m], on floats (:func:`gas_energy_at`
+    with the pressure of :func:`gas_pressures_scalar`; arguments as that function)."""
+    p = gas_pressures_scalar(stroke, p_low0, v_low0, p_high0, v_high0, area, n, v_e,
+                             two_stage)[0]
+    return gas_energy_at(stroke, p, p_low0, v_low0, p_high0, v_high0, area, n, v_e)
+
+
+def gas_energy_at(stroke, p, p_low0, v_low0, p_high0, v_high0, area, n, v_e):
+    """Energy [J] stored at ``stroke`` [m] where the low-chamber pressure is ``p`` [Pa].
 
     The branch of :func:`lgmodels.laws.gas.two_stage_energy` taken with an
-    ``if``: the second stage's work is exactly zero before it engages, so one
-    :func:`~lgmodels.laws.gas.polytropic_work` is evaluated in stage 1 and two
-    in stage 2 (tested equal to the law). Arguments as :func:`gas_pressures_scalar`.
+    ``if`` (the second stage's work is exactly zero before it engages), each
+    stage's work from the known pressure
+    (:func:`~lgmodels.laws.gas.polytropic_work_at`): a simulation that has the
+    pressure evaluates no second power (tested equal to the law). Other
+    arguments as :func:`gas_pressures_scalar`.
     """
     v_low = v_low0 - area * stroke
     if v_low < v_e:
         return (gas.polytropic_work(p_low0, v_low0, v_e, n)
-                + gas.polytropic_work(p_high0, v_e + v_high0, v_low + v_high0, n))
-    return gas.polytropic_work(p_low0, v_low0, v_low, n)
+                + gas.polytropic_work_at(p_high0, v_e + v_high0, p, v_low + v_high0, n))
+    return gas.polytropic_work_at(p_low0, v_low0, p, v_low, n)
 
 
 @dataclass(frozen=True)

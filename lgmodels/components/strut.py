@@ -12,7 +12,7 @@ from typing import Callable, NamedTuple, Protocol, runtime_checkable
 
 from lgmodels.laws import _xp as xp
 
-from lgmodels.components.gas_spring import (GasSpring, TwoStageGasSpring, gas_energy_scalar,
+from lgmodels.components.gas_spring import (GasSpring, TwoStageGasSpring, gas_energy_at,
                                             gas_pressures_scalar)
 from lgmodels.components.orifice import Orifice, orifice_drop_scalar
 from lgmodels.laws.strut import (coulomb_friction, end_stop_energy, end_stop_force,
@@ -20,7 +20,7 @@ from lgmodels.laws.strut import (coulomb_friction, end_stop_energy, end_stop_for
 from lgmodels.validation import require_non_negative, require_positive
 
 __all__ = ["Strut", "StrutForces", "OleoStrut", "LinearStrut", "strut_forces_scalar",
-           "strut_energy_scalar", "stop_elastic_force"]
+           "strut_energy_scalar", "strut_energy_at", "stop_elastic_force"]
 
 #: ``(stroke [m], rate [m/s]) -> (force [N], dissipated power [W])`` on floats
 ScalarStrutLaw = Callable[[float, float], tuple[float, float]]
@@ -87,18 +87,28 @@ def strut_forces_scalar(stroke, rate, q):
 def strut_energy_scalar(stroke, q):
     """Elastic energy [J] stored from zero ``stroke`` [m] (spring plus stops), on floats:
     the float twin of :meth:`_EndStops.stored_energy` for ``kernel_params()`` ``q``."""
+    if q[0] == KIND_LINEAR:
+        return strut_energy_at(stroke, 0.0, q)
+    smax = q[1]
+    p = gas_pressures_scalar(stroke if stroke < smax else smax, q[11], q[12], q[13], q[14],
+                             q[15], q[16], q[17], q[18])[0]
+    return strut_energy_at(stroke, p, q)
+
+
+def strut_energy_at(stroke, p_low, q):
+    """:func:`strut_energy_scalar` given the gas pressure ``p_low`` [Pa] that
+    :func:`strut_forces_scalar` returned at ``stroke`` [m] (unused by a linear strut)."""
     smax = q[1]
     stops = end_stop_energy(stroke, smax, q[2])
     if q[0] == KIND_LINEAR:
         return linear_spring_energy(stroke, q[6], q[7]) + stops
     if stroke <= smax:
-        return gas_energy_scalar(stroke, q[11], q[12], q[13], q[14], q[15], q[16], q[17],
-                                 q[18]) + stops
-    # past the bump stop the gas is frozen at stroke_max; its force works on the excess
-    frozen = gas_pressures_scalar(smax, q[11], q[12], q[13], q[14], q[15], q[16], q[17],
-                                  q[18])[0] * q[15]
-    return gas_energy_scalar(smax, q[11], q[12], q[13], q[14], q[15], q[16], q[17], q[18]) \
-        + frozen * (stroke - smax) + stops
+        return gas_energy_at(stroke, p_low, q[11], q[12], q[13], q[14], q[15], q[16],
+                             q[17]) + stops
+    # past the bump stop the gas is frozen at stroke_max (at p_low); its force works on the
+    # excess
+    return gas_energy_at(smax, p_low, q[11], q[12], q[13], q[14], q[15], q[16], q[17]) \
+        + p_low * q[15] * (stroke - smax) + stops
 
 
 class StrutForces(NamedTuple):

@@ -4,10 +4,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from lgmodels.laws.tyre import power_law_tyre_energy, power_law_tyre_force
+from lgmodels.laws.tyre import (power_law_tyre_energy, power_law_tyre_energy_at,
+                                power_law_tyre_force)
 from lgmodels.validation import require_in_range, require_positive
 
-__all__ = ["Tyre", "tyre_force_scalar", "tyre_energy_scalar"]
+__all__ = ["Tyre", "tyre_force_scalar", "tyre_energy_scalar", "tyre_energy_at"]
 
 
 def tyre_force_scalar(deflection, count, rated_load, rated_deflection, exponent):
@@ -20,6 +21,12 @@ def tyre_force_scalar(deflection, count, rated_load, rated_deflection, exponent)
 def tyre_energy_scalar(deflection, count, rated_load, rated_deflection, exponent):
     """Elastic energy [J] of :func:`tyre_force_scalar` (arguments the same)."""
     return count * power_law_tyre_energy(deflection, rated_load, rated_deflection, exponent)
+
+
+def tyre_energy_at(force, deflection, exponent):
+    """:func:`tyre_energy_scalar` from the total force [N] of :func:`tyre_force_scalar`
+    at ``deflection`` [m] (``exponent`` [-]): the same law without a second power."""
+    return power_law_tyre_energy_at(force, deflection, exponent)
 
 
 @dataclass(frozen=True)

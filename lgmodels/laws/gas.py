@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from lgmodels.laws import _xp as xp
 
-__all__ = ["polytropic_pressure", "polytropic_work", "two_stage_engagement_volume",
+__all__ = ["polytropic_pressure", "polytropic_work", "polytropic_work_at", "two_stage_engagement_volume",
            "two_stage_pressures", "two_stage_energy"]
 
 
@@ -44,7 +44,26 @@ def polytropic_work(p0, v0, v, n):
     """
     if n == 1.0:
         return p0 * v0 * xp.log(v0 / v)
-    return (polytropic_pressure(p0, v0, v, n) * v - p0 * v0) / (n - 1.0)
+    return polytropic_work_at(p0, v0, polytropic_pressure(p0, v0, v, n), v, n)
+
+
+def polytropic_work_at(p0, v0, p, v, n):
+    """:func:`polytropic_work` when the pressure ``p`` [Pa] at ``v`` is already known.
+
+    ``(P V - P0 V0)/(n - 1)``, and ``P0 V0 ln(V0/V)`` for ``n = 1`` (``p`` unused):
+    a simulation that has the gas pressure saves evaluating ``(V0/V)^n`` again.
+
+    Parameters
+    ----------
+    p0 : [Pa]; v0 : [m^3]; p : [Pa] pressure at ``v`` [m^3]; n : [-]
+
+    Returns
+    -------
+    float or array [J]
+    """
+    if n == 1.0:
+        return p0 * v0 * xp.log(v0 / v)
+    return (p * v - p0 * v0) / (n - 1.0)
 
 
 def two_stage_engagement_volume(p_low0, v_low0, p_high0, n):

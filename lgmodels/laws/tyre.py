@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from lgmodels.laws import _xp as xp
 
-__all__ = ["power_law_tyre_force", "power_law_tyre_energy", "magic_formula_friction",
+__all__ = ["power_law_tyre_force", "power_law_tyre_energy", "power_law_tyre_energy_at", "magic_formula_friction",
            "slip_ratio"]
 
 
@@ -31,7 +31,14 @@ def power_law_tyre_force(deflection, rated_load, rated_deflection, exponent):
 def power_law_tyre_energy(deflection, rated_load, rated_deflection, exponent):
     """Elastic energy ``∫F dδ = F δ / (m + 1)`` of :func:`power_law_tyre_force` [J]."""
     d = xp.maximum(deflection, 0.0)
-    return power_law_tyre_force(d, rated_load, rated_deflection, exponent) * d / (exponent + 1.0)
+    return power_law_tyre_energy_at(power_law_tyre_force(d, rated_load, rated_deflection,
+                                                         exponent), d, exponent)
+
+
+def power_law_tyre_energy_at(force, deflection, exponent):
+    """:func:`power_law_tyre_energy` from the force [N] already known at ``deflection`` [m]:
+    ``F max(δ, 0) / (m + 1)`` [J] (``exponent`` [-] is ``m``)."""
+    return force * xp.maximum(deflection, 0.0) / (exponent + 1.0)
 
 
 def magic_formula_friction(slip, mu_peak, shape, stiffness):

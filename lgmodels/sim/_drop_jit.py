@@ -19,11 +19,13 @@ from lgmodels.laws import tyre as tyre_laws
 from lgmodels.sim import drop
 from lgmodels.sim.integrate import dense_states, dopri5, jitable, njit
 
-for _fn in (gas.polytropic_pressure, gas.polytropic_work, gas.two_stage_engagement_volume,
+for _fn in (gas.polytropic_pressure, gas.polytropic_work, gas.polytropic_work_at, gas.two_stage_engagement_volume,
             gas.two_stage_energy, hydraulics.orifice_pressure_drop,
             strut_laws.two_chamber_strut_force, strut_laws.end_stop_force,
             strut_laws.end_stop_energy, strut_laws.coulomb_friction,
             tyre_laws.power_law_tyre_force, tyre_laws.power_law_tyre_energy,
+            tyre_laws.power_law_tyre_energy_at, tyre.tyre_energy_at, gas_spring.gas_energy_at,
+            strut.strut_energy_at,
             tyre_laws.magic_formula_friction, tyre_laws.slip_ratio,
             lift_laws.dumped_lift_fraction,
             gas_spring.gas_pressures_scalar, gas_spring.gas_energy_scalar,

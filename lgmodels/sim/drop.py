@@ -32,8 +32,9 @@ from scipy.optimize import brentq
 
 from lgmodels import units as u
 from lgmodels.components.lift import Lift, lift_fraction_scalar
-from lgmodels.components.strut import Strut, strut_energy_scalar, strut_forces_scalar
-from lgmodels.components.tyre import Tyre, tyre_energy_scalar, tyre_force_scalar
+from lgmodels.components.strut import (Strut, strut_energy_at, strut_energy_scalar,
+                                       strut_forces_scalar)
+from lgmodels.components.tyre import Tyre, tyre_energy_at, tyre_force_scalar
 from lgmodels.components.wheel import SpinUp
 from lgmodels.laws.energy import (equivalent_drop_mass, free_drop_height, reaction_factor,
                                   shock_absorber_efficiency)
@@ -122,8 +123,9 @@ def drop_series(t, y, p, q, out):
     out[5] = f_tyre
     out[6] = _lift(t, p)
     out[7] = 0.0 if p[_SPIN] == 0.0 else _spin_up_mu(omega, p) * f_tyre
-    out[8] = strut_energy_scalar(s, q)
-    out[9] = tyre_energy_scalar(-z2, p[_TYRE], p[_TYRE + 1], p[_TYRE + 2], p[_TYRE + 3])
+    # the energies from the pressure and force just computed: the same laws, no second power
+    out[8] = strut_energy_at(s, p_low, q)
+    out[9] = tyre_energy_at(f_tyre, -z2, p[_TYRE + 3])
 
 
 @dataclass(frozen=True)

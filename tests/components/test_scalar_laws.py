@@ -68,6 +68,12 @@ def test_tyre_and_lift_float_laws_equal_array_laws():
     d = RNG.uniform(-0.05, 0.2, 1000)
     fast = tyre.scalar_force()
     assert_equal_laws([fast(float(x)) for x in d], tyre.force(d))
+    from lgmodels.components.tyre import tyre_energy_at, tyre_energy_scalar
+
+    q = tyre.kernel_params()
+    assert_equal_laws([tyre_energy_scalar(float(x), *q) for x in d], tyre.energy(d))
+    assert_equal_laws([tyre_energy_at(fast(float(x)), float(x), tyre.exponent) for x in d],
+                      tyre.energy(d))
     t = RNG.uniform(0.0, 2.0, 1000)
     for lift in (Lift(0.8), Lift(1.0, 0.2, 0.1, 0.3)):
         fast = lift.scalar_fraction()
