@@ -39,6 +39,14 @@ except ImportError as exc:  # pragma: no cover - exercised by monkeypatching in 
     _IMPORT_ERROR = exc
 else:
     _IMPORT_ERROR = None
+    # numba's import leaves some 60,000 long-lived objects (its type system, LLVM bindings)
+    # that every full pass of the cyclic garbage collector rescans: 80-300 ms, a pause in
+    # the middle of a 1,000-run sweep. Freezing the objects alive now moves them out of
+    # the collector's reach (the cost: those objects are never collected, they live for
+    # the process anyway).
+    import gc
+
+    gc.freeze()
 
 __all__ = ["AVAILABLE", "available", "jitable", "njit", "dopri5", "dense_states",
            "STATUS_OK", "STATUS_MAX_STEPS", "STATUS_STEP_TOO_SMALL", "STATUS_NOT_FINITE"]
