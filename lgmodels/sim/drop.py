@@ -14,9 +14,12 @@ spin-up (:class:`~lgmodels.components.wheel.SpinUp`) adds the drag
 ``μ(κ) F_tyre``; it does not feed back into the vertical motion (the strut is
 vertical and rigid fore and aft: an assumption of this model).
 
-Read top to bottom: build (:class:`DropTest`, its initial stroke), forces (one
-float closure assembled from the components' float laws), integrate (LSODA),
-record (:class:`DropResult`, vectorised over the samples).
+Read top to bottom: the equations of motion on floats (:func:`drop_rhs`,
+:func:`drop_series`: plain float code on the components' float kernels),
+build (:class:`DropTest`, its initial stroke), integrate (the compiled DOPRI5
+of :mod:`lgmodels.sim.integrate` on those very functions, or LSODA without
+numba), record (:class:`DropResult`, from the dense output, vectorised over
+the samples).
 """
 
 from __future__ import annotations
