@@ -187,6 +187,9 @@ class TwoStageGasSpring:
                               ("static_stroke", static_stroke, "m"), ("p_max", p_max, "Pa"),
                               ("max_stroke", max_stroke, "m")]:
             require_positive(name, v, unit)
+        if not p_low0 < p_high0:
+            raise ValueError(f"p_high0 = {p_high0!r} [Pa] must exceed p_low0 = {p_low0!r} [Pa] "
+                             "(the second stage opens at a higher pressure)")
         if not p_high0 < p_static < p_max:
             raise ValueError(
                 f"need p_high0 < p_static < p_max; got {p_high0!r}, {p_static!r}, {p_max!r} [Pa]")

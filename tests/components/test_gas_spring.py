@@ -172,10 +172,6 @@ def test_from_sizing_boundaries_are_errors(change, match):
         TwoStageGasSpring.from_sizing(**{**SIZING, **change})
 
 
-@pytest.mark.xfail(strict=True, raises=ZeroDivisionError,
-                   reason="lgmodels bug: from_sizing divides by p_high0^(1/n) - p_low0^(1/n) "
-                          "before checking p_high0 > p_low0, so equal pressures raise "
-                          "ZeroDivisionError instead of a ValueError naming p_high0")
 def test_from_sizing_equal_stage_pressures_is_a_value_error():
     with pytest.raises(ValueError, match="p_high0"):
         TwoStageGasSpring.from_sizing(**{**SIZING, "p_low0": 110 * u.bar})
