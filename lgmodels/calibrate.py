@@ -16,6 +16,16 @@ class Calibration:
 
     ``value`` is the parameter finally chosen: the root when the target is
     reachable, else the parameter of the closest approach; ``message`` says which.
+
+    Attributes
+    ----------
+    parameter : str, the parameter's name; unit : str, its unit
+    value : float [``unit``] the parameter chosen
+    target, achieved : float [``response``] the target and the response at ``value``,
+        in the unit of the calibrated response
+    reachable : bool, whether the target was met within ``ftol``
+    message : str, what was found, for the record
+    scan : tuple [``unit``], [``response``] ``((parameter, response), ...)`` of the scan
     """
 
     parameter: str
@@ -39,14 +49,14 @@ def calibrate_scalar(response, target: float, bounds: tuple, parameter: str, uni
 
     Parameters
     ----------
-    response : callable  parameter -> response value
-    target : float        the value to match (in the response's unit)
-    bounds : (low, high)  in ``unit``, low < high
-    parameter, unit : str  names for messages
-    points : int          scan size; log : bool  scan in log space
-    xtol : float          relative tolerance on the parameter
-    ftol : float          relative miss of the target still counted as reached
-    prefer : "high" or "low"  which root to keep when the scan brackets several
+    response : callable, parameter [``unit``] -> response value
+    target : float [``response``] the value to match, in the response's unit
+    bounds : tuple [``unit``] ``(low, high)``, low < high
+    parameter, unit : str, names for messages
+    points : int [-] scan size; log : bool, scan in log space
+    xtol : float [-] relative tolerance on the parameter
+    ftol : float [-] relative miss of the target still counted as reached
+    prefer : str, ``"high"`` or ``"low"``: which root to keep when the scan brackets several
 
     Raises
     ------

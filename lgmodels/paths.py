@@ -40,6 +40,10 @@ def output_dir(seed: str) -> Path:
     """Where paper ``seed``'s notebook writes: ``$LGMODELS_OUTPUT_DIR`` or ``results/<seed>``.
 
     The folder is created if it does not exist.
+
+    Parameters
+    ----------
+    seed : str, the paper's number, e.g. ``"004"``
     """
     env = os.environ.get(OUTPUT_ENV)
     path = Path(env) if env else results_dir() / seed

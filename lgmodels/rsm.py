@@ -10,6 +10,8 @@ from scipy.optimize import minimize
 
 from lgmodels.sweep import check_bounds
 
+__all__ = ["ResponseSurface", "Optimum", "minimise"]
+
 
 def _terms(n: int, order: int) -> list[tuple]:
     """Monomials as tuples of variable indices: () constant, (0,) x0, (0, 1) x0 x1..."""
@@ -33,6 +35,17 @@ class ResponseSurface:
     ``rank`` below the number of terms means the design cannot separate some
     terms (a one-factor-at-a-time design cannot see interactions): those
     coefficients are the least-squares minimum-norm ones and mean nothing alone.
+
+    Attributes
+    ----------
+    names : tuple, the variables' names, in the order of ``bounds``
+    bounds : dict [``names``] ``{name: (low, high)}`` in each variable's own unit
+    order : int [-] polynomial order, 1 or 2
+    terms : tuple, monomials as tuples of variable indices (``()`` is the constant)
+    coefficients : array [``y``] one per term, in the response's unit (scaled variables)
+    r2, adj_r2 : float [-] coefficient of determination, plain and adjusted
+    rank : int [-] rank of the design matrix
+    n_points : int [-] points fitted
     """
 
     names: tuple
@@ -47,7 +60,14 @@ class ResponseSurface:
 
     @classmethod
     def fit(cls, x, y, bounds: dict, order: int) -> "ResponseSurface":
-        """Least-squares fit of ``y`` [any unit] on ``x`` (columns ordered as ``bounds``)."""
+        """Least-squares fit of ``y`` on ``x`` (columns ordered as ``bounds``).
+
+        Parameters
+        ----------
+        x : array [``bounds``] ``(points, variables)`` in each variable's unit
+        y : array [``y``] ``(points,)`` response, in any unit
+        bounds : dict [``names``] ``{name: (low, high)}``; order : int [-] 1 or 2
+        """
         b = check_bounds(bounds)
         x = np.asarray(x, dtype=float)
         y = np.asarray(y, dtype=float)
@@ -68,7 +88,12 @@ class ResponseSurface:
         return cls(tuple(b), b, order, tuple(terms), coef, r2, adj, int(rank), len(y))
 
     def predict(self, x) -> np.ndarray:
-        """Surface value at points ``x`` (rows) in the original units."""
+        """Surface value at points ``x`` (rows) in the original units.
+
+        Parameters
+        ----------
+        x : array [``bounds``] one point per row, in each variable's unit
+        """
         x = np.atleast_2d(np.asarray(x, dtype=float))
         return _matrix(_scale(x, self.bounds), self.terms) @ self.coefficients
 
@@ -87,7 +112,14 @@ def _scale(x: np.ndarray, bounds: dict) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Optimum:
-    """Minimum found by SLSQP: point (original units), value, and solver outcome."""
+    """Minimum found by SLSQP: point (original units), value, and solver outcome.
+
+    Attributes
+    ----------
+    x : dict [``bounds``] ``{name: value}`` at the minimum, in each variable's unit
+    value : float [``fun``] the objective there; success : bool; message : str, SLSQP's
+    on_bounds : tuple, names of the variables at a bound
+    """
 
     x: dict
     value: float
@@ -101,6 +133,12 @@ def minimise(fun, bounds: dict, starts: int = 5, seed: int = 0) -> Optimum:
 
     Several seeded starts guard against a local minimum; the best converged one
     is returned.
+
+    Parameters
+    ----------
+    fun : callable, vector [``bounds``] -> objective
+    bounds : dict [``bounds``] ``{name: (low, high)}`` in each variable's unit
+    starts : int [-] random starts besides the centre; seed : int [-] of the random starts
     """
     b = check_bounds(bounds)
     lo = np.array([v[0] for v in b.values()])

@@ -21,7 +21,7 @@ def butterworth_filtfilt(signal, sample_rate: float, cutoff: float = 60.0, order
 
     Parameters
     ----------
-    signal : array [any unit] samples; sample_rate : float [Hz]
+    signal : array [``signal``] samples in any unit (the result keeps it); sample_rate : float [Hz]
     cutoff : float [Hz] (default 60, paper 000); order : int [-] filter order of each pass (default 3)
 
     Raises

@@ -8,13 +8,21 @@ from __future__ import annotations
 
 import math
 
+__all__ = ["require_finite", "require_positive", "require_non_negative", "require_in_range"]
+
 
 def _fmt(name: str, value: float, unit: str) -> str:
     return f"{name} = {value!r} [{unit}]"
 
 
 def require_finite(name: str, value: float, unit: str) -> float:
-    """Return ``value`` as float if finite, else raise ``ValueError``."""
+    """Return ``value`` as float if finite, else raise ``ValueError``.
+
+    Parameters
+    ----------
+    name : str, the parameter's name for the message; value : float [``unit``];
+    unit : str, the unit of ``value`` for the message (``"-"`` if dimensionless)
+    """
     try:
         v = float(value)
     except (TypeError, ValueError):
@@ -25,7 +33,13 @@ def require_finite(name: str, value: float, unit: str) -> float:
 
 
 def require_positive(name: str, value: float, unit: str) -> float:
-    """Return ``value`` if finite and > 0, else raise ``ValueError``."""
+    """Return ``value`` if finite and > 0, else raise ``ValueError``.
+
+    Parameters
+    ----------
+    name : str, the parameter's name for the message; value : float [``unit``];
+    unit : str, the unit of ``value`` for the message (``"-"`` if dimensionless)
+    """
     v = require_finite(name, value, unit)
     if v <= 0.0:
         raise ValueError(f"{_fmt(name, value, unit)} must be > 0")
@@ -33,7 +47,13 @@ def require_positive(name: str, value: float, unit: str) -> float:
 
 
 def require_non_negative(name: str, value: float, unit: str) -> float:
-    """Return ``value`` if finite and >= 0, else raise ``ValueError``."""
+    """Return ``value`` if finite and >= 0, else raise ``ValueError``.
+
+    Parameters
+    ----------
+    name : str, the parameter's name for the message; value : float [``unit``];
+    unit : str, the unit of ``value`` for the message (``"-"`` if dimensionless)
+    """
     v = require_finite(name, value, unit)
     if v < 0.0:
         raise ValueError(f"{_fmt(name, value, unit)} must be >= 0")
@@ -44,7 +64,15 @@ def require_in_range(
     name: str, value: float, unit: str, low: float, high: float,
     *, low_open: bool = False, high_open: bool = False,
 ) -> float:
-    """Return ``value`` if inside [low, high] (ends open as asked), else raise."""
+    """Return ``value`` if inside [low, high] (ends open as asked), else raise.
+
+    Parameters
+    ----------
+    name : str, the parameter's name for the message; value : float [``unit``];
+    unit : str, the unit of ``value`` for the message (``"-"`` if dimensionless)
+    low, high : float [``unit``] ends of the range
+    low_open, high_open : bool, exclude that end of the range
+    """
     v = require_finite(name, value, unit)
     below = v <= low if low_open else v < low
     above = v >= high if high_open else v > high

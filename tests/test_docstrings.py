@@ -15,7 +15,8 @@ The rule (DESIGN.md: numpydoc with ``[unit]`` on every parameter):
   ``backticked`` name, e.g. ``value : float [``unit``]``);
 - a parameter whose annotation names no number type (a string, a path, a flag,
   a callable, a component object) needs no unit, but its entry must give a type;
-  an unannotated parameter is taken to be a number;
+  an unannotated parameter is a number unless its entry starts with such a type
+  (``callable``, ``str``, ``bool``, ``Path`` or a class name such as ``DropTest``);
 - every public module declares ``__all__``; every name in it exists; every
   public function and class the module defines is in it;
 - ``lgmodels.sim``, ``lgmodels.components`` and ``lgmodels.laws`` export every
@@ -61,6 +62,8 @@ AGGREGATES = ("lgmodels.sim", "lgmodels.components", "lgmodels.laws")
 
 # an annotation naming one of these is a number that carries a unit
 _NUMBER = re.compile(r"\b(float|int|complex|Number|Real|ndarray|ArrayLike|NDArray|floating)\b")
+# an entry of an unannotated parameter that starts with one of these types needs no unit
+_UNITLESS_TYPE = re.compile(r"^(callable|str|bool|Path|path|[A-Z][A-Za-z]*[a-z][A-Za-z]*)\b")
 # one entry ``name[, name...] : text`` (names optionally in double backticks)
 _ENTRY = re.compile(r"^\s*((?:``)?\*{0,2}[A-Za-z_]\w*(?:``)?(?:\s*,\s*(?:``)?\*{0,2}[A-Za-z_]\w*"
                     r"(?:``)?)*)\s*:(?!:)\s*(.*)$")
@@ -118,6 +121,9 @@ def parameter_problem(doc_entries: dict[str, str], name: str, annotation) -> str
     if name not in doc_entries:
         return "not documented"
     text = doc_entries[name]
+    unannotated = annotation is inspect.Parameter.empty or annotation in (None, "")
+    if unannotated and _UNITLESS_TYPE.match(text) and not _UNIT.search(text):
+        return None
     if is_number(annotation):
         return unit_problem(text)
     return None if text else "no type or [unit]"
@@ -238,11 +244,12 @@ BAD_SOURCE = '''
 from dataclasses import dataclass
 __all__ = ["drop", "Gear", "missing_name"]
 
-def drop(mass, height: float, label: str, name: str, rate):
+def drop(mass, height: float, label: str, name: str, rate, count):
     """A drop.
 
     Parameters
     ----------
+    count : int, no unit
     mass : float
         no unit on the naming line [kg]
     height : float [mm]
@@ -279,11 +286,13 @@ GOOD_SOURCE = '''
 from dataclasses import dataclass
 __all__ = ["drop", "Gear", "to_si"]
 
-def drop(mass, height: float, label: str, paths: list[str], n: int = 3, *args, **kwargs):
+def drop(mass, height: float, label: str, paths: list[str], n: int = 3, *args, rule=None,
+         **kwargs):
     """A drop.
 
     Parameters
     ----------
+    rule : callable, stroke [m] -> force [N]
     mass : [kg]; height : float [m]
     label : str
     paths : list[str]
@@ -332,6 +341,7 @@ def test_checker_finds_every_omission_in_a_bad_example():
         "bad_example.drop(height): unit [mm] is not SI",
         "bad_example.drop(label): no type or [unit]",
         "bad_example.drop(name): not documented",
+        "bad_example.drop(count): no [unit]",
         "bad_example.drop(rate): unit [furlongz] is not a unit pint reads",
         "bad_example.helper(x): not documented",
         "bad_example.Gear.damping: not documented",

@@ -26,7 +26,12 @@ def free_drop_height(sink_speed, gravity):
 
 
 def sink_speed_from_height(height, gravity):
-    """Sink speed after a free drop, ``V = sqrt(2 g h)`` [m/s]."""
+    """Sink speed after a free drop, ``V = sqrt(2 g h)`` [m/s].
+
+    Parameters
+    ----------
+    height : [m]; gravity : [m/s^2]
+    """
     return np.sqrt(2.0 * gravity * height)
 
 
@@ -59,6 +64,11 @@ def reaction_factor_from_stroke(sink_speed, stroke, strut_efficiency,
     """Reaction factor ``N`` that a given stroke implies (inverse of :func:`required_stroke`).
 
     ``N = V^2 / (2 g (η S + η_t S_t))`` [-].
+
+    Parameters
+    ----------
+    sink_speed : [m/s]; stroke : [m] ``S``; strut_efficiency : [-] ``η``;
+    tyre_efficiency : [-] ``η_t``; tyre_deflection : [m] ``S_t``; gravity : [m/s^2]
     """
     return sink_speed**2 / (2.0 * gravity * (strut_efficiency * stroke
                                              + tyre_efficiency * tyre_deflection))
@@ -84,10 +94,20 @@ def equivalent_drop_mass(mass, drop_height, travel, lift_ratio):
 
 
 def shock_absorber_efficiency(work, peak_force, stroke):
-    """Shock-absorber efficiency ``η = ∫F ds / (F_max S_max)`` [-]."""
+    """Shock-absorber efficiency ``η = ∫F ds / (F_max S_max)`` [-].
+
+    Parameters
+    ----------
+    work : [J] ``∫F ds``; peak_force : [N] ``F_max``; stroke : [m] ``S_max``
+    """
     return work / (peak_force * stroke)
 
 
 def reaction_factor(peak_force, weight):
-    """Reaction factor ``N = F_max / W`` (paper 004, section 4.1) [-]."""
+    """Reaction factor ``N = F_max / W`` (paper 004, section 4.1) [-].
+
+    Parameters
+    ----------
+    peak_force : [N] ``F_max``; weight : [N] ``W``
+    """
     return peak_force / weight

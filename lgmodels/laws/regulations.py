@@ -23,6 +23,10 @@ def transport_sink_speed(condition: str) -> float:
     ``landing``: 10 ft/s at the design landing weight, ``takeoff``: 6 ft/s at
     the design take-off weight (14 CFR / CS 25.473(a)(2)); ``reserve``: 12 ft/s
     at the design landing weight (25.723(b)).
+
+    Parameters
+    ----------
+    condition : str, ``"landing"``, ``"takeoff"`` or ``"reserve"``
     """
     try:
         return TRANSPORT_SINK_SPEED[condition]
@@ -36,6 +40,10 @@ def small_aeroplane_drop_height(wing_loading: float) -> float:
 
     ``h = 3.6 (W/S)^(1/2)`` inches with ``W/S`` in lb/ft^2, not more than 18.7 in
     and not less than 9.2 in (14 CFR 23.725(a), before amendment 23-64).
+
+    Parameters
+    ----------
+    wing_loading : float [Pa] ``W/S``
     """
     if not wing_loading > 0:
         raise ValueError(f"wing_loading = {wing_loading!r} [Pa] must be > 0")
@@ -46,7 +54,12 @@ def small_aeroplane_drop_height(wing_loading: float) -> float:
 
 def rotorcraft_drop_height(reserve: bool = False) -> float:
     """Rotorcraft drop height [m]: at least 8 in (14 CFR 27.725(a), 29.725(a));
-    1.5 times that for the reserve-energy test (27.727(a), 29.727(a))."""
+    1.5 times that for the reserve-energy test (27.727(a), 29.727(a)).
+
+    Parameters
+    ----------
+    reserve : bool, True for the reserve-energy test
+    """
     return (1.5 if reserve else 1.0) * 8.0 * u.inch
 
 
@@ -54,6 +67,11 @@ def effective_drop_weight_ratio(height: float, travel: float, lift_ratio: float)
     """``W_e / W = (h + (1 - L) d) / (h + d)`` (14 CFR 23.725(b), 27.725(d), 29.725(d)) [-].
 
     The same law as :func:`lgmodels.laws.energy.equivalent_drop_mass` per unit mass.
+
+    Parameters
+    ----------
+    height : float [m] drop height ``h``; travel : float [m] ``d``, tyre deflection plus
+    strut stroke; lift_ratio : float [-] ``L = L/W``
     """
     from lgmodels.laws.energy import equivalent_drop_mass
 

@@ -48,7 +48,7 @@ def screw_motor_torque(force, lead, screw_efficiency, gear_ratio, gear_efficienc
 
     Parameters
     ----------
-    force : [N]; lead : [m/rev]; screw_efficiency : [-];
+    force : [N]; lead : [m] travel per revolution; screw_efficiency : [-];
     gear_ratio : [-] motor speed / screw speed; gear_efficiency : [-]
 
     Returns
@@ -59,10 +59,21 @@ def screw_motor_torque(force, lead, screw_efficiency, gear_ratio, gear_efficienc
 
 
 def screw_motor_speed(linear_speed, lead, gear_ratio):
-    """Motor speed that drives a screw actuator at ``linear_speed``: ``ω = 2π v i / p`` [rad/s]."""
+    """Motor speed that drives a screw actuator at ``linear_speed``: ``ω = 2π v i / p`` [rad/s].
+
+    Parameters
+    ----------
+    linear_speed : [m/s] ``v``; lead : [m] ``p``, travel per revolution;
+    gear_ratio : [-] ``i``, motor speed / screw speed
+    """
     return 2.0 * math.pi * linear_speed / lead * gear_ratio
 
 
 def motor_corner_power(torque, speed):
-    """Motor power rating from stall torque and no-load speed, ``P = T ω`` [W]."""
+    """Motor power rating from stall torque and no-load speed, ``P = T ω`` [W].
+
+    Parameters
+    ----------
+    torque : [N m] stall torque ``T``; speed : [rad/s] no-load speed ``ω``
+    """
     return torque * speed

@@ -21,11 +21,11 @@ class Range:
 
     Parameters
     ----------
-    low, high : float [unit of the assumption]  plausible extremes, ``low <= high``
-    source : str  where the range comes from (a handbook, the paper's own text, a reading)
-    levels : tuple of float, optional  the only admissible values (a discrete choice, such as
-        two readings of the paper); a Latin hypercube then picks among them
-    unit : str  unit of the assumption, for messages and tables
+    low, high : float [``unit``] plausible extremes, ``low <= high``
+    source : str, where the range comes from (a handbook, the paper's own text, a reading)
+    levels : tuple [``unit``] of float, optional: the only admissible values (a discrete
+        choice, such as two readings of the paper); a Latin hypercube then picks among them
+    unit : str, unit of the assumption (SI), for messages and tables
     """
 
     low: float
@@ -45,7 +45,12 @@ class Range:
             raise ValueError(f"levels {self.levels!r} must span low..high")
 
     def pick(self, fraction: float) -> float:
-        """The value at ``fraction`` in [0, 1] of the range (the nearest level if discrete)."""
+        """The value at ``fraction`` in [0, 1] of the range (the nearest level if discrete).
+
+        Parameters
+        ----------
+        fraction : float [-] position in the range, 0 at ``low``, 1 at ``high``
+        """
         if self.levels is not None:
             levels = sorted(self.levels)
             return float(levels[min(int(fraction * len(levels)), len(levels) - 1)])

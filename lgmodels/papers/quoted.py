@@ -17,6 +17,10 @@ REQUIRED = ("key", "item", "quantity", "value", "unit")
 def load_table(seed: str, name: str) -> pd.DataFrame:
     """One CSV of ``data/<seed>/`` with a ``si_value`` and ``si_unit`` column added.
 
+    Parameters
+    ----------
+    seed : str, the paper's number (``"004"``); name : str, the file's stem (``"table1"``)
+
     Raises
     ------
     FileNotFoundError  if the file is missing
@@ -34,7 +38,14 @@ def load_table(seed: str, name: str) -> pd.DataFrame:
 
 @dataclass(frozen=True)
 class QuotedValues:
-    """All quoted values of one paper, looked up by ``table/key``."""
+    """All quoted values of one paper, looked up by ``table/key``.
+
+    Attributes
+    ----------
+    seed : str, the paper's number (``"004"``)
+    frame : DataFrame, every row of ``data/<seed>/*.csv`` with ``table``, ``si_value``,
+        ``si_unit`` columns added
+    """
 
     seed: str
     frame: pd.DataFrame
@@ -56,7 +67,12 @@ class QuotedValues:
 
     @classmethod
     def load(cls, seed: str) -> "QuotedValues":
-        """Read every CSV of ``data/<seed>/``."""
+        """Read every CSV of ``data/<seed>/``.
+
+        Parameters
+        ----------
+        seed : str, the paper's number (``"004"``)
+        """
         frames = []
         for path in sorted((data_dir() / seed).glob("*.csv")):
             df = load_table(seed, path.stem)
@@ -73,13 +89,28 @@ class QuotedValues:
         return row
 
     def si(self, ref: str) -> float:
-        """The value of ``table/key`` in SI."""
+        """The value of ``table/key`` in SI.
+
+        Parameters
+        ----------
+        ref : str, ``table/key``, e.g. ``"table1/stroke"``
+        """
         return float(self._row(ref)["si_value"])
 
     def item(self, ref: str) -> str:
-        """Where the paper gives ``table/key`` (``Table 3, row 2``...)."""
+        """Where the paper gives ``table/key`` (``Table 3, row 2``...).
+
+        Parameters
+        ----------
+        ref : str, ``table/key``, e.g. ``"table1/stroke"``
+        """
         return str(self._row(ref)["item"])
 
     def quantity(self, ref: str) -> str:
-        """What ``table/key`` is."""
+        """What ``table/key`` is.
+
+        Parameters
+        ----------
+        ref : str, ``table/key``, e.g. ``"table1/stroke"``
+        """
         return str(self._row(ref)["quantity"])
