@@ -16,6 +16,9 @@ import sys
 import tempfile
 from pathlib import Path
 
+__all__ = ["main", "build_parser", "version_text", "check_output_folder", "OutputError",
+           "EXIT_OK", "EXIT_BOTTOMED", "EXIT_BAD_INPUT", "EXIT_INTERNAL", "EXIT_INTERRUPTED"]
+
 EXIT_OK, EXIT_BOTTOMED, EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
 
 
@@ -69,6 +72,10 @@ class OutputError(OSError):
 
 def check_output_folder(folder: Path) -> Path:
     """Create ``folder`` if needed and prove it writable, before anything runs.
+
+    Parameters
+    ----------
+    folder : Path, the ``--out`` folder
 
     Raises
     ------
@@ -153,6 +160,12 @@ def _report(args) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """The ``lgmodels`` command; returns its exit code (``EXIT_*``).
+
+    Parameters
+    ----------
+    argv : list[str], optional: the arguments (default ``sys.argv[1:]``)
+    """
     args = build_parser().parse_args(argv)
     command = {"reproduce": _reproduce, "report": _report,
                "drop": lambda a: _drop(a.spec, a.out)}[args.command]

@@ -19,7 +19,7 @@ def plot_drop(result, axes=None, label=None):
     Parameters
     ----------
     result : DropResult
-    axes : array of 4 matplotlib axes, optional (to overlay several runs)
+    axes : Axes, an array of 4 matplotlib axes, optional (to overlay several runs)
     label : str, optional  legend label of this run
 
     Returns
@@ -54,10 +54,11 @@ def mark_paper_value(ax, *, x=None, y=None, label: str, scale: float = 1.0, **st
 
     Parameters
     ----------
-    ax : matplotlib axes
-    x, y : float  the paper's value(s) in SI; a point when both are given
-    label : str  legend text (say where the paper gives it)
-    scale : float  factor from SI to the axis unit, applied to ``y`` (1e-3 for kN)
+    ax : Axes, matplotlib axes
+    x, y : float [``ax``] the paper's value(s) in the SI unit of each axis' quantity; a point
+        when both are given
+    label : str, legend text (say where the paper gives it)
+    scale : float [-] factor from SI to the axis unit, applied to ``y`` (1e-3 for kN)
     """
     style = {"color": "crimson", **style}
     if x is not None and y is not None:
@@ -92,7 +93,7 @@ def plot_tornado(robust, row_ids: list, *, top: int = 6):
     ----------
     robust : RobustRecord
     row_ids : list of str  the rows to draw
-    top : int  assumptions shown per row (largest spans)
+    top : int [-] assumptions shown per row (largest spans)
 
     Returns
     -------
@@ -133,7 +134,12 @@ def plot_tornado(robust, row_ids: list, *, top: int = 6):
 
 
 def save(fig, path):
-    """Save ``fig`` as PNG at ``path``; close it unless a notebook will show it inline."""
+    """Save ``fig`` as PNG at ``path``; close it unless a notebook will show it inline.
+
+    Parameters
+    ----------
+    fig : Figure, matplotlib figure; path : Path or str, the PNG file
+    """
     fig.savefig(path, dpi=110)
     if "inline" not in plt.get_backend():
         plt.close(fig)

@@ -30,6 +30,9 @@ from lgmodels.components.lift import Lift
 from lgmodels.sim.drop import DropTest
 from lgmodels.validation import require_in_range
 
+__all__ = ["SpecError", "SCHEMA", "REQUIRED_STRUT", "DROP_LIMITS", "EQUIVALENT_LIFT_MAX",
+           "quantity", "DropSpec", "parse", "load", "run_spec"]
+
 
 class SpecError(ValueError):
     """A drop-test specification that cannot be used; the message names the key."""
@@ -80,7 +83,14 @@ _NAMES = {
 
 
 def quantity(section: str, key: str, value) -> float:
-    """A spec value in SI: a number, or ``"<number> <unit>"`` of the key's dimension."""
+    """A spec value in SI: a number, or ``"<number> <unit>"`` of the key's dimension.
+
+    Parameters
+    ----------
+    section : str, the spec's section (``"strut"``); key : str, the key in it
+    value : float [``SCHEMA``] a number in the key's SI unit (``SCHEMA[section][key]``),
+        or a str ``"<number> <unit>"``
+    """
     expected = SCHEMA[section][key]
     where = f"[{section}] {key}"
     if isinstance(value, bool) or not isinstance(value, (int, float, str)):
@@ -213,6 +223,12 @@ class DropSpec:
     ``test`` is the :class:`DropTest` of an explicit-mass spec; an equivalent-mass
     spec (``aircraft_mass``) keeps ``equivalent`` (the keyword arguments of
     :meth:`DropTest.with_equivalent_mass`) and ``test`` is ``None``.
+
+    Attributes
+    ----------
+    name : str, the spec's ``[drop] name``
+    test : DropTest, or None for an equivalent-mass spec
+    equivalent : dict [``SCHEMA``] keyword arguments of ``with_equivalent_mass`` in SI, or None
     """
 
     name: str
@@ -238,6 +254,10 @@ class DropSpec:
 
 def parse(text: str) -> DropSpec:
     """A spec's TOML text -> a validated :class:`DropSpec` (nothing simulated yet).
+
+    Parameters
+    ----------
+    text : str, the TOML text
 
     Raises
     ------
@@ -292,7 +312,12 @@ def parse(text: str) -> DropSpec:
 
 
 def load(path) -> DropSpec:
-    """Read and validate the spec at ``path`` (nothing simulated yet)."""
+    """Read and validate the spec at ``path`` (nothing simulated yet).
+
+    Parameters
+    ----------
+    path : Path or str, a TOML drop spec
+    """
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8")
@@ -304,6 +329,11 @@ def load(path) -> DropSpec:
 
 
 def run_spec(path) -> tuple[str, object]:
-    """Load ``path`` and run its drop; returns ``(name, DropResult)``."""
+    """Load ``path`` and run its drop; returns ``(name, DropResult)``.
+
+    Parameters
+    ----------
+    path : Path or str, a TOML drop spec
+    """
     spec = load(path)
     return spec.name, spec.run()

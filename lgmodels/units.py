@@ -19,6 +19,12 @@ import functools
 import math
 import re
 
+__all__ = ["m", "mm", "cm", "inch", "ft", "kg", "lb", "s", "ms", "minute", "N", "kN", "lbf", "Pa",
+           "bar", "MPa", "psi", "J", "kJ", "MJ", "W", "kW", "N_m", "rad", "deg", "rpm", "m_s",
+           "mm_s", "ft_s", "knot", "m2", "m3", "mm2", "litre", "K", "degC_delta", "percent", "one",
+           "g0", "registry", "factor", "same_dimension", "si_unit", "SI_UNIT", "UNIT_FACTORS",
+           "parse_quantity", "to_si"]
+
 # length [m]
 m = 1.0
 mm = 1e-3
@@ -142,6 +148,10 @@ def _parsed(unit: str):
 def factor(unit: str) -> float:
     """Factor that converts a value in ``unit`` to SI (``factor("lbf/in") == 175.13``).
 
+    Parameters
+    ----------
+    unit : str, any spelling pint reads (``"lbf/in"``, ``"N s/m"``, ``"-"``)
+
     Raises
     ------
     ValueError  if pint cannot read ``unit``
@@ -150,12 +160,22 @@ def factor(unit: str) -> float:
 
 
 def same_dimension(unit: str, expected: str) -> bool:
-    """True if ``unit`` measures the same kind of quantity as ``expected`` (an SI unit)."""
+    """True if ``unit`` measures the same kind of quantity as ``expected`` (an SI unit).
+
+    Parameters
+    ----------
+    unit, expected : str, spellings pint reads (``"lbf/in"``, ``"N/m"``)
+    """
     return _parsed(unit)[1] == _parsed(expected)[1]
 
 
 def si_unit(unit: str) -> str:
-    """The SI unit (display spelling) a value in ``unit`` converts to."""
+    """The SI unit (display spelling) a value in ``unit`` converts to.
+
+    Parameters
+    ----------
+    unit : str, any spelling pint reads (``"kN/m"`` -> ``"N/m"``)
+    """
     if unit in _SI_DISPLAY:
         return _SI_DISPLAY[unit]
     dim = _parsed(unit)[1]
@@ -236,6 +256,10 @@ def parse_quantity(text: str, expected: str) -> float:
 
 def to_si(value: float, unit: str) -> float:
     """Convert ``value`` given in ``unit`` (any spelling pint reads) to SI.
+
+    Parameters
+    ----------
+    value : float [``unit``]; unit : str, any spelling pint reads (``"bar"``, ``"in"``)
 
     Raises
     ------
