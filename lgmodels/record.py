@@ -29,6 +29,13 @@ class Criterion:
     ``within``: ``|model - paper| <= tolerance * |paper|`` (``absolute``:
     ``<= tolerance``); ``at most``/``at least``: a bound from the paper's text,
     ``model <= paper (1 + tolerance)`` or ``model >= paper (1 - tolerance)``.
+
+    Attributes
+    ----------
+    tolerance : float [-] relative, or in the row's SI unit when ``absolute``
+    reason : str, where the tolerance comes from
+    check : str, ``"within"``, ``"at most"`` or ``"at least"``
+    absolute : bool, the tolerance is absolute (in the row's unit), not relative
     """
 
     tolerance: float
@@ -43,7 +50,12 @@ class Criterion:
             raise ValueError(f"tolerance = {self.tolerance!r} [-] must be finite and >= 0")
 
     def passes(self, paper: float, model: float) -> bool:
-        """Whether ``model`` meets this criterion against ``paper``."""
+        """Whether ``model`` meets this criterion against ``paper``.
+
+        Parameters
+        ----------
+        paper, model : float [``unit``] the paper's and our value, in the row's SI unit
+        """
         if self.check == "within":
             allowed = self.tolerance if self.absolute else self.tolerance * abs(paper)
             return abs(model - paper) <= allowed
@@ -54,6 +66,10 @@ class Criterion:
 
     def margin(self, paper: float, model: float) -> float:
         """Signed distance of ``model`` to this criterion's limit [unit of the row].
+
+        Parameters
+        ----------
+        paper, model : float [``unit``] the paper's and our value, in the row's SI unit
 
         Positive when the criterion passes, negative when it fails, zero on the limit:
         the quantity whose sign change locates where a verdict flips.
@@ -67,7 +83,12 @@ class Criterion:
 
 
 class ReproductionRecord:
-    """Rows of a study's reproduction record, in the order they were added."""
+    """Rows of a study's reproduction record, in the order they were added.
+
+    Parameters
+    ----------
+    seed : str, the paper's number (``"004"``)
+    """
 
     def __init__(self, seed: str):
         self.seed = seed
@@ -87,14 +108,14 @@ class ReproductionRecord:
         Parameters
         ----------
         item, quantity, unit : str  where the paper gives it, what it is, its SI unit
-        paper : float [unit]  the paper's value (read from ``data/``)
-        model : float [unit] or None  our value at the nominal assumptions
+        paper : float [``unit``] the paper's value (read from ``data/``)
+        model : float [``unit``] or None: our value at the nominal assumptions
         criterion : Criterion  fixed before the comparison
         kind : str  one of :data:`KINDS`
         note : str  what the reader needs to know about the row
         row_id : str  stable identifier of the row (default: from item and quantity);
             the robust record matches rows across assumption scenarios by it
-        null_model : float [unit], optional  a naive estimate (scaling law, calibration point);
+        null_model : float [``unit``], optional: a naive estimate (scaling law, calibration point);
             when it meets the tolerance too, the row is flagged not discriminating
         null_note : str  what the naive estimate is (appended to the note)
         duplicate_of : str  ``row_id`` of an earlier row that compares the same model value;
@@ -140,7 +161,12 @@ class ReproductionRecord:
         return row
 
     def row(self, row_id: str) -> dict:
-        """The row with ``row_id``."""
+        """The row with ``row_id``.
+
+        Parameters
+        ----------
+        row_id : str, the row's ``row_id``
+        """
         for r in self.rows:
             if r["row_id"] == row_id:
                 return r
@@ -157,7 +183,12 @@ class ReproductionRecord:
         return pd.DataFrame(self.rows, columns=COLUMNS)
 
     def write_csv(self, path) -> None:
-        """Write the record to ``path`` (CSV)."""
+        """Write the record to ``path`` (CSV).
+
+        Parameters
+        ----------
+        path : Path or str, the CSV file
+        """
         self.to_dataframe().to_csv(path, index=False)
 
     def counts(self) -> dict:

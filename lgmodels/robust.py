@@ -44,8 +44,8 @@ def scenario_design(assumptions, *, lhs: int, seed: int) -> pd.DataFrame:
     Parameters
     ----------
     assumptions : AssumptionSet dataclass  the nominal assumptions (its class's ``RANGES``)
-    lhs : int  size of the seeded Latin hypercube over every ranged assumption (0: none)
-    seed : int  seed of the hypercube
+    lhs : int [-] size of the seeded Latin hypercube over every ranged assumption (0: none)
+    seed : int [-] seed of the hypercube
 
     Returns
     -------
@@ -93,7 +93,7 @@ def evaluate(build, assumptions, *, lhs: int, seed: int, scheduler: str | None =
     ----------
     build : callable  top-level function ``build(assumptions) -> ReproductionRecord``
     assumptions : AssumptionSet dataclass  the nominal assumptions
-    lhs : int  Latin-hypercube size (state it in the notebook); seed : int  its seed
+    lhs : int [-] Latin-hypercube size (state it in the notebook); seed : int [-] its seed
     scheduler : str, optional  passed to :func:`lgmodels.sweep.run_sweep`
     progress : bool  show the sweep's progress bar
 
@@ -119,6 +119,13 @@ class RobustRecord:
     ``scenarios`` holds one row per scenario: the design (``varied`` and the
     assumption values), ``status``/``error`` of the run, and one column per record
     row (``row_id``) with that row's model value in the scenario.
+
+    Attributes
+    ----------
+    record : ReproductionRecord, the nominal record (judged in place by :meth:`judge`)
+    scenarios : DataFrame, one row per scenario (values in SI, each row's unit)
+    ranges : dict, ``{assumption: Range}`` of the ranged assumptions
+    nominal : AssumptionSet, the nominal assumptions (a study's frozen dataclass)
     """
 
     record: ReproductionRecord
@@ -128,7 +135,12 @@ class RobustRecord:
 
     # -- judging -----------------------------------------------------------------------------
     def values(self, row_id: str) -> np.ndarray:
-        """Model values of ``row_id`` over the scenarios that ran (nominal excluded)."""
+        """Model values of ``row_id`` over the scenarios that ran (nominal excluded).
+
+        Parameters
+        ----------
+        row_id : str, a record row's ``row_id``
+        """
         col = ROW + row_id
         if col not in self.scenarios:
             return np.array([])
@@ -138,6 +150,10 @@ class RobustRecord:
 
     def one_at_a_time(self, row_id: str) -> pd.DataFrame:
         """Per ranged assumption: its low/high and the row's model value at each [row unit].
+
+        Parameters
+        ----------
+        row_id : str, a record row's ``row_id``
 
         A side whose scenario did not run (or equals the nominal value) shows the nominal.
         """
@@ -213,11 +229,20 @@ class RobustRecord:
         return self.record.counts()
 
     def tornado(self, row_id: str) -> pd.DataFrame:
-        """The one-at-a-time table of ``row_id`` (largest span first), for a tornado chart."""
+        """The one-at-a-time table of ``row_id`` (largest span first), for a tornado chart.
+
+        Parameters
+        ----------
+        row_id : str, a record row's ``row_id``
+        """
         return self.one_at_a_time(row_id)
 
     def plot_tornado(self, row_ids=None, *, top: int = 6):
         """Tornado charts of the predicted and calibrated rows (or ``row_ids``).
+
+        Parameters
+        ----------
+        row_ids : list[str], optional: the rows to draw; top : int [-] assumptions per row
 
         Returns
         -------
@@ -232,7 +257,12 @@ class RobustRecord:
         return plot_tornado(self, list(row_ids), top=top)
 
     def write(self, folder) -> None:
-        """Write ``reproduction.csv`` and ``scenarios.csv`` (every scenario's values) to ``folder``."""
+        """Write ``reproduction.csv`` and ``scenarios.csv`` (every scenario's values) to ``folder``.
+
+        Parameters
+        ----------
+        folder : Path or str, the study's output folder
+        """
         from pathlib import Path
 
         folder = Path(folder)
