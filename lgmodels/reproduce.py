@@ -39,6 +39,12 @@ from pathlib import Path
 from lgmodels import paths
 from lgmodels.report import MANIFEST, report, sha256, write_atomic
 
+__all__ = ["reproduce", "run_study", "Study", "studies", "select", "parse_value",
+           "notebook_parameters", "check_parameters", "code_version", "package_hash",
+           "input_hashes", "library_versions", "build_manifest", "swap_in", "render_html",
+           "ReproduceError", "UnknownParameterError", "Interrupted", "OUTPUT_PARAMETER",
+           "KERNEL_LOG", "LIBRARIES"]
+
 #: the notebooks' transitional parameter; the folder is the command's ``--results`` option
 OUTPUT_PARAMETER = "output_dir"
 #: the kernel process's stderr, kept with a failed run only
@@ -58,25 +64,45 @@ class UnknownParameterError(ReproduceError, ValueError):
 
 @dataclass(frozen=True)
 class Study:
-    """One paper's notebook."""
+    """One paper's notebook.
+
+    Attributes
+    ----------
+    seed : str, the paper's number (``"004"``); path : Path, its ``<seed>_*.ipynb`` notebook
+    """
 
     seed: str
     path: Path
 
     def results(self, results: Path | None = None) -> Path:
-        """Its folder under ``results`` (default :func:`lgmodels.paths.results_dir`)."""
+        """Its folder under ``results`` (default :func:`lgmodels.paths.results_dir`).
+
+        Parameters
+        ----------
+        results : Path, optional: the results folder
+        """
         return (Path(results) if results is not None else paths.results_dir()) / self.seed
 
 
 def studies(notebooks: Path | None = None) -> list[Study]:
-    """Every ``<seed>_*.ipynb`` notebook, by seed."""
+    """Every ``<seed>_*.ipynb`` notebook, by seed.
+
+    Parameters
+    ----------
+    notebooks : Path, optional: the folder (default :func:`lgmodels.paths.notebooks_dir`)
+    """
     notebooks = notebooks if notebooks is not None else paths.notebooks_dir()
     found = sorted(p for p in notebooks.glob("[0-9][0-9][0-9]_*.ipynb"))
     return [Study(p.name[:3], p) for p in found]
 
 
 def select(papers: list[str], available: list[Study]) -> list[Study]:
-    """The studies named by seed (``004``) or notebook stem; all when ``papers`` is empty."""
+    """The studies named by seed (``004``) or notebook stem; all when ``papers`` is empty.
+
+    Parameters
+    ----------
+    papers : list[str], seeds or notebook stems; available : list[Study], what there is
+    """
     if not papers:
         return available
     chosen = []
@@ -90,7 +116,12 @@ def select(papers: list[str], available: list[Study]) -> list[Study]:
 
 
 def parse_value(text: str):
-    """A ``-p NAME VALUE`` value: a Python literal if it parses as one, else the string."""
+    """A ``-p NAME VALUE`` value: a Python literal if it parses as one, else the string.
+
+    Parameters
+    ----------
+    text : str, the value as typed
+    """
     try:
         return ast.literal_eval(text)
     except (ValueError, SyntaxError):
@@ -98,14 +129,24 @@ def parse_value(text: str):
 
 
 def notebook_parameters(study: Study) -> dict:
-    """The names papermill finds in the notebook's parameters cell."""
+    """The names papermill finds in the notebook's parameters cell.
+
+    Parameters
+    ----------
+    study : Study, the paper's notebook
+    """
     import papermill as pm
 
     return dict(pm.inspect_notebook(str(study.path)))
 
 
 def check_parameters(study: Study, params: dict) -> None:
-    """Raise if ``params`` names a parameter the notebook does not take, or ``output_dir``."""
+    """Raise if ``params`` names a parameter the notebook does not take, or ``output_dir``.
+
+    Parameters
+    ----------
+    study : Study, the paper's notebook; params : dict, ``{name: value}`` given with ``-p``
+    """
     if OUTPUT_PARAMETER in params:
         raise UnknownParameterError(
             f"-p {OUTPUT_PARAMETER}: output locations are options of the command, not notebook "
@@ -145,7 +186,12 @@ def package_hash() -> str:
 
 
 def input_hashes(study: Study) -> dict:
-    """The notebook, ``data/<seed>/*.csv`` and the package source, by sha256."""
+    """The notebook, ``data/<seed>/*.csv`` and the package source, by sha256.
+
+    Parameters
+    ----------
+    study : Study, the paper's notebook
+    """
     out = {f"notebooks/{study.path.name}": sha256(study.path)}
     for csv in sorted((paths.data_dir() / study.seed).glob("*.csv")):
         out[f"data/{study.seed}/{csv.name}"] = sha256(csv)
@@ -165,7 +211,14 @@ def library_versions() -> dict:
 
 def build_manifest(study: Study, params: dict, folder: Path, started: str,
                    seconds: float) -> dict:
-    """What made ``folder``: parameters, code, inputs, libraries, time, and every file's hash."""
+    """What made ``folder``: parameters, code, inputs, libraries, time, and every file's hash.
+
+    Parameters
+    ----------
+    study : Study, the paper's notebook; params : dict, the ``-p`` parameters
+    folder : Path, the executed study's folder; started : str, ISO start time
+    seconds : float [s] run time
+    """
     files = {p.name: sha256(p) for p in sorted(folder.iterdir())
              if p.is_file() and p.name != MANIFEST}
     return {"seed": study.seed, "run_id": uuid.uuid4().hex, "time": started,
@@ -257,7 +310,12 @@ def _terminate_as_interrupt():
 
 
 def swap_in(staging: Path, target: Path) -> None:
-    """Replace ``target`` by ``staging`` (two renames on one file system; the old one removed)."""
+    """Replace ``target`` by ``staging`` (two renames on one file system; the old one removed).
+
+    Parameters
+    ----------
+    staging : Path, the new folder; target : Path, the folder it replaces
+    """
     old = target.with_name(f".{target.name}.old-{os.getpid()}")
     if target.exists():
         os.replace(target, old)
@@ -276,6 +334,12 @@ def _keep_failed(staging: Path, results: Path, seed: str) -> Path:
 def run_study(study: Study, params: dict, results: Path | None = None, log=print,
               position: str = "") -> Path:
     """Execute one notebook through a staging folder into ``results/<seed>/``.
+
+    Parameters
+    ----------
+    study : Study, the paper's notebook; params : dict, ``-p`` parameters
+    results : Path, optional: the results folder
+    log : callable, prints a progress line; position : str, ``"[2/5]"`` shown in it
 
     Returns the executed notebook's path in ``results/<seed>/``.
 
@@ -343,7 +407,12 @@ def run_study(study: Study, params: dict, results: Path | None = None, log=print
 
 
 def render_html(notebook: Path) -> Path:
-    """The executed notebook as a standalone HTML page beside it (mode 644)."""
+    """The executed notebook as a standalone HTML page beside it (mode 644).
+
+    Parameters
+    ----------
+    notebook : Path, the executed ``.ipynb``
+    """
     import nbformat
     from nbconvert import HTMLExporter
 
@@ -353,6 +422,12 @@ def render_html(notebook: Path) -> Path:
 
 def reproduce(papers: list[str], params: dict, results: Path | None = None, log=print) -> int:
     """Run the chosen notebooks, then write the summary; returns a process exit code.
+
+    Parameters
+    ----------
+    papers : list[str], seeds or notebook stems (all when empty)
+    params : dict, ``-p`` parameters for every notebook
+    results : Path, optional: the results folder; log : callable, prints progress
 
     Raises
     ------

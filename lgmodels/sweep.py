@@ -24,12 +24,21 @@ import numpy as np
 import pandas as pd
 from scipy.stats import qmc
 
+__all__ = ["run_sweep", "SweepResult", "SweepSetupError", "check_bounds", "full_factorial",
+           "one_at_a_time", "latin_hypercube", "SCHEDULER_ENV", "MAX_RUNS", "CONNECT_TIMEOUT",
+           "KILL_ATTEMPTS", "GUARD_HINT"]
+
 SCHEDULER_ENV = "LGMODELS_DASK_SCHEDULER"
 MAX_RUNS = 20_000
 
 
 def check_bounds(bounds: dict) -> dict:
-    """Return ``bounds`` as floats; raise ``ValueError`` for an empty or inverted range."""
+    """Return ``bounds`` as floats; raise ``ValueError`` for an empty or inverted range.
+
+    Parameters
+    ----------
+    bounds : dict [``name``] ``{name: (low, high)}``, each in its variable's own unit
+    """
     if not bounds:
         raise ValueError("bounds: no variables given")
     out = {}
@@ -51,7 +60,12 @@ def _numbered(df: pd.DataFrame) -> pd.DataFrame:
 
 
 def full_factorial(levels: dict) -> pd.DataFrame:
-    """Every combination of the given levels ``{name: [values]}``."""
+    """Every combination of the given levels ``{name: [values]}``.
+
+    Parameters
+    ----------
+    levels : dict [``name``] ``{name: [values]}``, each in its variable's own unit
+    """
     if not levels or any(len(v) == 0 for v in levels.values()):
         raise ValueError(f"levels = {levels!r}: every variable needs at least one level")
     names = list(levels)
@@ -60,6 +74,11 @@ def full_factorial(levels: dict) -> pd.DataFrame:
 
 def one_at_a_time(base: dict, levels: dict) -> pd.DataFrame:
     """Vary each variable over its levels with the others at ``base`` (one-factor-at-a-time).
+
+    Parameters
+    ----------
+    base : dict [``name``] ``{name: value}``, the nominal point in each variable's unit
+    levels : dict [``name``] ``{name: [values]}`` of the variables to vary
 
     A ``varied`` column names the variable each row sweeps.
     """
@@ -72,7 +91,13 @@ def one_at_a_time(base: dict, levels: dict) -> pd.DataFrame:
 
 
 def latin_hypercube(bounds: dict, n: int, seed: int) -> pd.DataFrame:
-    """Seeded Latin-hypercube design of ``n`` runs inside ``bounds`` ``{name: (low, high)}``."""
+    """Seeded Latin-hypercube design of ``n`` runs inside ``bounds`` ``{name: (low, high)}``.
+
+    Parameters
+    ----------
+    bounds : dict [``name``] ``{name: (low, high)}``, each in its variable's own unit
+    n : int [-] runs; seed : int [-] of the design
+    """
     b = check_bounds(bounds)
     if int(n) != n or n < 2:
         raise ValueError(f"n = {n!r} [-] must be a whole number >= 2")
@@ -95,7 +120,15 @@ def _call(model, inputs: dict) -> dict:
 
 @dataclass(frozen=True)
 class SweepResult:
-    """The table of a sweep (inputs, outputs, status, error per run) and how it ran."""
+    """The table of a sweep (inputs, outputs, status, error per run) and how it ran.
+
+    Attributes
+    ----------
+    table : DataFrame, one row per run: inputs, outputs (in the model's units), ``status``,
+        ``error``
+    workers : int [-] Dask workers used (1 in-process)
+    wall_time : float [s] elapsed time of the sweep
+    """
 
     table: pd.DataFrame
     workers: int
@@ -112,7 +145,12 @@ class SweepResult:
         return self.table[self.table["status"] != "ok"]
 
     def save(self, path) -> Path:
-        """Write the table as Parquet (``.parquet``) or CSV (``.csv``)."""
+        """Write the table as Parquet (``.parquet``) or CSV (``.csv``).
+
+        Parameters
+        ----------
+        path : Path or str, ending ``.parquet`` or ``.csv``
+        """
         path = Path(path)
         if path.suffix == ".parquet":
             self.table.to_parquet(path, index=False)
@@ -354,9 +392,9 @@ def run_sweep(model, design: pd.DataFrame, *, scheduler: str | None = None,
     design : DataFrame  with a ``run`` column and one column per model argument
     scheduler : str  ``"synchronous"``, or the address of a running scheduler; default
                 ``$LGMODELS_DASK_SCHEDULER``, else an embedded local cluster
-    n_workers : int  local cluster size (default: the cores)
-    max_runs, confirm : a design larger than ``max_runs`` needs ``confirm=True``
-    progress : show a progress bar; batch_size : runs per Dask task
+    n_workers : int [-] local cluster size (default: the cores)
+    max_runs : int [-] a design larger than this needs ``confirm=True``; confirm : bool
+    progress : bool, show a progress bar; batch_size : int [-] runs per Dask task
     timeout : float [s]  per run (default none); connect_timeout : float [s]  to reach a
               scheduler at an address
 

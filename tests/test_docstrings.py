@@ -16,7 +16,8 @@ The rule (DESIGN.md: numpydoc with ``[unit]`` on every parameter):
 - a parameter whose annotation names no number type (a string, a path, a flag,
   a callable, a component object) needs no unit, but its entry must give a type;
   an unannotated parameter is a number unless its entry starts with such a type
-  (``callable``, ``str``, ``bool``, ``Path`` or a class name such as ``DropTest``);
+  (``callable``, ``str``, ``bool``, ``Path``, ``list[str]`` or a class name such as
+  ``DropTest``);
 - every public module declares ``__all__``; every name in it exists; every
   public function and class the module defines is in it;
 - ``lgmodels.sim``, ``lgmodels.components`` and ``lgmodels.laws`` export every
@@ -63,7 +64,8 @@ AGGREGATES = ("lgmodels.sim", "lgmodels.components", "lgmodels.laws")
 # an annotation naming one of these is a number that carries a unit
 _NUMBER = re.compile(r"\b(float|int|complex|Number|Real|ndarray|ArrayLike|NDArray|floating)\b")
 # an entry of an unannotated parameter that starts with one of these types needs no unit
-_UNITLESS_TYPE = re.compile(r"^(callable|str|bool|Path|path|[A-Z][A-Za-z]*[a-z][A-Za-z]*)\b")
+_UNITLESS_TYPE = re.compile(r"^(callable|str|bool|Path|path|[A-Z][A-Za-z]*[a-z][A-Za-z]*"
+                            r"|\w+\[(str|Path)\])(\W|$)")
 # one entry ``name[, name...] : text`` (names optionally in double backticks)
 _ENTRY = re.compile(r"^\s*((?:``)?\*{0,2}[A-Za-z_]\w*(?:``)?(?:\s*,\s*(?:``)?\*{0,2}[A-Za-z_]\w*"
                     r"(?:``)?)*)\s*:(?!:)\s*(.*)$")
