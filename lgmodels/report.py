@@ -28,6 +28,14 @@ import pandas as pd
 
 from lgmodels import paths
 
+__all__ = ["report", "write_summary", "update_readme", "readme_findings", "readme_block",
+           "replace_block", "index_html", "manifest_html", "table_html", "range_bar", "caption",
+           "tolerance_band", "fmt", "collect", "counted", "status_counts", "headline",
+           "read_record", "read_record_frame", "seed_folders", "sha256", "read_manifest",
+           "folder_problems", "write_atomic", "ReportError", "RECORD_COLUMNS", "NUMERIC",
+           "STATUSES", "STATUS_COLOURS", "SHOWN", "MANIFEST", "README_BEGIN", "FILE_MODE",
+           "SELF_CHECK", "STYLE"]
+
 RECORD_COLUMNS = ["item", "quantity", "unit", "paper", "model", "model_low", "model_high",
                   "rel_error", "tolerance", "tolerance_reason", "check", "kind", "status",
                   "deciding_assumption", "null_model", "discriminating", "duplicate_of", "note",
@@ -51,7 +59,12 @@ class ReportError(RuntimeError):
 
 # -- reading --------------------------------------------------------------------------------
 def read_record(csv: Path) -> pd.DataFrame:
-    """One reproduction record with every DESIGN.md column (missing ones empty)."""
+    """One reproduction record with every DESIGN.md column (missing ones empty).
+
+    Parameters
+    ----------
+    csv : Path, a ``reproduction.csv``
+    """
     return read_record_frame(pd.read_csv(csv, dtype={
         "item": str, "row_id": str, "duplicate_of": str, "deciding_assumption": str,
         "note": str}))
@@ -59,7 +72,12 @@ def read_record(csv: Path) -> pd.DataFrame:
 
 def read_record_frame(rows) -> pd.DataFrame:
     """A record (DataFrame or list of row dicts) with every DESIGN.md column, numbers as
-    floats and missing text as empty strings."""
+    floats and missing text as empty strings.
+
+    Parameters
+    ----------
+    rows : DataFrame, or a list of row dicts (values in each row's SI ``unit``)
+    """
     df = pd.DataFrame(rows).copy()
     for col in RECORD_COLUMNS:
         if col not in df.columns:
@@ -72,12 +90,22 @@ def read_record_frame(rows) -> pd.DataFrame:
 
 
 def seed_folders(results: Path) -> list[Path]:
-    """``results/<seed>/`` folders holding a record (staging and failed runs are dot-folders)."""
+    """``results/<seed>/`` folders holding a record (staging and failed runs are dot-folders).
+
+    Parameters
+    ----------
+    results : Path, the results folder
+    """
     return sorted(p.parent for p in results.glob("[0-9][0-9][0-9]/reproduction.csv"))
 
 
 def collect(results: Path) -> pd.DataFrame:
-    """All records under ``results``, with a ``seed`` column first."""
+    """All records under ``results``, with a ``seed`` column first.
+
+    Parameters
+    ----------
+    results : Path, the results folder
+    """
     frames = []
     for folder in seed_folders(results):
         df = read_record(folder / "reproduction.csv")
@@ -93,12 +121,22 @@ def _is_false(value) -> bool:
 
 
 def counted(summary: pd.DataFrame) -> pd.DataFrame:
-    """The rows that count in the headline: each model quantity once (no ``duplicate_of``)."""
+    """The rows that count in the headline: each model quantity once (no ``duplicate_of``).
+
+    Parameters
+    ----------
+    summary : DataFrame, records as :func:`collect` returns them
+    """
     return summary[summary["duplicate_of"].astype(str).str.strip() == ""]
 
 
 def status_counts(df: pd.DataFrame) -> dict:
-    """Counted rows per status, ``reproduced`` split by whether the check discriminates."""
+    """Counted rows per status, ``reproduced`` split by whether the check discriminates.
+
+    Parameters
+    ----------
+    df : DataFrame, records as :func:`collect` returns them
+    """
     rows = counted(df)
     out = {s: int((rows["status"] == s).sum()) for s in STATUSES}
     weak = (rows["status"] == "reproduced") & rows["discriminating"].map(_is_false)
@@ -108,7 +146,12 @@ def status_counts(df: pd.DataFrame) -> dict:
 
 
 def headline(summary: pd.DataFrame) -> dict:
-    """Counts for the report's front page."""
+    """Counts for the report's front page.
+
+    Parameters
+    ----------
+    summary : DataFrame, records as :func:`collect` returns them
+    """
     rows = counted(summary)
     k = rows["kind"].value_counts()
     return {"numbers addressed": len(rows), **status_counts(summary),
@@ -119,6 +162,12 @@ def headline(summary: pd.DataFrame) -> dict:
 
 # -- manifests ------------------------------------------------------------------------------
 def sha256(path: Path) -> str:
+    """The sha256 hex digest of the file at ``path``.
+
+    Parameters
+    ----------
+    path : Path, the file
+    """
     h = hashlib.sha256()
     with open(path, "rb") as fh:
         for chunk in iter(lambda: fh.read(1 << 20), b""):
@@ -127,7 +176,12 @@ def sha256(path: Path) -> str:
 
 
 def read_manifest(folder: Path) -> dict | None:
-    """A folder's manifest, or None if it has none (or an unreadable one)."""
+    """A folder's manifest, or None if it has none (or an unreadable one).
+
+    Parameters
+    ----------
+    folder : Path, a study's results folder
+    """
     try:
         return json.loads((folder / MANIFEST).read_text(encoding="utf-8"))
     except (OSError, ValueError):
@@ -135,7 +189,12 @@ def read_manifest(folder: Path) -> dict | None:
 
 
 def folder_problems(folder: Path) -> list[str]:
-    """Why the files of ``folder`` are not one run's output (empty: they are)."""
+    """Why the files of ``folder`` are not one run's output (empty: they are).
+
+    Parameters
+    ----------
+    folder : Path, a study's results folder
+    """
     manifest = read_manifest(folder)
     if manifest is None or not isinstance(manifest.get("files"), dict):
         return [f"{folder.name}: no manifest.json: its files may come from different runs"]
@@ -153,7 +212,12 @@ def folder_problems(folder: Path) -> list[str]:
 
 # -- formatting -----------------------------------------------------------------------------
 def fmt(value) -> str:
-    """A cell: 4 significant digits for floats, empty for NaN/None."""
+    """A cell: 4 significant digits for floats, empty for NaN/None.
+
+    Parameters
+    ----------
+    value : float [``unit``] or str, a record cell, in its row's unit
+    """
     if value is None:
         return ""
     if isinstance(value, bool):
@@ -166,7 +230,12 @@ def fmt(value) -> str:
 
 
 def tolerance_band(row) -> tuple[float, float] | None:
-    """``(low, high)`` of model values that pass the row's check (inf for a one-sided bound)."""
+    """``(low, high)`` of model values that pass the row's check (inf for a one-sided bound).
+
+    Parameters
+    ----------
+    row : Series, a record row (``paper``, ``tolerance``... in its SI ``unit``)
+    """
     paper, tol = row["paper"], row["tolerance"]
     if not (math.isfinite(paper) and math.isfinite(tol)):
         return None
@@ -181,7 +250,12 @@ def tolerance_band(row) -> tuple[float, float] | None:
 
 def range_bar(row, width: int = 160, height: int = 22) -> str:
     """Inline SVG: the tolerance band (green), the model range (bar), the model point (dot),
-    the paper value (black tick). Empty when the row has no model value."""
+    the paper value (black tick). Empty when the row has no model value.
+
+    Parameters
+    ----------
+    row : Series, a record row; width, height : int [-] SVG size in pixels
+    """
     model, paper = row["model"], row["paper"]
     if not math.isfinite(model):
         return ""
@@ -213,7 +287,12 @@ def range_bar(row, width: int = 160, height: int = 22) -> str:
 
 
 def table_html(df: pd.DataFrame, cls: str = "", id_: str = "") -> str:
-    """A plain table with every cell through :func:`fmt` (no NaN, 4 significant digits)."""
+    """A plain table with every cell through :func:`fmt` (no NaN, 4 significant digits).
+
+    Parameters
+    ----------
+    df : DataFrame, the table; cls : str, its CSS class; id_ : str, its HTML id
+    """
     attrs = (f" class='{cls}'" if cls else "") + (f" id='{id_}'" if id_ else "")
     head = "".join(f"<th>{html.escape(str(c))}</th>" for c in df.columns)
     body = ["<tr>" + "".join(f"<td>{html.escape(fmt(v))}</td>" for v in r) + "</tr>"
@@ -222,7 +301,12 @@ def table_html(df: pd.DataFrame, cls: str = "", id_: str = "") -> str:
 
 
 def caption(png: Path) -> str:
-    """A figure's caption from its file name: ``fig5_7_adjustment_drop`` -> ``Fig. 5-7: adjustment drop``."""
+    """A figure's caption from its file name: ``fig5_7_adjustment_drop`` -> ``Fig. 5-7: adjustment drop``.
+
+    Parameters
+    ----------
+    png : Path, the figure's file
+    """
     m = re.match(r"fig(\d+(?:_\d+)*)_?(.*)", png.stem)
     if m:
         words = m.group(2).replace("_", " ")
@@ -269,6 +353,12 @@ figcaption{font-size:14px;color:#333}
 
 
 def manifest_html(manifest: dict | None) -> str:
+    """A run's manifest as an HTML table (empty when there is none).
+
+    Parameters
+    ----------
+    manifest : dict, as :func:`read_manifest` returns it, or None
+    """
     if manifest is None:
         return ""   # flagged with the folder's problems
     code = manifest.get("code", {})
@@ -287,7 +377,14 @@ def manifest_html(manifest: dict | None) -> str:
 
 def index_html(summary: pd.DataFrame, results: Path, problems: dict | None = None) -> str:
     """A static page: headline counts, then per paper its record with range bars, its
-    manifest, assumptions and figures (full width, captioned, click to enlarge)."""
+    manifest, assumptions and figures (full width, captioned, click to enlarge).
+
+    Parameters
+    ----------
+    summary : DataFrame, records as :func:`collect` returns them
+    results : Path, the results folder
+    problems : dict, optional: ``{seed: [problem, ...]}`` from :func:`folder_problems`
+    """
     problems = problems or {}
     head = headline(summary)
     kinds = counted(summary).groupby(["kind", "status"]).size().unstack(fill_value=0)
@@ -341,7 +438,12 @@ def index_html(summary: pd.DataFrame, results: Path, problems: dict | None = Non
 
 
 def write_atomic(path: Path, text: str) -> Path:
-    """Write ``text`` to ``path`` through a temporary file renamed over it (mode 644)."""
+    """Write ``text`` to ``path`` through a temporary file renamed over it (mode 644).
+
+    Parameters
+    ----------
+    path : Path, the file; text : str, its new content
+    """
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as fh:
@@ -356,7 +458,12 @@ def write_atomic(path: Path, text: str) -> Path:
 
 def write_summary(results: Path | None = None) -> tuple[Path, Path, dict]:
     """Write ``summary.csv`` and ``index.html`` (each atomically); returns them and the
-    problems found per seed (files not from the folder's run)."""
+    problems found per seed (files not from the folder's run).
+
+    Parameters
+    ----------
+    results : Path, optional: the results folder (default :func:`lgmodels.paths.results_dir`)
+    """
     results = Path(results) if results is not None else paths.results_dir()
     summary = collect(results)
     problems = {f.name: folder_problems(f) for f in seed_folders(results)}
@@ -374,7 +481,12 @@ def _with_unit(value: float, unit: str) -> str:
 
 def readme_findings(results_dir) -> str:
     """The README's findings block, from ``results_dir/*/reproduction.csv``: the per-paper
-    status table (each model quantity once) and one line per ``differs``/``depends`` row."""
+    status table (each model quantity once) and one line per ``differs``/``depends`` row.
+
+    Parameters
+    ----------
+    results_dir : Path, the results folder
+    """
     summary = collect(Path(results_dir))
     cols = ["reproduced", "reproduced, not discriminating", "depends", "differs",
             "not reproducible"]
@@ -404,7 +516,12 @@ def readme_findings(results_dir) -> str:
 
 
 def replace_block(text: str, block: str) -> str:
-    """``text`` with the part between the record markers replaced by ``block``."""
+    """``text`` with the part between the record markers replaced by ``block``.
+
+    Parameters
+    ----------
+    text : str, the README; block : str, the new findings
+    """
     pattern = re.compile(re.escape(README_BEGIN) + r".*?" + re.escape(README_END), re.S)
     if not pattern.search(text):
         raise ReportError(f"README has no {README_BEGIN} ... {README_END} markers")
@@ -412,7 +529,12 @@ def replace_block(text: str, block: str) -> str:
 
 
 def readme_block(text: str) -> str:
-    """The text between the record markers of a README."""
+    """The text between the record markers of a README.
+
+    Parameters
+    ----------
+    text : str, the README
+    """
     m = re.search(re.escape(README_BEGIN) + r"\n?(.*?)" + re.escape(README_END), text, re.S)
     if m is None:
         raise ReportError(f"README has no {README_BEGIN} ... {README_END} markers")
@@ -420,7 +542,12 @@ def readme_block(text: str) -> str:
 
 
 def update_readme(readme: Path, results: Path) -> bool:
-    """Rewrite ``readme``'s findings from ``results``; True if it changed."""
+    """Rewrite ``readme``'s findings from ``results``; True if it changed.
+
+    Parameters
+    ----------
+    readme : Path, the README; results : Path, the results folder
+    """
     old = readme.read_text(encoding="utf-8")
     new = replace_block(old, readme_findings(results))
     if new != old:
@@ -431,7 +558,13 @@ def update_readme(readme: Path, results: Path) -> bool:
 def report(results: Path | None = None, readme: bool = False, log=print,
            command: str = "report") -> int:
     """Write the summary and report from ``results``; returns a process exit code
-    (1 when there is no record or a folder mixes runs; the page is written either way)."""
+    (1 when there is no record or a folder mixes runs; the page is written either way).
+
+    Parameters
+    ----------
+    results : Path, optional: the results folder; readme : bool, also rewrite the README
+    log : callable, prints progress; command : str, the command named in messages
+    """
     results = Path(results) if results is not None else paths.results_dir()
     try:
         csv, page, problems = write_summary(results)
