@@ -335,13 +335,13 @@ def run_study(study: Study, params: dict, results: Path | None = None, log=print
               position: str = "") -> Path:
     """Execute one notebook through a staging folder into ``results/<seed>/``.
 
+    Returns the executed notebook's path in ``results/<seed>/``.
+
     Parameters
     ----------
     study : Study, the paper's notebook; params : dict, ``-p`` parameters
     results : Path, optional: the results folder
     log : callable, prints a progress line; position : str, ``"[2/5]"`` shown in it
-
-    Returns the executed notebook's path in ``results/<seed>/``.
 
     Raises
     ------

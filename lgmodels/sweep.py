@@ -75,12 +75,12 @@ def full_factorial(levels: dict) -> pd.DataFrame:
 def one_at_a_time(base: dict, levels: dict) -> pd.DataFrame:
     """Vary each variable over its levels with the others at ``base`` (one-factor-at-a-time).
 
+    A ``varied`` column names the variable each row sweeps.
+
     Parameters
     ----------
     base : dict [``name``] ``{name: value}``, the nominal point in each variable's unit
     levels : dict [``name``] ``{name: [values]}`` of the variables to vary
-
-    A ``varied`` column names the variable each row sweeps.
     """
     missing = set(levels) - set(base)
     if missing:
