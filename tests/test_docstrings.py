@@ -33,6 +33,7 @@ import importlib
 import inspect
 import pkgutil
 import re
+import sys
 import types
 
 import pytest
@@ -289,12 +290,12 @@ from dataclasses import dataclass
 __all__ = ["drop", "Gear", "to_si"]
 
 def drop(mass, height: float, label: str, paths: list[str], n: int = 3, *args, rule=None,
-         **kwargs):
+         names=(), **kwargs):
     """A drop.
 
     Parameters
     ----------
-    rule : callable, stroke [m] -> force [N]
+    rule : callable, stroke [m] -> force [N]; names : list[str], optional
     mass : [kg]; height : float [m]
     label : str
     paths : list[str]
@@ -367,6 +368,21 @@ def test_checker_finds_a_missing_all_and_an_incomplete_package():
     assert any("lacks 'polytropic_pressure'" in p for p in export_problems(hollow))
 
 
+def test_checker_finds_a_name_two_submodules_export_differently(tmp_path, monkeypatch):
+    package = tmp_path / "twolaws"
+    package.mkdir()
+    (package / "a.py").write_text('__all__ = ["stop"]\ndef stop(x):\n    """x : [m]"""\n')
+    (package / "b.py").write_text('__all__ = ["stop"]\ndef stop(x):\n    """x : [m]"""\n')
+    (package / "__init__.py").write_text('from twolaws.a import stop\n__all__ = ["stop"]\n')
+    monkeypatch.syspath_prepend(str(tmp_path))
+    try:
+        problems = export_problems(importlib.import_module("twolaws"))
+    finally:
+        for name in [n for n in sys.modules if n.split(".")[0] == "twolaws"]:
+            del sys.modules[name]
+    assert problems == ["twolaws: 'stop' names different objects in twolaws.a and twolaws.b"]
+
+
 def test_pending_names_real_modules():
     assert PENDING <= {m.__name__ for m in MODULES}
 
@@ -375,14 +391,17 @@ def test_pending_names_real_modules():
 
 @pytest.mark.parametrize("module", CHECKED, ids=lambda m: m.__name__)
 def test_every_parameter_is_documented_with_its_unit(module):
-    assert omissions(module) == []
+    problems = omissions(module)
+    assert not problems, "\n".join(problems)
 
 
 @pytest.mark.parametrize("module", CHECKED, ids=lambda m: m.__name__)
 def test_module_declares_a_complete_all(module):
-    assert all_problems(module) == []
+    problems = all_problems(module)
+    assert not problems, "\n".join(problems)
 
 
 @pytest.mark.parametrize("name", [n for n in AGGREGATES if n not in PENDING])
 def test_package_exports_every_public_name_of_its_submodules(name):
-    assert export_problems(importlib.import_module(name), skip=PENDING) == []
+    problems = export_problems(importlib.import_module(name), skip=PENDING)
+    assert not problems, "\n".join(problems)

@@ -67,7 +67,7 @@ def cross(a, b):
 
     Parameters
     ----------
-    a, b : array [``a``], [``b``] 3-vectors in any units; the product is in their product
+    a, b : array [``a``] 3-vectors, each in its own unit (the product is in their product)
     """
     return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
                      a[0] * b[1] - a[1] * b[0]])
