@@ -41,22 +41,23 @@ import pytest
 import lgmodels
 from lgmodels import units
 
-# Modules other engineers are editing while this test was written: they are not checked
-# yet (their omission counts are in the hygiene branch's report). The lead empties this set
-# once the branches are merged; a package listed here also skips its export check.
+# Modules other engineers were editing when this test was written and that do not pass it
+# yet (parameters without [unit], no __all__, incomplete package exports; the hygiene
+# branch's report gives the count per module). They are not checked; a package listed
+# here is not checked for its exports, nor is a listed submodule's part in its package's
+# exports (laws.crush and laws.strut both define an ``end_stop_force``). THE LEAD EMPTIES
+# THIS SET once those branches are merged and fixed.
 PENDING = {
-    "lgmodels.components", "lgmodels.components.crash_gear", "lgmodels.components.gas_spring",
-    "lgmodels.components.leg", "lgmodels.components.lift", "lgmodels.components.orifice",
-    "lgmodels.components.soil", "lgmodels.components.strut", "lgmodels.components.trailing_arm",
-    "lgmodels.components.tube", "lgmodels.components.tube_chain", "lgmodels.components.tyre",
-    "lgmodels.components.wheel",
+    "lgmodels.components.crash_gear", "lgmodels.components.gas_spring",
+    "lgmodels.components.lift", "lgmodels.components.orifice", "lgmodels.components.soil",
+    "lgmodels.components.strut", "lgmodels.components.trailing_arm", "lgmodels.components.tube",
+    "lgmodels.components.tube_chain", "lgmodels.components.tyre", "lgmodels.components.wheel",
     "lgmodels.laws.beam", "lgmodels.laws.crush", "lgmodels.laws.gas", "lgmodels.laws.hydraulics",
-    "lgmodels.laws.lift", "lgmodels.laws.soil", "lgmodels.laws.strut", "lgmodels.laws.tyre",
+    "lgmodels.laws.strut", "lgmodels.laws.tyre",
     "lgmodels.papers", "lgmodels.papers.p000_acap", "lgmodels.papers.p001_skid",
     "lgmodels.papers.p002_transport", "lgmodels.papers.p003_uav", "lgmodels.papers.p004_parsifal",
-    "lgmodels.sim", "lgmodels.sim.cantilever", "lgmodels.sim.crash", "lgmodels.sim.drop",
-    "lgmodels.sim.landing", "lgmodels.sim.result", "lgmodels.sim.skid",
-    "lgmodels.sim.trailing_arm",
+    "lgmodels.sim", "lgmodels.sim.crash", "lgmodels.sim.drop", "lgmodels.sim.landing",
+    "lgmodels.sim.result", "lgmodels.sim.skid", "lgmodels.sim.trailing_arm",
 }
 
 #: packages that re-export everything their public submodules export
