@@ -43,7 +43,8 @@ def scenario_design(assumptions, *, lhs: int, seed: int) -> pd.DataFrame:
 
     Parameters
     ----------
-    assumptions : AssumptionSet dataclass  the nominal assumptions (its class's ``RANGES``)
+    assumptions : AssumptionSet, a study's frozen dataclass: the nominal assumptions (its
+        class's ``RANGES``)
     lhs : int [-] size of the seeded Latin hypercube over every ranged assumption (0: none)
     seed : int [-] seed of the hypercube
 
@@ -92,7 +93,7 @@ def evaluate(build, assumptions, *, lhs: int, seed: int, scheduler: str | None =
     Parameters
     ----------
     build : callable  top-level function ``build(assumptions) -> ReproductionRecord``
-    assumptions : AssumptionSet dataclass  the nominal assumptions
+    assumptions : AssumptionSet, a study's frozen dataclass: the nominal assumptions
     lhs : int [-] Latin-hypercube size (state it in the notebook); seed : int [-] its seed
     scheduler : str, optional  passed to :func:`lgmodels.sweep.run_sweep`
     progress : bool  show the sweep's progress bar

@@ -65,9 +65,15 @@ AGGREGATES = ("lgmodels.sim", "lgmodels.components", "lgmodels.laws")
 
 # an annotation naming one of these is a number that carries a unit
 _NUMBER = re.compile(r"\b(float|int|complex|Number|Real|ndarray|ArrayLike|NDArray|floating)\b")
+# what may follow a type in an entry: a comma, a semicolon, the end, two spaces (the old
+# ``name : type  description`` layout), ``or``/``of`` (``Path or str``, ``tuple of float``)
+_AFTER_TYPE = r"(?=\s*[,;:(\[]|\s*$|\s{2,}|\s+(?:or|of)\s)"
+_TYPE_WORD = r"[A-Za-z_][\w.]*(?:\[[^\]]*\])?"
+# an entry's text that starts with a type (``str, ...``, ``Path or str``, ``list[str]``)
+_TYPE = re.compile(rf"^{_TYPE_WORD}(?:\s+or\s+{_TYPE_WORD})*{_AFTER_TYPE}")
 # an entry of an unannotated parameter that starts with one of these types needs no unit
-_UNITLESS_TYPE = re.compile(r"^(callable|str|bool|Path|path|[A-Z][A-Za-z]*[a-z][A-Za-z]*"
-                            r"|\w+\[(str|Path)\])(\W|$)")
+_UNITLESS_TYPE = re.compile(rf"^(?:callable|str|bool|Path|path|[A-Z]\w*|\w+\[(?:str|Path)\])"
+                            rf"{_AFTER_TYPE}")
 # one entry ``name[, name...] : text`` (names optionally in double backticks)
 _ENTRY = re.compile(r"^\s*((?:``)?\*{0,2}[A-Za-z_]\w*(?:``)?(?:\s*,\s*(?:``)?\*{0,2}[A-Za-z_]\w*"
                     r"(?:``)?)*)\s*:(?!:)\s*(.*)$")
@@ -130,7 +136,7 @@ def parameter_problem(doc_entries: dict[str, str], name: str, annotation) -> str
         return None
     if is_number(annotation):
         return unit_problem(text)
-    return None if text else "no type or [unit]"
+    return None if _TYPE.match(text) else "no type or [unit]"
 
 
 def _doc(obj) -> str:
@@ -248,11 +254,13 @@ BAD_SOURCE = '''
 from dataclasses import dataclass
 __all__ = ["drop", "Gear", "missing_name"]
 
-def drop(mass, height: float, label: str, name: str, rate, count):
+def drop(mass, height: float, label: str, name: str, rate, count, title: str, rule):
     """A drop.
 
     Parameters
     ----------
+    title : legend text
+    rule : The force law
     count : int, no unit
     mass : float
         no unit on the naming line [kg]
@@ -344,6 +352,8 @@ def test_checker_finds_every_omission_in_a_bad_example():
         "bad_example.drop(mass): no [unit]",                  # the unit is not on the naming line
         "bad_example.drop(height): unit [mm] is not SI",
         "bad_example.drop(label): no type or [unit]",
+        "bad_example.drop(title): no type or [unit]",         # a description, not a type
+        "bad_example.drop(rule): no [unit]",                  # unannotated and no type: a number
         "bad_example.drop(name): not documented",
         "bad_example.drop(count): no [unit]",
         "bad_example.drop(rate): unit [furlongz] is not a unit pint reads",
