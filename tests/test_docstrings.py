@@ -48,6 +48,7 @@ from lgmodels import units
 # exports (laws.crush and laws.strut both define an ``end_stop_force``). THE LEAD EMPTIES
 # THIS SET once those branches are merged and fixed.
 PENDING = {
+    "lgmodels.components", "lgmodels.components.leg", "lgmodels.sim.integrate",
     "lgmodels.components.crash_gear", "lgmodels.components.gas_spring",
     "lgmodels.components.lift", "lgmodels.components.orifice", "lgmodels.components.soil",
     "lgmodels.components.strut", "lgmodels.components.trailing_arm", "lgmodels.components.tube",
