@@ -211,4 +211,4 @@ class ReproductionRecord:
 def _slug(text: str) -> str:
     """A short identifier from ``text`` (lower case, words joined by ``_``)."""
     words = "".join(c.lower() if c.isalnum() else " " for c in text).split()
-    return "_".join(words)[:60]
+    return "_".join(words)
