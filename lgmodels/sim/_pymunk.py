@@ -14,12 +14,15 @@ Python costs more than pymunk's own step (34 hinges: about 120 µs against
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 import pymunk
 import pymunk.batch as _batch
 
 __all__ = ["Space", "Body", "new_space", "add_body", "pin_joint", "pivot_joint", "groove_joint",
-           "strut_spring", "fuselage_constraints", "BodyBatch", "STATE_COLUMNS"]
+           "strut_spring", "fuselage_constraints", "BodyBatch", "STATE_COLUMNS", "body_struct",
+           "native_step", "BODY"]
 
 #: pymunk's types, for annotations in the modules that build scenes
 Space = pymunk.Space
@@ -198,3 +201,112 @@ class _NativeCalls:
         n, arr.num = arr.num, 0
         self._each(self._cspace, self._setter, self._set_req)
         arr.num = n
+
+
+# -- a few bodies read and written in place (the trailing arm) ----------------------------
+
+class BODY:
+    """Indices of :func:`body_struct`: Chipmunk's ``struct cpBody`` as doubles (pymunk 7.4).
+
+    ``X, Y`` [m] and ``VX, VY`` [m/s] are the centre of gravity's (Chipmunk's own
+    state), ``ORIGIN_X, ORIGIN_Y`` [m] the body's origin (``Body.position``),
+    ``ANGLE`` [rad], ``OMEGA`` [rad/s]; ``FX, FY`` [N] and ``TORQUE`` [N m] are the
+    applied loads of the next step (cleared by every step).
+    """
+
+    MASS, MOMENT, COG_X, COG_Y = 2, 4, 6, 7
+    X, Y, VX, VY, FX, FY, ANGLE, OMEGA, TORQUE = 8, 9, 10, 11, 12, 13, 14, 15, 16
+    ORIGIN_X, ORIGIN_Y = 21, 22
+    SIZE = 27
+
+
+def body_struct(body: pymunk.Body):
+    """The state of ``body`` read and its loads written in place, indexed by :class:`BODY`.
+
+    For a scene of two bodies even ``pymunk.batch`` costs more per step than the
+    arithmetic (a native call and a copy, about 2 µs): this is a live view of the
+    body's ``cpBody`` (floats read and written at about 30 ns each, no call). The
+    layout is pymunk 7.4's (pinned in environment.txt) and is checked here against
+    the public properties, a probe load included; where it differs (another pymunk)
+    the same indices go through the public properties, slower but equal.
+    """
+    view = _struct_view(body)
+    return view if view is not None and _layout_holds(view, body) else _BodyProperties(body)
+
+
+def _struct_view(body):
+    try:
+        ffi = _batch.ffi
+        raw = ffi.buffer(ffi.cast("double *", body._body), BODY.SIZE * 8)
+    except (AttributeError, TypeError):
+        return None
+    return memoryview(raw).cast("d")
+
+
+def _layout_holds(view, body) -> bool:
+    """Every index of :class:`BODY` reads what the public property says (a probe load set)."""
+    f0, t0 = tuple(body.force), body.torque
+    body.force, body.torque = (1.25, -2.5), 3.75
+    cg = body.local_to_world(body.center_of_gravity)
+    try:
+        exact = ((view[BODY.MASS], view[BODY.MOMENT], view[BODY.COG_X], view[BODY.COG_Y],
+                  view[BODY.VX], view[BODY.VY], view[BODY.FX], view[BODY.FY], view[BODY.ANGLE],
+                  view[BODY.OMEGA], view[BODY.TORQUE], view[BODY.ORIGIN_X], view[BODY.ORIGIN_Y])
+                 == (body.mass, body.moment, *body.center_of_gravity, *body.velocity, 1.25, -2.5,
+                     body.angle, body.angular_velocity, 3.75, *body.position))
+        near = all(abs(view[i] - c) <= 1e-12 * (1.0 + abs(c))
+                   for i, c in ((BODY.X, cg[0]), (BODY.Y, cg[1])))
+    finally:
+        body.force, body.torque = f0, t0
+    return exact and near
+
+
+class _BodyProperties:
+    """:func:`body_struct`'s indices through pymunk's public properties (the fallback)."""
+
+    _READ = {BODY.MASS: lambda b: b.mass, BODY.MOMENT: lambda b: b.moment,
+             BODY.COG_X: lambda b: b.center_of_gravity[0],
+             BODY.COG_Y: lambda b: b.center_of_gravity[1],
+             BODY.X: lambda b: b.local_to_world(b.center_of_gravity)[0],
+             BODY.Y: lambda b: b.local_to_world(b.center_of_gravity)[1],
+             BODY.VX: lambda b: b.velocity[0], BODY.VY: lambda b: b.velocity[1],
+             BODY.FX: lambda b: b.force[0], BODY.FY: lambda b: b.force[1],
+             BODY.ANGLE: lambda b: b.angle, BODY.OMEGA: lambda b: b.angular_velocity,
+             BODY.TORQUE: lambda b: b.torque, BODY.ORIGIN_X: lambda b: b.position[0],
+             BODY.ORIGIN_Y: lambda b: b.position[1]}
+
+    def __init__(self, body: pymunk.Body):
+        self.body = body
+
+    def __getitem__(self, index: int) -> float:
+        return float(self._READ[index](self.body))
+
+    def __setitem__(self, index: int, value: float) -> None:
+        b = self.body
+        if index == BODY.FX:
+            b.force = (value, b.force[1])
+        elif index == BODY.FY:
+            b.force = (b.force[0], value)
+        elif index == BODY.TORQUE:
+            b.torque = value
+        else:
+            raise IndexError(f"body_struct index {index} is read-only")
+
+
+def native_step(space: pymunk.Space):
+    """``step(dt)`` for ``space`` without ``Space.step``'s Python bookkeeping (about 1 µs).
+
+    ``Space.step`` also checks new bodies and runs adds, removals and post-step
+    callbacks queued from collision callbacks; a scene without shapes or callbacks
+    queues none, so after one zero step (which runs those checks once; Chipmunk
+    does nothing for ``dt = 0``) the native step is the same step. Falls back to
+    ``space.step`` where pymunk's ``lib`` is not reachable or the space is threaded.
+    """
+    space.step(0.0)
+    try:
+        native, handle = _batch.lib.cpSpaceStep, space._space
+    except AttributeError:
+        return space.step
+    if space.threaded or space.shapes:
+        return space.step
+    return functools.partial(native, handle)

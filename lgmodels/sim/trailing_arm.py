@@ -22,6 +22,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 from scipy.integrate import solve_ivp
@@ -213,100 +214,97 @@ class TrailingArmGear:
 class _Scene:
     """Handles of a built trailing-arm scene.
 
-    ``rate`` [m/s] is the strut rate of the step, read once before the step by every
-    element's ``force_func``; ``force`` [N] sums the elements' forces of the step.
+    ``body`` and ``lever`` are the two bodies' live states (:func:`~lgmodels.sim._pymunk.body_struct`,
+    indexed by :class:`~lgmodels.sim._pymunk.BODY`), ``step(dt)`` pymunk's step,
+    ``length0`` [m] the strut's pin-to-pin length at touchdown.
     """
 
     space: pm.Space
-    batch: pm.BodyBatch
-    body_row: int
-    lever: pm.Body
-    strut: OleoStrut | LinearStrut
+    body: object
+    lever: object
+    step: Callable[[float], None]
     length0: float
-    rate: list
-    force: list
 
 
 def _build_scene(gear: TrailingArmGear) -> _Scene:
-    """Runner body on a groove, lever on a pivot, ``elements`` strut springs (pymunk's add order)."""
+    """Runner body on a groove, lever on a pivot; the strut is a force pair (:func:`_run_scene`)."""
     g = gear.geometry
     m_l, lc, i_c = gear.lever_inertia
     space = pm.new_space(gear.gravity, iterations=20, damping=1.0)
     v0 = (0.0, -gear.sink_speed)
+    # infinite moment: the runner never turns (its angle and rate stay exactly 0)
     body = pm.add_body(space, gear.mass, float("inf"), (0.0, 0.0), v0)
     lever = pm.add_body(space, m_l, i_c, (0.0, 0.0), v0, angle=g.lever_angle,
                         center_of_gravity=(lc, 0.0))
     pm.groove_joint(space, space.static_body, body, (0.0, -10.0), (0.0, 10.0), (0.0, 0.0))
     pm.pivot_joint(space, body, lever, (0.0, 0.0), (0.0, 0.0))
-    length0 = float(g.strut_length(g.lever_angle))
-    strut = gear._split_strut()
-    rate, force = [0.0], [0.0]
-
-    def force_func(spring, dist):
-        # the whole strut law; the rate is read once before the step, because pymunk
-        # applies each spring's impulse before calling the next spring's force_func
-        f = float(strut.force(length0 - dist, rate[0]))
-        force[0] += f
-        return f
-
-    for _ in range(int(gear.elements)):
-        pm.strut_spring(space, body, lever, g.strut_top, (g.strut_lever_point, 0.0), length0,
-                        force_func)
-    batch = pm.BodyBatch(space)
-    return _Scene(space, batch, batch.row(body), lever, strut, length0, rate, force)
-
-
-def _to_world(angle, ox, oy, px, py):
-    """pymunk's ``local_to_world`` (its own arithmetic) of the local point ``(px, py)`` [m]."""
-    c, s = math.cos(angle), math.sin(angle)
-    return c * px - s * py + ox, s * px + c * py + oy
-
-
-def _stroke_rate(top, pin, lc, body, lever) -> float:
-    """Strut shortening rate [m/s] from the two bodies' states (angle, x, y, vx, vy, ω).
-
-    ``top`` [m] is the strut's pin on the body, ``pin`` [m] on the lever (local), ``lc``
-    [m] the lever's c.g. from the pivot; the arithmetic is pymunk's own
-    ``velocity_at_world_point`` (about each body's c.g.).
-    """
-    ab, xb, yb, vxb, vyb, wb = body
-    al, xl, yl, vxl, vyl, wl = lever
-    ax, ay = _to_world(ab, xb, yb, *top)
-    bx, by = _to_world(al, xl, yl, *pin)
-    cx, cy = _to_world(al, xl, yl, lc, 0.0)
-    vax, vay = vxb - (ay - yb) * wb, vyb + (ax - xb) * wb
-    vbx, vby = vxl - (by - cy) * wl, vyl + (bx - cx) * wl
-    dx, dy = bx - ax, by - ay
-    return -((vbx - vax) * dx + (vby - vay) * dy) / math.sqrt(dx * dx + dy * dy)
+    return _Scene(space, pm.body_struct(body), pm.body_struct(lever), pm.native_step(space),
+                  float(g.strut_length(g.lever_angle)))
 
 
 def _run_scene(gear: TrailingArmGear, sc: _Scene) -> "LinkageResult":
-    """Fixed-step loop: tyre force and strut rate from the state, record, step."""
-    g = gear.geometry
+    """Fixed-step loop: tyre and strut loads from the state, applied, recorded, stepped.
+
+    The tyre force acts at the axle of the state before the step (as
+    ``apply_force_at_world_point``). The strut acts as a zero-stiffness pymunk
+    ``DampedSpring`` with the whole law in its ``force_func`` would (DESIGN.md
+    checklist), without a Python callback inside pymunk's step: the law is
+    evaluated at the pin-to-pin length of the step's new positions (pymunk moves
+    the bodies first, by ``v dt`` and ``ω dt``: a scene without shapes has no bias
+    velocities) and at the strut rate read once before the step, then applied as
+    an equal and opposite force pair along the pins' line, its moment on the lever
+    included; a load enters the velocities of the same step as the spring's
+    impulse ``f dt`` would (equal to rounding: within 4e-13 relative of the
+    callback version on paper 002's cases). ``elements`` parallel elements at one
+    stroke and rate sum to ``elements`` times one.
+    """
+    B, g = pm.BODY, gear.geometry
     steps = int(round(gear.duration / gear.dt))
     surface = gear._ground() + g.wheel_radius
-    top, pin, lc = g.strut_top, (g.strut_lever_point, 0.0), gear.lever_inertia[1]
-    tyre, lever_length, dt, step = gear.tyre, g.lever_length, gear.dt, sc.space.step
-    rb, rl = 6 * sc.body_row, 6 * (1 - sc.body_row)
-    out = []                             # y, vy, φ, ω, tyre force, strut force per step
+    lc = gear.lever_inertia[1]
+    top_x, top_y = g.strut_top                   # strut's pin on the runner (c.g. at its origin)
+    pin = g.strut_lever_point                    # strut's pin on the lever, from the pivot
+    arm = pin - lc                               # the same pin from the lever's c.g.
+    la, dt, n_el = g.lever_length, gear.dt, int(gear.elements)
+    strut = gear._split_strut()
+    strut_law = strut.scalar_force_and_dissipation()
+    tyre_force = gear.tyre.scalar_force()
+    body, lever, step, length0 = sc.body, sc.lever, sc.step, sc.length0
+    cos, sin, sqrt = math.cos, math.sin, math.sqrt
+    out = np.empty((6, steps + 1))               # y, vy, φ, ω, tyre force, strut force
+    rec_y, rec_vy, rec_phi, rec_w, rec_ft, rec_fs = (memoryview(row) for row in out)
     for k in range(steps + 1):
-        state = sc.batch.read_flat()
-        body, lever = state[rb:rb + 6], state[rl:rl + 6]
-        axle = _to_world(lever[0], lever[1], lever[2], lever_length, 0.0)
-        ft = float(tyre.force(surface - axle[1]))
-        sc.rate[0] = _stroke_rate(top, pin, lc, body, lever)
+        xb, yb, vxb, vyb = body[B.ORIGIN_X], body[B.ORIGIN_Y], body[B.VX], body[B.VY]
+        al, xl, yl = lever[B.ANGLE], lever[B.ORIGIN_X], lever[B.ORIGIN_Y]
+        vxl, vyl, wl = lever[B.VX], lever[B.VY], lever[B.OMEGA]
+        c, s = cos(al), sin(al)
+        axle_x, axle_y = c * la + xl, s * la + yl
+        ft = tyre_force(surface - axle_y)
+        # strut rate: pymunk's velocity_at_world_point of both pins (the lever's about its c.g.)
+        ax, ay = top_x + xb, top_y + yb
+        bx, by = c * pin + xl, s * pin + yl
+        cx, cy = c * lc + xl, s * lc + yl
+        vbx, vby = vxl - (by - cy) * wl, vyl + (bx - cx) * wl
+        dx, dy = bx - ax, by - ay
+        rate = -((vbx - vxb) * dx + (vby - vyb) * dy) / sqrt(dx * dx + dy * dy)
         if k == steps:
-            stroke = sc.length0 - float(g.strut_length(lever[0]))
-            fs = int(gear.elements) * float(sc.strut.force(stroke, sc.rate[0]))
+            fs = n_el * float(strut.force(length0 - float(g.strut_length(al)), rate))
         else:
-            sc.lever.apply_force_at_world_point((0.0, ft), axle)
-            sc.force[0] = 0.0
+            # the spring's pins after pymunk's position update (its preStep arithmetic)
+            al1 = al + wl * dt
+            r2x, r2y = cos(al1) * arm, sin(al1) * arm
+            dx = (lever[B.X] + vxl * dt + r2x) - (body[B.X] + vxb * dt + top_x)
+            dy = (lever[B.Y] + vyl * dt + r2y) - (body[B.Y] + vyb * dt + top_y)
+            dist = sqrt(dx * dx + dy * dy)
+            fs = n_el * strut_law(length0 - dist, rate)[0]
+            fx, fy = fs * (dx * (1.0 / dist)), fs * (dy * (1.0 / dist))
+            body[B.FX], body[B.FY] = -fx, -fy
+            lever[B.FX], lever[B.FY] = fx, ft + fy
+            lever[B.TORQUE] = (axle_x - cx) * ft + (r2x * fy - r2y * fx)
             step(dt)
-            fs = sc.force[0]
-        out.append((body[2], body[4], lever[0], lever[5], ft, fs))
-    out = np.array(out)
+        rec_y[k], rec_vy[k], rec_phi[k], rec_w[k], rec_ft[k], rec_fs[k] = yb, vyb, al, wl, ft, fs
     t = np.arange(steps + 1) * gear.dt
-    return LinkageResult._build(gear, "pymunk", t, *out.T)
+    return LinkageResult._build(gear, "pymunk", t, *out)
 
 @dataclass(frozen=True)
 class LinkageResult:

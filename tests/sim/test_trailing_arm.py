@@ -87,3 +87,91 @@ def test_an_oleo_strut_in_the_linkage_matches_the_reference():
     assert pm.peak_wheel_force == pytest.approx(ref.peak_wheel_force, rel=5e-3)
     assert pm.max_stroke == pytest.approx(ref.max_stroke, rel=5e-3)
     assert pm.audit.rel_error < 5e-3
+
+
+def _spring_callback_run(g):
+    """Reference: the strut as pymunk's ``DampedSpring`` with the whole law in ``force_func``.
+
+    DESIGN.md's checklist form (zero built-in stiffness and damping, the strut rate
+    read once before each step with pymunk's own ``velocity_at_world_point``), with
+    pymunk's public API only; returns the wheel and strut forces of each step.
+    """
+    from lgmodels.sim import _pymunk as pm
+    from lgmodels.sim import trailing_arm as ta
+
+    sc = ta._build_scene(g)
+    body, lever = sorted(sc.space.bodies, key=lambda b: b.mass != g.mass)
+    geo, strut, rate, force = g.geometry, g.strut, [0.0], [0.0]
+    surface = g._ground() + geo.wheel_radius
+
+    def force_func(spring, dist):
+        f = float(strut.force(sc.length0 - dist, rate[0]))
+        force[0] += f
+        return f
+
+    pm.strut_spring(sc.space, body, lever, geo.strut_top, (geo.strut_lever_point, 0.0),
+                    sc.length0, force_func)
+    wheel, strut_force = [], []
+    for _ in range(int(round(g.duration / g.dt))):
+        top = body.local_to_world(geo.strut_top)
+        pin = lever.local_to_world((geo.strut_lever_point, 0.0))
+        axle = lever.local_to_world((geo.lever_length, 0.0))
+        d = pin - top
+        rate[0] = -(lever.velocity_at_world_point(pin) - body.velocity_at_world_point(top)).dot(
+            d) / d.length
+        ft = float(g.tyre.force(surface - axle.y))
+        lever.apply_force_at_world_point((0.0, ft), axle)
+        force[0] = 0.0
+        sc.space.step(g.dt)
+        wheel.append(ft)
+        strut_force.append(force[0])
+    return np.array(wheel), np.array(strut_force)
+
+
+def test_the_strut_force_pair_equals_pymunks_spring_with_the_law_in_force_func():
+    g = gear(duration=0.25)
+    wheel, strut_force = _spring_callback_run(g)
+    r = g.run_pymunk()
+    assert r.strut_force.max() > 1e5 and r.stroke.max() > 0.05     # a real compression
+    np.testing.assert_allclose(r.wheel_force[:-1], wheel, rtol=1e-9, atol=1e-6)
+    np.testing.assert_allclose(r.strut_force[:-1], strut_force, rtol=1e-9, atol=1e-6)
+
+
+def test_body_struct_is_the_live_body_and_its_fallback_agrees():
+    from lgmodels.sim import _pymunk as pm
+
+    space = pm.new_space(9.81, iterations=10)
+    b = pm.add_body(space, 2.0, 0.5, (1.0, 2.0), (0.3, -0.4), angle=0.2,
+                    center_of_gravity=(0.1, 0.05))
+    b.angular_velocity = 0.7
+    view, slow, B = pm.body_struct(b), pm._BodyProperties(b), pm.BODY
+    assert isinstance(view, memoryview)                  # pymunk 7.4: the in-place path
+    cg = b.local_to_world(b.center_of_gravity)
+    for i, value in ((B.ANGLE, 0.2), (B.ORIGIN_X, 1.0), (B.ORIGIN_Y, 2.0), (B.VX, 0.3),
+                     (B.VY, -0.4), (B.OMEGA, 0.7), (B.X, cg.x), (B.Y, cg.y), (B.MASS, 2.0)):
+        assert view[i] == pytest.approx(value, rel=1e-15) and slow[i] == pytest.approx(value, rel=1e-15)
+    view[B.FX], slow[B.FY], view[B.TORQUE] = 3.0, -4.0, 0.5
+    assert tuple(b.force) == (3.0, -4.0) and b.torque == 0.5
+    step = pm.native_step(space)
+    x0, y0, w0 = view[B.X], view[B.Y], view[B.OMEGA]
+    vx, vy, a0 = view[B.VX], view[B.VY], view[B.ANGLE]
+    step(1e-3)
+    # pymunk moves the bodies first, by the velocities of the state before the step
+    # (no bias velocities without shapes): what the strut's new length is taken from
+    assert (view[B.X], view[B.Y], view[B.ANGLE]) == (x0 + vx * 1e-3, y0 + vy * 1e-3, a0 + w0 * 1e-3)
+    assert view[B.OMEGA] == pytest.approx(w0 + 0.5 / 0.5 * 1e-3, rel=1e-12)
+    assert b.torque == 0.0 and view[B.TORQUE] == 0.0     # the step cleared the loads
+    with pytest.raises(IndexError, match="read-only"):
+        slow[B.VX] = 1.0
+
+
+def test_the_public_property_fallback_gives_the_same_drop(monkeypatch):
+    from lgmodels.sim import _pymunk as pm
+
+    g = gear(duration=0.15)
+    fast = g.run_pymunk()
+    monkeypatch.setattr(pm, "_struct_view", lambda body: None)
+    monkeypatch.setattr(pm, "native_step", lambda space: space.step)
+    slow = g.run_pymunk()
+    np.testing.assert_allclose(slow.wheel_force, fast.wheel_force, rtol=1e-9, atol=1e-6)
+    np.testing.assert_allclose(slow.stroke, fast.stroke, rtol=1e-9, atol=1e-12)
