@@ -258,7 +258,7 @@ def _run_scene(gear: TrailingArmGear, sc: _Scene) -> "LinkageResult":
     callback version on paper 002's cases). ``elements`` parallel elements at one
     stroke and rate sum to ``elements`` times one.
     """
-    B, g = pm.BODY, gear.geometry
+    g = gear.geometry
     steps = int(round(gear.duration / gear.dt))
     surface = gear._ground() + g.wheel_radius
     lc = gear.lever_inertia[1]
@@ -271,12 +271,16 @@ def _run_scene(gear: TrailingArmGear, sc: _Scene) -> "LinkageResult":
     tyre_force = gear.tyre.scalar_force()
     body, lever, step, length0 = sc.body, sc.lever, sc.step, sc.length0
     cos, sin, sqrt = math.cos, math.sin, math.sqrt
+    # the struct's indices as locals: a class attribute read per use costs more than the arithmetic
+    X, Y, OX, OY, VX, VY, A, W = (pm.BODY.X, pm.BODY.Y, pm.BODY.ORIGIN_X, pm.BODY.ORIGIN_Y,
+                                  pm.BODY.VX, pm.BODY.VY, pm.BODY.ANGLE, pm.BODY.OMEGA)
+    FX, FY, TORQUE = pm.BODY.FX, pm.BODY.FY, pm.BODY.TORQUE
     out = np.empty((6, steps + 1))               # y, vy, φ, ω, tyre force, strut force
     rec_y, rec_vy, rec_phi, rec_w, rec_ft, rec_fs = (memoryview(row) for row in out)
     for k in range(steps + 1):
-        xb, yb, vxb, vyb = body[B.ORIGIN_X], body[B.ORIGIN_Y], body[B.VX], body[B.VY]
-        al, xl, yl = lever[B.ANGLE], lever[B.ORIGIN_X], lever[B.ORIGIN_Y]
-        vxl, vyl, wl = lever[B.VX], lever[B.VY], lever[B.OMEGA]
+        xb, yb, vxb, vyb = body[OX], body[OY], body[VX], body[VY]
+        al, xl, yl = lever[A], lever[OX], lever[OY]
+        vxl, vyl, wl = lever[VX], lever[VY], lever[W]
         c, s = cos(al), sin(al)
         axle_x, axle_y = c * la + xl, s * la + yl
         ft = tyre_force(surface - axle_y)
@@ -293,14 +297,14 @@ def _run_scene(gear: TrailingArmGear, sc: _Scene) -> "LinkageResult":
             # the spring's pins after pymunk's position update (its preStep arithmetic)
             al1 = al + wl * dt
             r2x, r2y = cos(al1) * arm, sin(al1) * arm
-            dx = (lever[B.X] + vxl * dt + r2x) - (body[B.X] + vxb * dt + top_x)
-            dy = (lever[B.Y] + vyl * dt + r2y) - (body[B.Y] + vyb * dt + top_y)
+            dx = (lever[X] + vxl * dt + r2x) - (body[X] + vxb * dt + top_x)
+            dy = (lever[Y] + vyl * dt + r2y) - (body[Y] + vyb * dt + top_y)
             dist = sqrt(dx * dx + dy * dy)
             fs = n_el * strut_law(length0 - dist, rate)[0]
             fx, fy = fs * (dx * (1.0 / dist)), fs * (dy * (1.0 / dist))
-            body[B.FX], body[B.FY] = -fx, -fy
-            lever[B.FX], lever[B.FY] = fx, ft + fy
-            lever[B.TORQUE] = (axle_x - cx) * ft + (r2x * fy - r2y * fx)
+            body[FX], body[FY] = -fx, -fy
+            lever[FX], lever[FY] = fx, ft + fy
+            lever[TORQUE] = (axle_x - cx) * ft + (r2x * fy - r2y * fx)
             step(dt)
         rec_y[k], rec_vy[k], rec_phi[k], rec_w[k], rec_ft[k], rec_fs[k] = yb, vyb, al, wl, ft, fs
     t = np.arange(steps + 1) * gear.dt
