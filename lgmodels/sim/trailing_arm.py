@@ -6,8 +6,16 @@ to the lever; the tyre acts between the axle and the ground. Both models use
 the same exact lever kinematics
 (:class:`~lgmodels.components.trailing_arm.TrailingArmGeometry`); the pymunk
 one follows DESIGN.md's checklist (gravity set, consistent initial
-velocities, no sleeping, the whole strut law in ``force_func`` with zero
-built-in damping, a fixed step checked against the stiffest element).
+velocities, no sleeping, the whole strut law applied each step with the rate
+read once before the step, a fixed step checked against the stiffest element).
+
+Speed (issue 10): the strut is the force pair a zero-stiffness ``DampedSpring``
+with the law in its ``force_func`` would apply, computed before the step at the
+step's new positions (:func:`_run_scene`), so pymunk's step calls no Python; the
+two bodies' states are read and their loads written in place
+(:func:`~lgmodels.sim._pymunk.body_struct`); the laws are the components'
+float-only ``scalar_*`` versions; the time series go into preallocated arrays.
+A test checks the force pair against the spring with the callback (1e-9).
 
 Read top to bottom: the gear and its checks, the pymunk scene
 (:func:`_build_scene`), its step loop (:func:`_run_scene`), the scipy
