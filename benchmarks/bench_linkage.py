@@ -75,7 +75,7 @@ def interleaved_cpu(fns: dict, repeat: int) -> dict:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--old", metavar="REV", help="git revision of the previous code to compare with")
+    ap.add_argument("--old", metavar="REV", help="git revision of the previous code to compare")
     ap.add_argument("--repeat", type=int, default=5, help="runs of each code (median)")
     args = ap.parse_args()
     gear = p002.gear(430000.0, 2.22e5, 2278.0, 2.13)

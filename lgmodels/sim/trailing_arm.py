@@ -222,8 +222,9 @@ class TrailingArmGear:
 class _Scene:
     """Handles of a built trailing-arm scene.
 
-    ``body`` and ``lever`` are the two bodies' live states (:func:`~lgmodels.sim._pymunk.body_struct`,
-    indexed by :class:`~lgmodels.sim._pymunk.BODY`), ``step(dt)`` pymunk's step,
+    ``body`` and ``lever`` are the two bodies' live states
+    (:func:`~lgmodels.sim._pymunk.body_struct`, indexed by
+    :class:`~lgmodels.sim._pymunk.BODY`), ``step(dt)`` pymunk's step,
     ``length0`` [m] the strut's pin-to-pin length at touchdown.
     """
 

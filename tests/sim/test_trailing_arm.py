@@ -149,7 +149,8 @@ def test_body_struct_is_the_live_body_and_its_fallback_agrees():
     cg = b.local_to_world(b.center_of_gravity)
     for i, value in ((B.ANGLE, 0.2), (B.ORIGIN_X, 1.0), (B.ORIGIN_Y, 2.0), (B.VX, 0.3),
                      (B.VY, -0.4), (B.OMEGA, 0.7), (B.X, cg.x), (B.Y, cg.y), (B.MASS, 2.0)):
-        assert view[i] == pytest.approx(value, rel=1e-15) and slow[i] == pytest.approx(value, rel=1e-15)
+        assert view[i] == pytest.approx(value, rel=1e-15)
+        assert slow[i] == pytest.approx(value, rel=1e-15)
     view[B.FX], slow[B.FY], view[B.TORQUE] = 3.0, -4.0, 0.5
     assert tuple(b.force) == (3.0, -4.0) and b.torque == 0.5
     step = pm.native_step(space)
