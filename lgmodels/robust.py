@@ -176,6 +176,8 @@ class RobustRecord:
 
     def _flip(self, row: dict, oat: pd.Series) -> float | None:
         """Where the verdict flips along one assumption (linear in the criterion margin)."""
+        if self.ranges[oat["assumption"]].levels is not None:
+            return None      # a discrete reading has no value between its levels
         crit = self.record.criteria[row["row_id"]]
         pts = sorted([(oat["low"], oat["model_at_low"]), (oat["nominal"], row["model"]),
                       (oat["high"], oat["model_at_high"])])
@@ -184,6 +186,15 @@ class RobustRecord:
             if (m0 >= 0) != (m1 >= 0) and a1 != a0:
                 return float(a0 + (a1 - a0) * m0 / (m0 - m1))
         return None
+
+    def _verdict_differs_between_levels(self, row: dict, oat: pd.Series) -> bool:
+        """Whether a discrete assumption's levels give the row different verdicts."""
+        if self.ranges[oat["assumption"]].levels is None:
+            return False
+        crit = self.record.criteria[row["row_id"]]
+        verdicts = {crit.passes(row["paper"], v)
+                    for v in (oat["model_at_low"], row["model"], oat["model_at_high"])}
+        return len(verdicts) > 1
 
     def judge(self) -> None:
         """Fill ``model_low``, ``model_high``, ``status`` and ``deciding_assumption`` of each row."""
@@ -212,6 +223,10 @@ class RobustRecord:
         if status != "depends":
             return text
         for _, candidate in oat.iterrows():
+            if self._verdict_differs_between_levels(row, candidate):
+                flips = f"{candidate['assumption']}: the verdict differs between its levels"
+                return flips if candidate["assumption"] == top["assumption"] else (
+                    f"{text} (largest span); {flips}")
             where = self._flip(row, candidate)
             if where is not None:
                 unit = f" {candidate['unit']}" if candidate["unit"] else ""

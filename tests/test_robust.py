@@ -103,3 +103,28 @@ def test_evaluate_runs_every_scenario_through_the_sweep():
     assert near["status"] == "depends"
     table = robust.tornado("near")
     assert list(table["assumption"]) == ["a", "b"] and table["span"].iloc[0] == pytest.approx(10.0)
+
+
+@dataclass(frozen=True)
+class Reading(AssumptionSet):
+    """A discrete reading of a paper: two admissible values, nothing between them."""
+
+    r: float = 0.0
+    REASONS = {"r": "toy"}
+    RANGES = {"r": Range(0.0, 1.0, "two readings", levels=(0.0, 1.0))}
+
+
+def reading_build(assume: Reading) -> ReproductionRecord:
+    rec = ReproductionRecord("toy")
+    rec.add("T", "y", "m", 10.0, 10.0 + 5.0 * assume.r, Criterion(0.05, "5 %"), "predicted",
+            row_id="y")
+    return rec
+
+
+def test_a_discrete_reading_names_its_levels_not_an_interpolated_flip():
+    from lgmodels.robust import evaluate
+
+    robust = evaluate(reading_build, Reading(), lhs=0, seed=0, scheduler="synchronous")
+    row = robust.record.row("y")
+    assert row["status"] == "depends"
+    assert row["deciding_assumption"] == "r: the verdict differs between its levels"
