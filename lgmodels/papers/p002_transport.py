@@ -1,70 +1,178 @@
 """Paper 002: transport-aircraft main gear, analytic substitute damping and a 2D multibody drop.
 
-The gear is the trailing-arm linkage of :mod:`lgmodels.sim.linkage` (the
-paper's Fig. 4) with a linear spring-damper strut; quoted values are in
-``data/002/``, every other input is a field of :class:`Assumptions`.
+Krason & Malachowski, *Multibody rigid models and 3D FE models in numerical
+analysis of transport aircraft main landing gear*. The gear is the trailing-arm
+linkage of :mod:`lgmodels.sim.linkage` (the paper's Fig. 4) with a linear
+spring-damper strut; quoted values are in ``data/002/``, every other input is a
+field of :class:`Assumptions` with its reason and plausible range.
+
+:func:`build_record` computes every row of the reproduction record at one
+assumption set, the damping calibration included, so that
+:func:`lgmodels.robust.evaluate` re-calibrates in each scenario. The drops are
+run on the scipy reference of the linkage (the fastest faithful engine); pymunk
+runs only for the rows that test pymunk (the adjustment drop's closure and the
+40-element split of sec. 3.4).
+
+Speed: a linkage run is memoised in-process on its frozen gear (every input of
+the run, nothing else), so the scenarios that vary only the analytic damper of
+sec. 3.1 do not repeat the drops; nothing is written to disk.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import math
 from dataclasses import dataclass
 
+import numpy as np
 from scipy.optimize import brentq
 
-from lgmodels.calibrate import calibrate_scalar
+from lgmodels import units as u
+from lgmodels.calibrate import Calibration, calibrate_scalar
 from lgmodels.components import LinearStrut, Tyre
-from lgmodels.laws.hydraulics import annular_shear_damping, poiseuille_damping
-from lgmodels.papers.assumptions import AssumptionSet
+from lgmodels.laws.energy import sink_speed_from_height
+from lgmodels.laws.hydraulics import (annular_shear_damping, nozzle_velocity,
+                                      orifice_pressure_drop, poiseuille_damping,
+                                      pressure_drop_coefficient)
+from lgmodels.papers.assumptions import AssumptionSet, Range
 from lgmodels.papers.quoted import QuotedValues
-from lgmodels.sim.linkage import TrailingArmGear, TrailingArmGeometry
+from lgmodels.record import Criterion, ReproductionRecord
+from lgmodels.sim.linkage import LinkageResult, TrailingArmGear, TrailingArmGeometry
+from lgmodels.sim.result import peak_of
 
 SEED = "002"
+#: simulated time of every drop [s]: past the end of compression (the latest maximum stroke
+#: of any scenario is below 0.3 s)
+DURATION = 0.4
+#: simulated time of the pymunk runs [s]: through the wheel-axis peak (at 0.08 s nominal)
+PYMUNK_DURATION = 0.12
+#: relative tolerance of the scipy reference: the adjustment peak moves by 1e-7 of itself
+#: from 1e-9 to 1e-6 (and a run costs a fifth less than at 1e-7)
+RTOL = 1e-6
+#: search limits of the strut-damping calibration [N s/m] (no physics: a bracket)
+DAMPING_BOUNDS = (1e3, 1e7)
+#: strut stroke at which the bump stop starts is ``stroke_max``; its damping [N s/m]
+STOP_DAMPING = 1e5
 
 
 @dataclass(frozen=True)
 class Assumptions(AssumptionSet):
-    """Inputs paper 002 does not give, each with its reason (``REASONS``)."""
+    """Inputs paper 002 does not give, each with its reason (``REASONS``) and range (``RANGES``).
+
+    Lengths [m], angles [rad], masses [kg], stiffness [N/m], viscosity [Pa s],
+    density [kg/m^3], force [N]; a ``*_reading`` field picks one of two readings
+    of the paper (0 or 1).
+    """
 
     lever_length: float = 0.55
-    lever_angle_deg: float = -45.0
-    strut_top: tuple = (-0.10, 0.60)
+    lever_angle: float = -45.0 * u.deg
+    strut_length: float = 0.94
+    strut_angle: float = 22.0 * u.deg
     wheel_radius: float = 0.36
-    motion_ratio: float | None = None     # None: sqrt(Cz / C of Table 1, row 3)
+    reconcile_stroke: float = 0.0
     stroke_max: float = 0.15
+    stop_stiffness: float = 1e7
+    seal_friction: float = 0.0
     tyre_stiffness: float = 9e5
     body_mass: float = 60.0
     lever_mass: float = 30.0
     wheel_mass: float = 60.0
     viscosity: float = 0.017
+    oil_density: float = 850.0
     nozzle_length: float = 0.010
     nozzles: int = 4
     cylinder_diameter: float = 0.060
     piston_length: float = 0.080
     piston_gap: float = 1e-4
-    damping_bounds: tuple = (1e3, 1e6)
+    discharge_coefficient: float = 0.7
+    orifice_reading: float = 0.0
+    speed_reading: float = 0.0
 
     REASONS = {
         "lever_length": "pivot-to-axle length of a light-transport trailing arm",
-        "lever_angle_deg": "lever 45 deg below horizontal at touchdown",
-        "strut_top": "strut's upper pin on the gear body, from the lever pivot",
-        "wheel_radius": "tyre of a 7500 kg transport's main gear",
-        "motion_ratio": "strut pin placed so ds/dy = sqrt(Cz / C) = sqrt(14000/106700): the "
-                        "ratio that makes the paper's wheel-referred Cz and strut C agree",
+        "lever_angle": "lever 45 deg below horizontal at touchdown [rad]",
+        "strut_length": "pin-to-pin strut length at touchdown (the upper pin on the gear body)",
+        "strut_angle": "angle between the strut and the lever at touchdown, 22 deg [rad] (the "
+                       "strut leans 23 deg forward of vertical; its pin on the lever is placed "
+                       "for the motion ratio)",
+        "wheel_radius": "tyre of a 7500 kg transport's main gear (places the ground only: the "
+                        "tyre force depends on the deflection, not on the radius)",
+        "reconcile_stroke": "where along the stroke the strut-to-wheel ratio ds/dy equals "
+                            "sqrt(Cz / C) = sqrt(14000/106700), as a fraction of the rig's "
+                            "82 mm: 0 = at touchdown (this places the strut pin on the lever)",
         "stroke_max": "150 mm of strut stroke (the rig measured 82 mm at 3750 kg, sec. 4)",
+        "stop_stiffness": "bump-stop stiffness beyond stroke_max (soft enough for pymunk's step)",
+        "seal_friction": "strut seal friction: the paper includes 'motion resistances' (sec. "
+                         "3.2) without a value; nominal none",
         "tyre_stiffness": "linear tyre 900 N/mm (0.55 MPa inflation, sec. 4)",
         "body_mass": "gear body with sleeve, added to the reduced mass on the runner",
         "lever_mass": "rocking lever",
         "wheel_mass": "wheel, tyre and brake",
         "viscosity": "hydraulic oil (MIL-PRF-5606) at 20 C, 0.017 Pa s",
+        "oil_density": "hydraulic oil (MIL-PRF-5606), 850 kg/m^3",
         "nozzle_length": "flange thickness 10 mm (nozzle length in eq. 9)",
         "nozzles": "4 nozzles in the flange",
         "cylinder_diameter": "damper cylinder bore 60 mm (also sets the 5 MPa filling preload)",
         "piston_length": "wetted piston length 80 mm (eq. 12)",
         "piston_gap": "piston-sleeve radial gap 0.1 mm (eq. 12)",
-        "damping_bounds": "calibration range of the strut damping [N s/m]",
+        "discharge_coefficient": "sharp-edged orifice, Cd = 0.7 (turbulent comparison only)",
+        "orifice_reading": "which flange gave the paper's analytic C = 80000 N s/m: 0 = the "
+                           "3.7 mm one (the smaller orifice, the larger damping), 1 = the 8.0 mm",
+        "speed_reading": "touchdown speed of the adjustment drop: 0 = the quoted 2.13 m/s, 1 = "
+                         "free fall from the quoted H = 283 mm (2.356 m/s)",
     }
 
+    RANGES = {
+        "lever_length": Range(0.45, 0.65, "a trailing arm long enough to clear a 0.36 m wheel "
+                              "and short enough for a 7500 kg aircraft's nacelle (+-0.1 m)",
+                              unit="m"),
+        "lever_angle": Range(-55 * u.deg, -35 * u.deg, "lever 35-55 deg below horizontal: "
+                             "trailing arms are laid out to stroke through the horizontal",
+                             unit="rad"),
+        "strut_length": Range(0.70, 1.10, "extended struts of 0.12-0.2 m stroke (at least "
+                              "three strokes long) in a gear about 1 m high", unit="m"),
+        "strut_angle": Range(18 * u.deg, 40 * u.deg, "strut-to-lever angle of trailing-arm "
+                             "gears: well clear of the toggle (0) below, a compact bay above",
+                             unit="rad"),
+        "wheel_radius": Range(0.30, 0.42, "main-wheel radii of 6-9 t transports", unit="m"),
+        "reconcile_stroke": Range(0.0, 1.0, "the paper does not say where Cz and C are the "
+                                  "same damper: anywhere from touchdown to the rig's 82 mm"),
+        "stroke_max": Range(0.12, 0.20, "above the 82 mm the rig used (with a margin), below "
+                            "the 0.25 m of airliner main gears", unit="m"),
+        "stop_stiffness": Range(3e6, 3e7, "a bump stop 10-100 times stiffer than the strut "
+                                "spring", unit="N/m"),
+        "seal_friction": Range(0.0, 3000.0, "seal friction of oleo struts is 1-3 % of the "
+                               "static strut load (about 100 kN here)", unit="N"),
+        "tyre_stiffness": Range(6e5, 1.5e6, "vertical stiffness of main tyres at 0.55 MPa "
+                                "(load per deflection of 6-9 t transport tyres)", unit="N/m"),
+        "body_mass": Range(0.0, 100.0, "0: the 2278 kg already includes the gear body (the "
+                           "paper adds reduced masses to the components, sec. 3.2)", unit="kg"),
+        "lever_mass": Range(15.0, 50.0, "steel or aluminium lever of 0.45-0.65 m", unit="kg"),
+        "wheel_mass": Range(40.0, 90.0, "main wheel, tyre and brake of a 6-9 t transport",
+                            unit="kg"),
+        "viscosity": Range(0.010, 0.040, "MIL-PRF-5606 between 45 C and 0 C (13 to 45 cSt)",
+                           unit="Pa s"),
+        "oil_density": Range(830.0, 870.0, "MIL-PRF-5606 between 45 C and 0 C",
+                             unit="kg/m^3"),
+        "nozzle_length": Range(0.005, 0.020, "flange thickness 5-20 mm", unit="m"),
+        "nozzles": Range(1, 8, "one to eight holes of the quoted diameter in the flange",
+                         levels=(1, 2, 3, 4, 6, 8)),
+        "cylinder_diameter": Range(0.040, 0.100, "bores of light-transport shock absorbers; "
+                                   "100 mm carries the static load through the lever at "
+                                   "about 15 MPa", unit="m"),
+        "piston_length": Range(0.040, 0.120, "wetted piston length", unit="m"),
+        "piston_gap": Range(5e-5, 2e-4, "piston-sleeve radial clearance 0.05-0.2 mm", unit="m"),
+        "discharge_coefficient": Range(0.6, 0.8, "sharp-edged to rounded orifices (Cd 0.6-0.8)"),
+        "orifice_reading": Range(0.0, 1.0, "the two flanges of sec. 3.1", levels=(0.0, 1.0)),
+        "speed_reading": Range(0.0, 1.0, "the quoted speed or the quoted height of sec. 3.3",
+                               levels=(0.0, 1.0)),
+    }
+
+
+def _paper_gap(q: QuotedValues, test: str, sim: str, over: str) -> float:
+    """The paper's own simulation-test gap ``|test - sim| / over`` [-] (its arithmetic)."""
+    return abs(q.si(test) - q.si(sim)) / q.si(over)
 
 
 def quoted() -> QuotedValues:
@@ -72,39 +180,110 @@ def quoted() -> QuotedValues:
     return QuotedValues.load(SEED)
 
 
+def _criteria(q: QuotedValues) -> dict[str, Criterion]:
+    verify = _paper_gap(q, "text_values/verify_test_force", "text_values/verify_sim_force",
+                        "text_values/verify_test_force")
+    shaft = _paper_gap(q, "text_values/shaft_rig", "text_values/shaft_sim", "text_values/shaft_rig")
+    reaction = _paper_gap(q, "text_values/reaction_sim", "text_values/reaction_rig",
+                          "text_values/reaction_sim")
+    touchdown = q.si("text_values/touchdown_time")
+    return {
+        "arith": Criterion(0.01, "arithmetic on the paper's own values: 1 % (it prints 3 digits)"),
+        "closure": Criterion(1e-3, "a calibration target: the fit closes to 0.1 % (pymunk at "
+                                   "the damping fitted on the scipy reference)"),
+        "sim_test": Criterion(verify, f"the paper's own 2D simulation-test gap at the "
+                                      f"verification drop, (78570 - 74200)/78570 = "
+                                      f"{100 * verify:.1f} % (sec. 3.3)"),
+        "stroke_3d": Criterion(shaft, f"the paper's own 3D-model-to-rig gap on shaft travel, "
+                                      f"(82 - 78)/82 = {100 * shaft:.1f} % (sec. 4)"),
+        "reaction_3d": Criterion(reaction, f"the paper's own 3D-model-to-rig gap on the "
+                                           f"reaction, (45 - 39.5)/45 = {100 * reaction:.1f} % "
+                                           "(sec. 4)"),
+        "event_time": Criterion(0.1 * touchdown, "an event time within 10 % of the 0.2 s "
+                                "touchdown the paper quotes (sec. 4)", absolute=True),
+        "order": Criterion(0.5, "an analytic estimate from assumed oil and geometry: within "
+                                "50 %, the same factor of two"),
+        "percent_point": Criterion(0.01, "a percentage the paper rounds ('approximately "
+                                         "12 %'): within 1 point", absolute=True),
+        "bound": Criterion(0.0, "a bound the paper states ('does not exceed')", check="at most"),
+        "laminar": Criterion(0.0, "eq. (9) is the laminar law: it holds below the transition "
+                                  "Reynolds number", check="at most"),
+        "raises": Criterion(0.0, "'the increase of a damping constant ... causes the increase "
+                                 "of net force ... and makes the adjustment impossible' (sec. "
+                                 "3.4): the peak at a raised damping is at least the target",
+                            check="at least"),
+    }
+
+
+#: every criterion of the record, fixed before any model runs
+CRITERIA = _criteria(quoted())
+
+
+# -- the gear ----------------------------------------------------------------------------------
 def implied_motion_ratio(q: QuotedValues) -> float:
     """``sqrt(Cz / C)``: the strut-to-wheel ratio that reconciles sec. 3.3's Cz with Table 1 [-]."""
     return math.sqrt(q.si("text_values/cz") / q.si("table1/c3"))
 
 
+def lever_angle_at_stroke(geo: TrailingArmGeometry, stroke: float) -> float:
+    """Lever angle [rad] at which the strut has shortened by ``stroke`` [m].
+
+    Raises
+    ------
+    ValueError  if the strut cannot shorten by ``stroke`` before the lever is horizontal
+    """
+    phi0 = geo.lever_angle
+    if stroke <= 0.0:
+        return phi0
+    l0 = float(geo.strut_length(phi0))
+
+    def gap(phi):
+        return l0 - float(geo.strut_length(phi)) - stroke
+
+    if gap(0.0) < 0.0:
+        raise ValueError(f"stroke = {stroke!r} [m] is not reached before the lever is horizontal")
+    return brentq(gap, phi0, 0.0, xtol=1e-12)
+
+
+def motion_ratio_at_stroke(geo: TrailingArmGeometry, stroke) -> np.ndarray:
+    """Strut-to-wheel ratio ``ds/dy`` [-] at each strut ``stroke`` [m]."""
+    strokes = np.atleast_1d(np.asarray(stroke, dtype=float))
+    return np.array([float(geo.motion_ratio(lever_angle_at_stroke(geo, s))) for s in strokes])
+
+
 def geometry(q: QuotedValues, a: Assumptions = Assumptions()) -> TrailingArmGeometry:
-    """The trailing arm, with the strut pin placed for the assumed motion ratio."""
-    target = implied_motion_ratio(q) if a.motion_ratio is None else a.motion_ratio
-    phi = math.radians(a.lever_angle_deg)
+    """The trailing arm, with the strut pin placed so that ``ds/dy = sqrt(Cz/C)`` at the stroke
+    ``a.reconcile_stroke`` x the rig's 82 mm.
+
+    Raises
+    ------
+    ValueError  if no pin on the lever gives that ratio
+    """
+    target = implied_motion_ratio(q)
+    at = a.reconcile_stroke * q.si("text_values/shaft_rig")
+
+    # from the pin towards the upper pin: the lever's direction turned by pi - strut_angle
+    up = (math.cos(a.lever_angle + math.pi - a.strut_angle),
+          math.sin(a.lever_angle + math.pi - a.strut_angle))
 
     def build(point):
-        return TrailingArmGeometry(a.lever_length, phi, point, a.strut_top, a.wheel_radius)
+        pin_x, pin_y = point * math.cos(a.lever_angle), point * math.sin(a.lever_angle)
+        top = (pin_x + a.strut_length * up[0], pin_y + a.strut_length * up[1])
+        return TrailingArmGeometry(a.lever_length, a.lever_angle, point, top, a.wheel_radius)
+
+    def miss(point):
+        try:
+            ratio = float(motion_ratio_at_stroke(build(point), at)[0])
+        except ValueError:   # a pin this close to the pivot never strokes that far
+            ratio = 0.0
+        return ratio - target
 
     lo, hi = 0.05 * a.lever_length, a.lever_length
-    gap = [float(build(x).motion_ratio()) - target for x in (lo, hi)]
-    if gap[0] * gap[1] > 0:
-        raise ValueError(f"no strut pin on the lever gives motion_ratio = {target:.4g} [-] with "
-                         f"strut_top = {a.strut_top!r} [m]")
-    return build(brentq(lambda x: float(build(x).motion_ratio()) - target, lo, hi))
-
-
-def gear(stiffness: float, damping: float, mass: float, sink_speed: float,
-         a: Assumptions = Assumptions(), q: QuotedValues | None = None,
-         elements: int = 1, duration: float = 0.6) -> TrailingArmGear:
-    """The drop of paper 002's 2D model: a linear strut ``K`` [N/m], ``C`` [N s/m] with the
-    filling-pressure preload (sec. 3.2: "the pressure of the chamber filling equal to 5 MPa is
-    also considered")."""
-    q = q or quoted()
-    strut = LinearStrut(stiffness, damping, stroke_max=a.stroke_max, preload=preload(q, a),
-                        stop_stiffness=1e7, stop_damping=1e5)
-    return TrailingArmGear(geometry(q, a), strut, Tyre.linear(a.tyre_stiffness),
-                           mass + a.body_mass, a.lever_mass, a.wheel_mass, sink_speed,
-                           duration=duration, elements=elements)
+    if miss(lo) * miss(hi) > 0:
+        raise ValueError(f"no strut pin on the lever gives ds/dy = {target:.4g} [-] at "
+                         f"{at:.3g} m of stroke with a strut of {a.strut_length!r} m at "
+                         f"{a.strut_angle!r} rad to the lever")
+    return build(brentq(miss, lo, hi, xtol=1e-10))
 
 
 def preload(q: QuotedValues, a: Assumptions = Assumptions()) -> float:
@@ -112,8 +291,82 @@ def preload(q: QuotedValues, a: Assumptions = Assumptions()) -> float:
     return q.si("text_values/filling_pressure") * math.pi / 4 * a.cylinder_diameter**2
 
 
+def linkage_travel(geo: TrailingArmGeometry) -> float:
+    """Strut stroke [m] at which the lever reaches the horizontal (the linkage's own travel)."""
+    return float(geo.strut_length(geo.lever_angle) - geo.strut_length(0.0))
+
+
+def bump_stop(geo: TrailingArmGeometry, a: Assumptions = Assumptions()) -> float:
+    """Stroke of the bump stop [m]: ``a.stroke_max``, or 95 % of the linkage's travel if less.
+
+    The stop cannot lie beyond the stroke the lever can give before it turns up past
+    the horizontal; a short, steep lever with a long assumed stroke meets this cap.
+    """
+    return min(a.stroke_max, 0.95 * linkage_travel(geo))
+
+
+def strut(stiffness: float, damping: float, q: QuotedValues,
+          a: Assumptions = Assumptions(), geo: TrailingArmGeometry | None = None) -> LinearStrut:
+    """The linear substitute strut ``K`` [N/m], ``C`` [N s/m] with the filling preload."""
+    geo = geo or geometry(q, a)
+    return LinearStrut(stiffness, damping, stroke_max=bump_stop(geo, a), preload=preload(q, a),
+                       seal_friction=a.seal_friction, stop_stiffness=a.stop_stiffness,
+                       stop_damping=STOP_DAMPING)
+
+
+def gear(stiffness: float, damping: float, mass: float, sink_speed: float,
+         a: Assumptions = Assumptions(), q: QuotedValues | None = None,
+         elements: int = 1, duration: float = DURATION,
+         geo: TrailingArmGeometry | None = None) -> TrailingArmGear:
+    """The drop of paper 002's 2D model: strut ``K`` [N/m], ``C`` [N s/m], reduced ``mass``
+    [kg] (plus the gear body) at ``sink_speed`` [m/s], over ``duration`` [s].
+
+    The filling pressure is a preload (sec. 3.2: "the pressure of the chamber filling
+    equal to 5 MPa is also considered"); ``geo`` reuses a placed geometry.
+    """
+    q = q or quoted()
+    geo = geo or geometry(q, a)
+    return TrailingArmGear(geo, strut(stiffness, damping, q, a, geo),
+                           Tyre.linear(a.tyre_stiffness),
+                           mass + a.body_mass, a.lever_mass, a.wheel_mass, sink_speed,
+                           duration=duration, elements=elements)
+
+
+@functools.lru_cache(maxsize=512)
+def reference(g: TrailingArmGear) -> LinkageResult:
+    """The scipy reference run of ``g`` (memoised on the frozen gear: all its inputs)."""
+    return g.run_reference(rtol=RTOL)
+
+
+@functools.lru_cache(maxsize=32)
+def pymunk_run(g: TrailingArmGear) -> LinkageResult:
+    """The pymunk run of ``g`` (memoised on the frozen gear: all its inputs)."""
+    return g.run_pymunk()
+
+
+def adjustment_speed(q: QuotedValues, a: Assumptions = Assumptions()) -> float:
+    """Touchdown speed of the adjustment drop [m/s] under ``a.speed_reading``."""
+    if a.speed_reading not in (0.0, 1.0):
+        raise ValueError(f"speed_reading = {a.speed_reading!r} [-] must be 0 or 1")
+    if a.speed_reading == 0.0:
+        return q.si("text_values/adjust_speed")
+    return float(sink_speed_from_height(q.si("text_values/adjust_height"), u.g0))
+
+
+# -- sec. 3.1: the analytic damper ----------------------------------------------------------
+def analytic_orifice(q: QuotedValues, a: Assumptions = Assumptions()) -> float:
+    """The flange orifice diameter [m] behind the paper's analytic C, under ``a.orifice_reading``."""
+    if a.orifice_reading not in (0.0, 1.0):
+        raise ValueError(f"orifice_reading = {a.orifice_reading!r} [-] must be 0 or 1")
+    return q.si("text_values/orifice_small" if a.orifice_reading == 0.0
+                else "text_values/orifice_large")
+
+
 def analytic_damping(diameter: float, a: Assumptions = Assumptions()) -> dict:
-    """Substitute damping of sec. 3.1 for a flange orifice ``diameter`` [m]: [N s/m] each."""
+    """Substitute damping of sec. 3.1 for a flange orifice ``diameter`` [m]: [N s/m] each.
+
+    Laminar nozzles (eqs. 9-11) plus the piston's annular shear (eq. 13).
+    """
     nozzle = poiseuille_damping(a.viscosity, a.nozzle_length, diameter, a.cylinder_diameter,
                                 a.nozzles)
     shear = annular_shear_damping(a.cylinder_diameter / 2, a.piston_length, a.viscosity,
@@ -121,23 +374,466 @@ def analytic_damping(diameter: float, a: Assumptions = Assumptions()) -> dict:
     return {"nozzles": nozzle, "shear": shear, "total": nozzle + shear}
 
 
+def reynolds_number(density, speed, diameter, viscosity):
+    """Pipe Reynolds number ``Re = ρ u d / μ`` [-] (White, *Fluid Mechanics*, eq. 6.1).
+
+    Parameters
+    ----------
+    density : [kg/m^3]; speed : [m/s] mean flow speed; diameter : [m]; viscosity : [Pa s]
+    """
+    return density * speed * diameter / viscosity
+
+
+def nozzle_reynolds(strut_rate, diameter: float, a: Assumptions = Assumptions()):
+    """Reynolds number [-] in the flange nozzles at the piston speed ``strut_rate`` [m/s].
+
+    The nozzle speed follows from continuity (eq. 11).
+    """
+    speed = nozzle_velocity(strut_rate, a.cylinder_diameter, diameter, a.nozzles)
+    return reynolds_number(a.oil_density, speed, diameter, a.viscosity)
+
+
+def turbulent_damping(strut_rate, diameter: float, a: Assumptions = Assumptions()):
+    """Secant damping [N s/m] of the same flange as a turbulent orifice at ``strut_rate`` [m/s].
+
+    ``F = ΔP A_p`` with ``ΔP = ½ ρ k_s (Q / n a)^2`` (the orifice law of paper 004,
+    sec. 6.4), ``Q = A_p v``, ``k_s = 1/Cd^2``; the linear equivalent is ``F / v``.
+    """
+    piston = math.pi / 4 * a.cylinder_diameter**2
+    holes = a.nozzles * math.pi / 4 * diameter**2
+    rate = np.asarray(strut_rate, dtype=float)
+    dp = orifice_pressure_drop(piston * rate, holes, a.oil_density,
+                               pressure_drop_coefficient(a.discharge_coefficient))
+    return dp * piston / rate
+
+
+# -- sec. 3.3: calibration --------------------------------------------------------------------
 def calibrate_damping(stiffness: float, target_force: float, mass: float, sink_speed: float,
-                      a: Assumptions = Assumptions(), q: QuotedValues | None = None):
+                      a: Assumptions = Assumptions(), q: QuotedValues | None = None,
+                      geo: TrailingArmGeometry | None = None) -> Calibration:
     """Strut damping [N s/m] that gives ``target_force`` [N] at the wheel axis (scipy model).
 
-    The peak falls with damping while the strut bottoms and rises once the
-    damper carries the load, so two dampings can give the target: the higher
-    one, where the strut does not bottom, is kept.
+    The peak falls with damping while the strut bottoms and rises once the damper
+    carries the load, so two dampings can give the target: the higher one, where
+    the strut does not bottom, is kept. A secant on ``log C`` from the damper-only
+    estimate ``C = P / (V (ds/dy)^2)`` usually closes in four or five runs; if it
+    does not (or lands on the falling branch) the bracketing scan of
+    :func:`lgmodels.calibrate.calibrate_scalar` decides.
 
     Raises
     ------
-    ValueError  if no damping in ``a.damping_bounds`` reaches the target
+    ValueError  if no damping in :data:`DAMPING_BOUNDS` reaches the target
     """
     q = q or quoted()
-    cal = calibrate_scalar(
-        lambda c: gear(stiffness, c, mass, sink_speed, a, q).run_reference(rtol=1e-7)
-        .peak_wheel_force, target_force, a.damping_bounds, "strut damping C", "N s/m",
-        points=13, prefer="high")
+    geo = geo or geometry(q, a)
+
+    def peak(c):
+        return reference(gear(stiffness, float(c), mass, sink_speed, a, q, geo=geo)) \
+            .peak_wheel_force
+
+    guess = target_force / (sink_speed * float(geo.motion_ratio()) ** 2)
+    found = _secant_log(peak, target_force, guess)
+    if found is not None:
+        return Calibration("strut damping C", "N s/m", found, target_force, peak(found), True,
+                           f"strut damping C = {found:.5g} N s/m reaches the target "
+                           f"{target_force:.5g}", ())
+    cal = calibrate_scalar(peak, target_force, DAMPING_BOUNDS, "strut damping C", "N s/m",
+                           points=13, prefer="high")
     if not cal.reachable:
         raise ValueError(f"calibration: {cal.message}")
     return cal
+
+
+def _secant_log(response, target: float, guess: float, tol: float = 1e-4,
+                steps: int = 10) -> float | None:
+    """Root of ``response(c) = target`` by a secant in ``(log c, log response)``, or None.
+
+    None when it does not close in ``steps`` runs, leaves :data:`DAMPING_BOUNDS`, or the
+    response falls with ``c`` at the root (the bottoming branch: not the root we keep).
+    """
+    x0 = math.log(guess)
+    f0 = math.log(response(guess) / target)
+    if abs(f0) < tol:
+        return guess
+    # second point from an elasticity of 1/2 (the damper carries part of the peak)
+    x1 = x0 - 2.0 * f0
+    f1 = math.log(response(math.exp(x1)) / target)
+    for _ in range(steps):
+        if abs(f1) < tol:
+            return math.exp(x1)
+        slope = (f1 - f0) / (x1 - x0) if x1 != x0 else 0.0
+        if slope <= 0.0:
+            return None
+        x0, f0, x1 = x1, f1, x1 - f1 / slope
+        if not math.log(DAMPING_BOUNDS[0]) <= x1 <= math.log(DAMPING_BOUNDS[1]):
+            return None
+        f1 = math.log(response(math.exp(x1)) / target)
+    return None
+
+
+# -- derived quantities of a run -----------------------------------------------------------------
+def strut_rate(result: LinkageResult) -> np.ndarray:
+    """Strut compression rate [m/s] of a linkage run."""
+    return -result.gear.geometry.dl_dphi(result.phi) * result.omega
+
+
+def effective_wheel_damping(result: LinkageResult) -> float:
+    """Wheel-referred linear damping [N s/m] dissipating the run's strut damping energy.
+
+    ``c_w = ∫ C ṡ² dt / ∫ ẏ² dt`` with ``ẏ = L cos φ ω`` the axle's vertical speed
+    relative to the body: the constant wheel damper that dissipates the same energy
+    over the same wheel motion (the strut's ``C (ds/dy)²``, weighted by ``ẏ²``).
+    """
+    g = result.gear.geometry
+    s_dot = strut_rate(result)
+    y_dot = g.lever_length * np.cos(result.phi) * result.omega
+    return float(result.gear.strut.damping * np.trapezoid(s_dot**2, result.time)
+                 / np.trapezoid(y_dot**2, result.time))
+
+
+def static_wheel_force(geo: TrailingArmGeometry, strut_: LinearStrut, stroke: float) -> float:
+    """Vertical wheel force [N] holding the strut statically at ``stroke`` [m].
+
+    Virtual work on the lever, ``F_w dy = F_s ds``: ``F_w = F_s (ds/dy)`` (lever weight
+    neglected against the strut force).
+    """
+    return float(strut_.spring_force(stroke) * motion_ratio_at_stroke(geo, stroke)[0])
+
+
+# -- the study at one assumption set ------------------------------------------------------------
+@dataclass(frozen=True)
+class Study:
+    """Every run of paper 002's record at one assumption set (scipy unless named pymunk)."""
+
+    assumptions: Assumptions
+    quoted: QuotedValues
+    geometry: TrailingArmGeometry
+    calibration: Calibration
+    adjust_speed: float
+    adjust: LinkageResult
+    adjust_pymunk: LinkageResult
+    split_pymunk: LinkageResult
+    verify: LinkageResult
+    table1: tuple
+    raised: LinkageResult
+    drop_3d: LinkageResult
+
+    @property
+    def damping(self) -> float:
+        """The calibrated strut damping C [N s/m]."""
+        return self.calibration.value
+
+    def results(self) -> dict:
+        """Every run by name (for audits and plots)."""
+        runs = {"adjustment": self.adjust, "adjustment (pymunk)": self.adjust_pymunk,
+                "40 elements (pymunk)": self.split_pymunk, "verification": self.verify,
+                "raised damping": self.raised, "3D drop": self.drop_3d}
+        runs.update({f"Table 1, row {i}": r for i, r in enumerate(self.table1, 1)})
+        return runs
+
+    def motion_ratio_table(self, points: int = 9):
+        """Motion ratio and wheel-referred damping ``C (ds/dy)^2`` over the rig's stroke."""
+        import pandas as pd
+
+        strokes = np.linspace(0.0, self.quoted.si("text_values/shaft_rig"), points)
+        mr = motion_ratio_at_stroke(self.geometry, strokes)
+        return pd.DataFrame({"stroke_m": strokes, "motion_ratio": mr,
+                             "wheel_damping_N_s_m": self.damping * mr**2})
+
+    def damper_forces(self, result: LinkageResult | None = None) -> dict:
+        """Spring (``F_0 + K s``) and damping (``C ṡ``) force histories [N] of a run."""
+        r = result or self.drop_3d
+        s = r.gear.strut
+        return {"time": r.time, "spring": np.asarray(s.spring_force(r.stroke), float),
+                "damping": s.damping * strut_rate(r)}
+
+    def analytic(self) -> dict:
+        """Sec. 3.1 at the read orifice: laminar, shear, turbulent damping [N s/m], Re [-]."""
+        a, d = self.assumptions, analytic_orifice(self.quoted, self.assumptions)
+        rate = self.touchdown_strut_rate
+        return {**analytic_damping(d, a), "orifice": d, "strut rate": rate,
+                "reynolds": float(nozzle_reynolds(rate, d, a)),
+                "turbulent": float(turbulent_damping(rate, d, a))}
+
+    @property
+    def touchdown_strut_rate(self) -> float:
+        """Strut rate at touchdown of the adjustment drop, ``V ds/dy`` [m/s]."""
+        return self.adjust_speed * float(self.geometry.motion_ratio())
+
+
+def run_study(a: Assumptions = Assumptions()) -> Study:
+    """Calibrate C at the adjustment drop, then run every drop of the record at ``a``."""
+    q = quoted()
+    geo = geometry(q, a)
+    k3, m_r = q.si("table1/k3"), q.si("text_values/reduced_mass")
+    v_adj = adjustment_speed(q, a)
+    cal = calibrate_damping(k3, q.si("text_values/adjust_force"), m_r, v_adj, a, q, geo)
+    c = cal.value
+
+    def drop(k, damping, mass, speed, **kw):
+        return gear(k, damping, mass, speed, a, q, geo=geo, **kw)
+
+    split = int(q.si("text_values/elements"))
+    adjust = reference(drop(k3, c, m_r, v_adj))
+    # pymunk through the peak only: 1.5 times the reference's peak time, at least PYMUNK_DURATION
+    window = max(PYMUNK_DURATION, math.ceil(150.0 * adjust.events[1].time) / 100.0)
+    table1 = tuple(reference(drop(q.si(f"table1/k{i}"), q.si(f"table1/c{i}"), m_r, v_adj))
+                   for i in (1, 2, 3))
+    step = q.si("table1/c3") / q.si("table1/c1")
+    return Study(
+        assumptions=a, quoted=q, geometry=geo, calibration=cal, adjust_speed=v_adj,
+        adjust=adjust,
+        adjust_pymunk=pymunk_run(drop(k3, c, m_r, v_adj, duration=window)),
+        split_pymunk=pymunk_run(drop(k3, c, m_r, v_adj, elements=split, duration=window)),
+        verify=reference(drop(k3, c, m_r, q.si("text_values/verify_speed"))),
+        table1=table1,
+        raised=reference(drop(k3, c * step, m_r, v_adj)),
+        drop_3d=reference(drop(k3, c, q.si("text_values/mass_3d"), q.si("text_values/speed_3d"))),
+    )
+
+
+def build_record(a: Assumptions = Assumptions()) -> ReproductionRecord:
+    """Every row of paper 002's record at the assumptions ``a`` (calibration included)."""
+    return record_of(run_study(a))
+
+
+def record_of(st: Study) -> ReproductionRecord:
+    """The reproduction record of one :class:`Study`."""
+    q, a, C = st.quoted, st.assumptions, CRITERIA
+    rec = ReproductionRecord(SEED)
+    _inputs_rows(rec, q, C)
+    _analytic_rows(rec, st, q, C)
+    _adjustment_rows(rec, st, q, C)
+    _verification_rows(rec, st, q, C)
+    _table1_rows(rec, st, q, C)
+    _split_rows(rec, st, q, C)
+    _drop_3d_rows(rec, st, q, C, a)
+    _fe_rows(rec, q, C)
+    return rec
+
+
+def _tv(key: str) -> str:
+    return f"text_values/{key}"
+
+
+def _inputs_rows(rec, q, C):
+    for h_key, v_key, rid in [("adjust_height", "adjust_speed", "speed_from_height_283mm"),
+                              ("verify_height", "verify_speed", "speed_from_height_383mm"),
+                              ("height_3d", "speed_3d", "speed_from_height_231mm")]:
+        h = q.si(_tv(h_key))
+        rec.add(q.item(_tv(v_key)), f"touchdown speed from the drop height {h / u.mm:.0f} mm",
+                "m/s", q.si(_tv(v_key)), sink_speed_from_height(h, u.g0), C["arith"],
+                "derived", "v = sqrt(2 g H)", row_id=rid)
+    rec.add(q.item(_tv("element_k")), "3D model spring constant (4.3e2 N/mm) against Table 1, "
+            "row 3", "N/m", q.si("table1/k3"), q.si(_tv("element_k")), C["arith"], "derived",
+            row_id="element_k_vs_table1")
+    rec.add(q.item(_tv("element_c")), "3D model damping constant (1.06e2 N s/mm) against "
+            "Table 1, row 3", "N s/m", q.si("table1/c3"), q.si(_tv("element_c")), C["arith"],
+            "derived", row_id="element_c_vs_table1")
+
+
+def _analytic_rows(rec, st, q, C):
+    an = st.analytic()
+    rec.add(q.item(_tv("initial_c")), "analytic substitute damping (laminar nozzles + piston "
+            "shear, eqs. 9-13)", "N s/m", q.si(_tv("initial_c")), an["total"], C["order"],
+            "predicted", f"orifice {an['orifice'] / u.mm:.1f} mm (orifice_reading)",
+            row_id="analytic_laminar_c")
+    rec.add(q.item("premises/laminar_limit"), "nozzle Reynolds number at the touchdown strut rate "
+            "(eq. 9 presumes laminar flow)", "1", q.si("premises/laminar_limit"), an["reynolds"],
+            C["laminar"], "predicted",
+            f"strut rate {an['strut rate']:.2f} m/s; the limit is the law's, not a number the "
+            "paper prints", row_id="nozzle_reynolds")
+    rec.add(q.item(_tv("initial_c")), "the same flange as a turbulent orifice, secant damping "
+            "at the touchdown strut rate", "N s/m", q.si(_tv("initial_c")), an["turbulent"],
+            C["order"], "predicted", "the orifice law of paper 004; Cd assumed",
+            row_id="analytic_turbulent_c")
+
+
+def _adjustment_rows(rec, st, q, C):
+    target = q.si(_tv("adjust_force"))
+    mr0 = float(st.geometry.motion_ratio())
+    rec.add(q.item(_tv("adjust_force")), "wheel-axis peak of the adjustment drop (pymunk at the "
+            "fitted C)", "N", target, st.adjust_pymunk.peak_wheel_force, C["closure"],
+            "calibrated", "C fitted on the scipy reference; pymunk's peak",
+            row_id="adjust_peak_pymunk")
+    rec.add(q.item("table1/c3"), "strut damping C fitted to the 63390 N peak, against Table 1, "
+            "row 3", "N s/m", q.si("table1/c3"), st.damping, C["sim_test"], "predicted",
+            "K = 430000 N/m; the C the paper's own model needed for the same peak",
+            row_id="c_fitted", null_model=target / (st.adjust_speed * mr0**2),
+            null_note="the damper alone carries the peak at touchdown, C = P / (V (ds/dy)^2)")
+    rec.add(q.item(_tv("cz")), "fitted C referred to the wheel at touchdown, C (ds/dy)^2",
+            "N s/m", q.si(_tv("cz")), st.damping * mr0**2, C["sim_test"], "predicted",
+            "the same fitted C through the assumed linkage", row_id="cz_touchdown",
+            duplicate_of="c_fitted")
+    rec.add(q.item(_tv("cz")), "wheel-referred damping over the adjustment drop (energy "
+            "equivalent)", "N s/m", q.si(_tv("cz")), effective_wheel_damping(st.adjust),
+            C["sim_test"], "predicted", "the ratio ds/dy rises with the stroke",
+            row_id="cz_effective", null_model=st.damping * mr0**2,
+            null_note="C (ds/dy)^2 at touchdown")
+    step = q.si("table1/c3") / q.si("table1/c1")
+    rec.add(q.item("table1/p3"), f"wheel-axis peak at K = 430000 N/m with the fitted C raised by "
+            f"Table 1's step C3/C1 = {step:.3f}", "N", target, st.raised.peak_wheel_force,
+            C["raises"], "derived", "the fit keeps the root where the peak rises with C (the "
+            "strut does not bottom), so this holds while the fit closes: a consistency "
+            "statement, not a prediction", row_id="raised_damping_peak")
+
+
+def _verification_rows(rec, st, q, C):
+    v_ver = q.si(_tv("verify_speed"))
+    scaled = q.si(_tv("adjust_force")) * v_ver / st.adjust_speed
+    peak = st.verify.peak_wheel_force
+    rec.add(q.item(_tv("verify_test_force")), "verification drop 2.74 m/s: wheel-axis peak vs "
+            "the test", "N", q.si(_tv("verify_test_force")), peak, C["sim_test"], "predicted",
+            "C frozen at the fitted value", row_id="verify_peak_test", null_model=scaled,
+            null_note="the calibration peak scaled with the touchdown speed")
+    rec.add(q.item(_tv("verify_sim_force")), "verification drop 2.74 m/s: wheel-axis peak vs "
+            "the paper's simulation", "N", q.si(_tv("verify_sim_force")), peak, C["sim_test"],
+            "predicted", "C frozen", row_id="verify_peak_sim", duplicate_of="verify_peak_test",
+            null_model=scaled, null_note="the calibration peak scaled with the touchdown speed")
+    rec.add(q.item(_tv("verify_difference")), "the paper's simulation-test difference "
+            "(78570 - 74200)/78570 (does not exceed 6 %)", "1", q.si(_tv("verify_difference")),
+            _paper_gap(q, _tv("verify_test_force"), _tv("verify_sim_force"),
+                       _tv("verify_test_force")), C["bound"], "derived", row_id="verify_gap")
+
+
+def _table1_rows(rec, st, q, C):
+    target = q.si(_tv("adjust_force"))
+    for i, r in enumerate(st.table1, 1):
+        k, c = q.si(f"table1/k{i}"), q.si(f"table1/c{i}")
+        rec.add(q.item(f"table1/p{i}"), f"wheel-axis peak with K = {k:.3g} N/m, C = {c:.4g} N s/m",
+                "N", q.si(f"table1/p{i}"), r.peak_wheel_force, C["sim_test"], "predicted",
+                "the paper's K and C on our linkage", row_id=f"table1_row{i}_peak",
+                null_model=target, null_note="the adjustment target every pair was tuned to")
+    rec.add(q.item(_tv("initial_peak")), "wheel-axis peak with the initial K = 1.2e6 N/m, "
+            "C = 80000 N s/m (text)", "N", q.si(_tv("initial_peak")), st.table1[0].peak_wheel_force,
+            C["sim_test"], "predicted", "the text's value of Table 1, row 1",
+            row_id="initial_peak_text", duplicate_of="table1_row1_peak")
+    rec.add(q.item(_tv("k_smallest")), "K below 430000 N/m makes the system unstable", "N/m",
+            q.si(_tv("k_smallest")), None, C["bound"], "predicted",
+            "the instability is the 3D LS-Dyna model's pivot-to-sleeve oscillation and its "
+            "solver's convergence (sec. 3.4); our 2D linkage has no such contact and a linear "
+            "strut is stable for every K > 0", row_id="k_unstable_below")
+
+
+def _split_rows(rec, st, q, C):
+    rec.add(q.item(_tv("elements")), "wheel-axis peak of the adjustment drop with the strut as "
+            "40 parallel elements (K/40, C/40), pymunk", "N", q.si(_tv("adjust_force")),
+            st.split_pymunk.peak_wheel_force,
+            C["closure"], "derived", "parallel elements sum to one element: a check of the "
+            "pymunk strut, not of the paper", row_id="split_40_peak")
+
+
+def _drop_3d_rows(rec, st, q, C, a):
+    d3 = st.drop_3d
+    m_ratio = q.si(_tv("mass_3d")) / q.si(_tv("reduced_mass"))
+    adj_peak = q.si(_tv("adjust_force"))
+    rec.add(q.item(_tv("shaft_rig")), "damper shaft travel (drop stand): our 2D maximum stroke",
+            "m", q.si(_tv("shaft_rig")), d3.max_stroke, C["stroke_3d"], "predicted",
+            "3750 kg, 2.13 m/s, C frozen", row_id="shaft_travel_rig",
+            null_model=st.adjust.max_stroke * math.sqrt(m_ratio),
+            null_note="the adjustment stroke scaled by sqrt(3750/2278) (linear spring)")
+    rec.add(q.item(_tv("shaft_sim")), "damper shaft travel (3D simulation): our 2D maximum "
+            "stroke", "m", q.si(_tv("shaft_sim")), d3.max_stroke, C["stroke_3d"], "predicted",
+            "3750 kg, 2.13 m/s", row_id="shaft_travel_sim", duplicate_of="shaft_travel_rig")
+    rec.add(q.item(_tv("reaction_sim")), "vertical reaction (3D simulation): our 2D peak", "N",
+            q.si(_tv("reaction_sim")), d3.peak_wheel_force, C["reaction_3d"], "predicted",
+            "3750 kg, 2.13 m/s", row_id="reaction_sim", null_model=adj_peak * math.sqrt(m_ratio),
+            null_note="the adjustment peak scaled by sqrt(3750/2278) (linear spring)")
+    rec.add(q.item(_tv("reaction_rig")), "vertical reaction (drop stand; registered "
+            "statically): our 2D drop peak", "N", q.si(_tv("reaction_rig")), d3.peak_wheel_force,
+            C["reaction_3d"], "predicted", "a dynamic peak against a static value",
+            row_id="reaction_rig_dynamic", duplicate_of="reaction_sim")
+    rec.add(q.item(_tv("reaction_rig")), "static wheel reaction of our strut held at the rig's "
+            "82 mm", "N", q.si(_tv("reaction_rig")),
+            static_wheel_force(st.geometry, d3.gear.strut, q.si(_tv("shaft_rig"))),
+            C["reaction_3d"], "predicted", "the rig's 39.5 kN was 'registered statically with "
+            "substitute load corresponding to damper deflection equal to 82 mm'",
+            row_id="reaction_rig_static")
+    rec.add(q.item(_tv("shaft_difference")), "the paper's shaft-travel difference (82 - 78)/82 "
+            "(does not exceed 5 %)", "1", q.si(_tv("shaft_difference")),
+            _paper_gap(q, _tv("shaft_rig"), _tv("shaft_sim"), _tv("shaft_rig")), C["bound"],
+            "derived", row_id="shaft_gap")
+    rec.add(q.item(_tv("reaction_difference")), "the paper's reaction difference (45 - 39.5)/45 "
+            "('approximately 12 %')", "1", q.si(_tv("reaction_difference")),
+            _paper_gap(q, _tv("reaction_sim"), _tv("reaction_rig"), _tv("reaction_sim")),
+            C["percent_point"], "derived", "the paper's own denominator (45 kN); of 39.5 kN "
+            "it would be 13.9 %", row_id="reaction_gap")
+    forces = st.damper_forces(d3)
+    spring = peak_of("spring force", forces["time"], forces["spring"], "N")
+    damping = peak_of("damping force", forces["time"], forces["damping"], "N")
+    rec.add(q.item(_tv("fig19_spring")), "the paper's own K x shaft travel, 430 N/mm x 78 mm, "
+            "against its largest spring force", "N", q.si(_tv("fig19_spring")),
+            q.si("table1/k3") * q.si(_tv("shaft_sim")), C["arith"], "derived",
+            "the paper's 3 kN contradicts its own spring constant", row_id="fig19_spring_arith")
+    rec.add(q.item(_tv("fig19_spring")), "largest spring force of our strut in the 3D drop",
+            "N", q.si(_tv("fig19_spring")), spring.value, C["reaction_3d"], "predicted",
+            "preload + K s", row_id="fig19_spring_peak")
+    rec.add(q.item(_tv("fig19_spring_time")), "time of the largest spring force in the 3D drop",
+            "s", q.si(_tv("fig19_spring_time")), spring.time, C["event_time"], "predicted",
+            still, row_id="fig19_spring_time")
+    rec.add(q.item(_tv("fig19_damping")), "largest damping force of our strut in the 3D drop",
+            "N", q.si(_tv("fig19_damping")), damping.value, C["reaction_3d"], "predicted",
+            "C ds/dt", row_id="fig19_damping_peak")
+    rec.add(q.item(_tv("fig19_damping_time")), "time of the largest damping force in the 3D "
+            "drop", "s", q.si(_tv("fig19_damping_time")), damping.time, C["event_time"],
+            "predicted", row_id="fig19_damping_time")
+    t_max = peak_of("stroke", d3.time, d3.stroke, "m").time
+    still = (f"{d3.time[-1]:.2f} s is the end of the run: the strut still compresses"
+             if t_max >= d3.time[-1] else "")
+    rec.add(q.item(_tv("touchdown_time")), "touchdown (compression) time of the 3D drop: time "
+            "of the largest stroke", "s", q.si(_tv("touchdown_time")), t_max, C["event_time"],
+            "predicted", still, row_id="touchdown_time")
+    rec.add(q.item(_tv("work_max_time")), "time at which the strut work is largest (= largest "
+            "stroke)", "s", q.si(_tv("work_max_time")), t_max, C["event_time"], "predicted",
+            still, row_id="work_max_time", duplicate_of="touchdown_time")
+
+
+#: the finite-element stresses of sec. 4 (key in data/002/text_values.csv, row id)
+FE_STRESSES = ("stress_notch", "stress_mounting", "stress_connector", "stress_forks",
+               "stress_pivot", "stress_stator", "stress_axle", "stress_weld")
+
+
+def _fe_rows(rec, q, C):
+    for key in FE_STRESSES:
+        rec.add(q.item(_tv(key)), q.quantity(_tv(key)), "Pa", q.si(_tv(key)), None, C["bound"],
+                "predicted", "needs the 3D finite-element model: the gear's structural "
+                "geometry, materials and mesh are not given", row_id=key)
+
+
+#: the record's rows by the paper's section (the notebook shows each with its figure)
+SECTIONS = {
+    "Inputs checked against each other (secs. 3.3, 3.4, 4)": [
+        "speed_from_height_283mm", "speed_from_height_383mm", "speed_from_height_231mm",
+        "element_k_vs_table1", "element_c_vs_table1"],
+    "Sec. 3.1: analytic substitute damping": [
+        "analytic_laminar_c", "nozzle_reynolds", "analytic_turbulent_c"],
+    "Sec. 3.3: adjustment drop": [
+        "adjust_peak_pymunk", "c_fitted", "cz_touchdown", "cz_effective", "raised_damping_peak"],
+    "Sec. 3.3: verification drop": ["verify_peak_test", "verify_peak_sim", "verify_gap"],
+    "Sec. 3.4: Table 1 and the 40-element split": [
+        "table1_row1_peak", "table1_row2_peak", "table1_row3_peak", "initial_peak_text",
+        "k_unstable_below", "split_40_peak"],
+    "Sec. 4: the 3D model's drop": [
+        "shaft_travel_rig", "shaft_travel_sim", "reaction_sim", "reaction_rig_dynamic",
+        "reaction_rig_static", "shaft_gap", "reaction_gap", "fig19_spring_arith",
+        "fig19_spring_peak", "fig19_spring_time", "fig19_damping_peak", "fig19_damping_time",
+        "touchdown_time", "work_max_time"],
+    "Sec. 4: finite-element stresses": list(FE_STRESSES),
+}
+
+
+def analytic_table(q: QuotedValues, a: Assumptions, rates) -> "object":
+    """Sec. 3.1's damper at piston speeds ``rates`` [m/s] for both flanges: laminar and
+    turbulent damping [N s/m] and the nozzle Reynolds number [-] (a DataFrame)."""
+    import pandas as pd
+
+    rates = np.asarray(rates, dtype=float)
+    rows = []
+    for key in ("orifice_small", "orifice_large"):
+        d = q.si(_tv(key))
+        laminar = analytic_damping(d, a)["total"]
+        rows.append(pd.DataFrame({"orifice_m": d, "strut_rate_m_s": rates,
+                                  "laminar_N_s_m": laminar,
+                                  "turbulent_N_s_m": turbulent_damping(rates, d, a),
+                                  "reynolds": nozzle_reynolds(rates, d, a)}))
+    return pd.concat(rows, ignore_index=True)

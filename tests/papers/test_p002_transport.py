@@ -1,33 +1,160 @@
 import dataclasses
 import math
+from types import SimpleNamespace
 
+import numpy as np
 import pytest
 
+from lgmodels import units as u
 from lgmodels.laws.hydraulics import (annular_shear_damping, nozzle_velocity,
                                       poiseuille_damping, poiseuille_pressure_drop)
 from lgmodels.papers import p002_transport as p
+from lgmodels.papers.assumptions import Range
+
+
+@pytest.fixture(scope="module")
+def q():
+    return p.quoted()
 
 
 def test_poiseuille_damping_is_the_pressure_drop_on_the_piston():
     mu, l, d, D, n, v = 0.017, 0.01, 3.7e-3, 0.06, 4, 1.0
-    u = nozzle_velocity(v, D, d, n)
-    dp = poiseuille_pressure_drop(math.pi * d**2 / 4 * u, mu, l, d)
+    u_ = nozzle_velocity(v, D, d, n)
+    dp = poiseuille_pressure_drop(math.pi * d**2 / 4 * u_, mu, l, d)
     assert dp * math.pi * D**2 / 4 == pytest.approx(poiseuille_damping(mu, l, d, D, n) * v)
     # continuity (eq. 10): piston flow = n nozzle flows
-    assert math.pi * D**2 / 4 * v == pytest.approx(n * math.pi * d**2 / 4 * u)
+    assert math.pi * D**2 / 4 * v == pytest.approx(n * math.pi * d**2 / 4 * u_)
     assert annular_shear_damping(0.03, 0.08, 0.017, 1e-4) == pytest.approx(
         2 * math.pi * 0.03 * 0.08 * 0.017 / 1e-4)
 
 
-def test_geometry_has_the_implied_motion_ratio():
-    q = p.quoted()
-    assert p.implied_motion_ratio(q) == pytest.approx(math.sqrt(14000 / 106700))
-    assert float(p.geometry(q).motion_ratio()) == pytest.approx(p.implied_motion_ratio(q), rel=1e-6)
-    with pytest.raises(ValueError, match="no strut pin"):
-        p.geometry(q, dataclasses.replace(p.Assumptions(), motion_ratio=5.0))
+def test_reynolds_number_against_a_hand_value():
+    # 850 kg/m^3 oil at 10 m/s through 3.7 mm with 0.017 Pa s: 850 * 10 * 0.0037 / 0.017
+    assert p.reynolds_number(850.0, 10.0, 3.7e-3, 0.017) == pytest.approx(1850.0)
+    a = p.Assumptions()
+    # the nozzle speed by continuity: (60/3.7)^2 / 4 = 65.74 m/s per m/s of piston speed
+    speed = (0.060 / 3.7e-3) ** 2 / 4 * 0.5
+    assert p.nozzle_reynolds(0.5, 3.7e-3, a) == pytest.approx(850 * speed * 3.7e-3 / 0.017)
 
 
-def test_unreachable_calibration_is_an_error():
+def test_turbulent_damping_against_a_hand_value():
+    a = p.Assumptions()
+    piston, holes = math.pi / 4 * 0.06**2, 4 * math.pi / 4 * 3.7e-3**2
+    v = 0.8
+    force = 0.5 * 850.0 * (piston * v / holes) ** 2 / 0.7**2 * piston
+    assert p.turbulent_damping(v, 3.7e-3, a) == pytest.approx(force / v, rel=1e-12)
+    # secant damping grows linearly with the rate
+    assert p.turbulent_damping(2 * v, 3.7e-3, a) == pytest.approx(2 * force / v)
+
+
+def test_effective_wheel_damping_is_c_mr_squared_at_a_fixed_ratio(q):
+    geo = p.geometry(q)
+    t = np.linspace(0.0, 0.2, 201)
+    fake = SimpleNamespace(gear=SimpleNamespace(geometry=geo, strut=SimpleNamespace(damping=2e5)),
+                           time=t, phi=np.full_like(t, geo.lever_angle),
+                           omega=np.sin(20 * t))
+    mr = float(geo.motion_ratio())
+    assert p.effective_wheel_damping(fake) == pytest.approx(2e5 * mr**2, rel=1e-9)
+
+
+def test_geometry_reconciles_the_ratio_where_the_reading_says(q):
+    target = math.sqrt(14000 / 106700)
+    assert p.implied_motion_ratio(q) == pytest.approx(target)
+    assert float(p.geometry(q).motion_ratio()) == pytest.approx(target, rel=1e-6)
+    half = dataclasses.replace(p.Assumptions(), reconcile_stroke=0.5)
+    geo = p.geometry(q, half)
+    assert p.motion_ratio_at_stroke(geo, 0.041)[0] == pytest.approx(target, rel=1e-6)
+    # the ratio rises with the stroke, so it is lower at touchdown
+    assert float(geo.motion_ratio()) < target
+
+
+def test_lever_angle_at_stroke_shortens_the_strut_by_that_stroke(q):
+    geo = p.geometry(q)
+    phi = p.lever_angle_at_stroke(geo, 0.05)
+    assert float(geo.strut_length(geo.lever_angle) - geo.strut_length(phi)) == pytest.approx(0.05)
+    with pytest.raises(ValueError, match="not reached"):
+        p.lever_angle_at_stroke(geo, 10.0)
+
+
+def test_static_wheel_force_is_the_strut_force_through_the_ratio(q):
+    geo = p.geometry(q)
+    s = p.strut(4.3e5, 1e5, q, geo=geo)
+    # at zero stroke only the 5 MPa preload on the 60 mm bore acts
+    preload = 5e6 * math.pi / 4 * 0.06**2
+    assert p.static_wheel_force(geo, s, 0.0) == pytest.approx(preload * float(geo.motion_ratio()))
+    mr = p.motion_ratio_at_stroke(geo, 0.082)[0]
+    assert p.static_wheel_force(geo, s, 0.082) == pytest.approx((preload + 4.3e5 * 0.082) * mr)
+
+
+def test_bump_stop_is_capped_by_the_linkage_travel(q):
+    a = p.Assumptions()
+    geo = p.geometry(q, a)
+    assert p.bump_stop(geo, a) == a.stroke_max
+    long = dataclasses.replace(a, stroke_max=10.0)
+    assert p.bump_stop(geo, long) == pytest.approx(0.95 * p.linkage_travel(geo))
+
+
+def test_readings_pick_the_paper_values(q):
+    a = p.Assumptions()
+    assert p.adjustment_speed(q, a) == pytest.approx(2.13)
+    height = dataclasses.replace(a, speed_reading=1.0)
+    assert p.adjustment_speed(q, height) == pytest.approx(math.sqrt(2 * u.g0 * 0.283))
+    assert p.analytic_orifice(q, a) == pytest.approx(3.7e-3)
+    assert p.analytic_orifice(q, dataclasses.replace(a, orifice_reading=1.0)) == pytest.approx(8e-3)
+    with pytest.raises(ValueError, match="speed_reading"):
+        p.adjustment_speed(q, dataclasses.replace(a, speed_reading=0.5))
+
+
+def test_secant_finds_a_power_law_root_and_refuses_a_falling_branch():
+    target = 5.0
+    root = p._secant_log(lambda c: math.sqrt(c), target, 10.0)
+    assert root == pytest.approx(25.0, rel=2e-4)
+    assert p._secant_log(lambda c: 1.0 / c, target, 10.0) is None
+
+
+def test_ranges_are_valid_and_cover_every_assumption():
+    ranges = p.Assumptions.ranges()          # raises if a nominal lies outside its range
+    fields = {f.name for f in dataclasses.fields(p.Assumptions)}
+    assert set(ranges) == fields == set(p.Assumptions.REASONS)
+    for name, rng in ranges.items():
+        assert isinstance(rng, Range) and rng.low < rng.high, name
+        assert rng.source.strip(), name
+    assert ranges["speed_reading"].levels == (0.0, 1.0)
+
+
+def test_criteria_are_the_papers_own_gaps():
+    c = p.CRITERIA
+    assert c["sim_test"].tolerance == pytest.approx((78570 - 74200) / 78570)
+    assert c["stroke_3d"].tolerance == pytest.approx((82 - 78) / 82)
+    assert c["reaction_3d"].tolerance == pytest.approx((45 - 39.5) / 45)
+    assert all(cr.reason for cr in c.values())
+
+
+def test_unreachable_calibration_is_an_error(monkeypatch):
+    # the secant fails (the target is far below any peak) and the scan cannot bracket it
+    monkeypatch.setattr(p, "DAMPING_BOUNDS", (1e5, 2e5))
     with pytest.raises(ValueError, match="not reachable"):
-        p.calibrate_damping(4.3e5, 1e3, 2278.0, 2.13,
-                            dataclasses.replace(p.Assumptions(), damping_bounds=(1e5, 2e5)))
+        p.calibrate_damping(4.3e5, 1e3, 2278.0, 2.13, p.Assumptions())
+
+
+@pytest.mark.slow
+def test_build_record_is_finite_and_recalibrates_per_scenario():
+    nominal = p.build_record(p.Assumptions())
+    rows = nominal.rows
+    assert len({r["row_id"] for r in rows}) == len(rows)
+    for r in rows:
+        assert math.isfinite(r["model"]) or r["status"] == "not reproducible", r["row_id"]
+    other = p.build_record(dataclasses.replace(p.Assumptions(), speed_reading=1.0,
+                                               tyre_stiffness=1.5e6))
+    # the damping is re-fitted: a different C, and the calibration target still closes
+    assert other.row("c_fitted")["model"] != pytest.approx(nominal.row("c_fitted")["model"],
+                                                            rel=1e-3)
+    for rec in (nominal, other):
+        assert rec.row("adjust_peak_pymunk")["status"] == "reproduced"
+    # duplicates name an earlier row; a paper value is never the model value
+    ids = [r["row_id"] for r in rows]
+    for r in rows:
+        if r["duplicate_of"]:
+            assert ids.index(r["duplicate_of"]) < ids.index(r["row_id"])
+        if r["kind"] == "predicted" and math.isfinite(r["model"]):
+            assert r["model"] != r["paper"], r["row_id"]
