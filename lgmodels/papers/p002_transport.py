@@ -758,6 +758,9 @@ def _drop_3d_rows(rec, st, q, C, a):
             _paper_gap(q, _tv("reaction_sim"), _tv("reaction_rig"), _tv("reaction_sim")),
             C["percent_point"], "derived", "the paper's own denominator (45 kN); of 39.5 kN "
             "it would be 13.9 %", row_id="reaction_gap")
+    t_max = peak_of("stroke", d3.time, d3.stroke, "m").time
+    still = (f"{d3.time[-1]:.2f} s is the end of the run: the strut still compresses"
+             if t_max >= d3.time[-1] else "")
     forces = st.damper_forces(d3)
     spring = peak_of("spring force", forces["time"], forces["spring"], "N")
     damping = peak_of("damping force", forces["time"], forces["damping"], "N")
@@ -777,9 +780,6 @@ def _drop_3d_rows(rec, st, q, C, a):
     rec.add(q.item(_tv("fig19_damping_time")), "time of the largest damping force in the 3D "
             "drop", "s", q.si(_tv("fig19_damping_time")), damping.time, C["event_time"],
             "predicted", row_id="fig19_damping_time")
-    t_max = peak_of("stroke", d3.time, d3.stroke, "m").time
-    still = (f"{d3.time[-1]:.2f} s is the end of the run: the strut still compresses"
-             if t_max >= d3.time[-1] else "")
     rec.add(q.item(_tv("touchdown_time")), "touchdown (compression) time of the 3D drop: time "
             "of the largest stroke", "s", q.si(_tv("touchdown_time")), t_max, C["event_time"],
             "predicted", still, row_id="touchdown_time")
