@@ -2,7 +2,7 @@
 
 Krason & Malachowski, *Multibody rigid models and 3D FE models in numerical
 analysis of transport aircraft main landing gear*. The gear is the trailing-arm
-linkage of :mod:`lgmodels.sim.linkage` (the paper's Fig. 4) with a linear
+linkage of :mod:`lgmodels.sim.trailing_arm` (the paper's Fig. 4) with a linear
 spring-damper strut; quoted values are in ``data/002/``, every other input is a
 field of :class:`Assumptions` with its reason and plausible range.
 
@@ -31,6 +31,7 @@ from scipy.optimize import brentq
 from lgmodels import units as u
 from lgmodels.calibrate import Calibration, calibrate_scalar
 from lgmodels.components import LinearStrut, Tyre
+from lgmodels.components.trailing_arm import TrailingArmGeometry
 from lgmodels.laws.energy import sink_speed_from_height
 from lgmodels.laws.hydraulics import (annular_shear_damping, nozzle_velocity,
                                       orifice_pressure_drop, poiseuille_damping,
@@ -38,7 +39,7 @@ from lgmodels.laws.hydraulics import (annular_shear_damping, nozzle_velocity,
 from lgmodels.papers.assumptions import AssumptionSet, Range
 from lgmodels.papers.quoted import QuotedValues
 from lgmodels.record import Criterion, ReproductionRecord
-from lgmodels.sim.linkage import LinkageResult, TrailingArmGear, TrailingArmGeometry
+from lgmodels.sim.trailing_arm import LinkageResult, TrailingArmGear
 from lgmodels.sim.result import peak_of
 
 SEED = "002"
@@ -576,7 +577,7 @@ def run_study(a: Assumptions = Assumptions()) -> Study:
     split = int(q.si("text_values/elements"))
     adjust = reference(drop(k3, c, m_r, v_adj))
     # pymunk through the peak only: 1.5 times the reference's peak time, at least PYMUNK_DURATION
-    window = max(PYMUNK_DURATION, math.ceil(150.0 * adjust.events[1].time) / 100.0)
+    window = max(PYMUNK_DURATION, math.ceil(150.0 * adjust.peaks["wheel_force"].time) / 100.0)
     table1 = tuple(reference(drop(q.si(f"table1/k{i}"), q.si(f"table1/c{i}"), m_r, v_adj))
                    for i in (1, 2, 3))
     step = q.si("table1/c3") / q.si("table1/c1")
