@@ -53,8 +53,9 @@ PYMUNK_DURATION = 0.12
 RTOL = 1e-6
 #: search limits of the strut-damping calibration [N s/m] (no physics: a bracket)
 DAMPING_BOUNDS = (1e3, 1e7)
-#: strut stroke at which the bump stop starts is ``stroke_max``; its damping [N s/m]
-STOP_DAMPING = 1e5
+#: time constant of the bump stop [s]: its damping is its stiffness times this (1e5 N s/m on
+#: the nominal 1e7 N/m); it acts only when the strut bottoms
+STOP_TIME = 0.01
 
 
 @dataclass(frozen=True)
@@ -103,7 +104,8 @@ class Assumptions(AssumptionSet):
                             "sqrt(Cz / C) = sqrt(14000/106700), as a fraction of the rig's "
                             "82 mm: 0 = at touchdown (this places the strut pin on the lever)",
         "stroke_max": "150 mm of strut stroke (the rig measured 82 mm at 3750 kg, sec. 4)",
-        "stop_stiffness": "bump-stop stiffness beyond stroke_max (soft enough for pymunk's step)",
+        "stop_stiffness": "bump-stop stiffness beyond stroke_max (soft enough for pymunk's step; "
+                          "its damping scales with it, STOP_TIME)",
         "seal_friction": "strut seal friction: the paper includes 'motion resistances' (sec. "
                          "3.2) without a value; nominal none",
         "tyre_stiffness": "linear tyre 900 N/mm (0.55 MPa inflation, sec. 4)",
@@ -312,7 +314,7 @@ def strut(stiffness: float, damping: float, q: QuotedValues,
     geo = geo or geometry(q, a)
     return LinearStrut(stiffness, damping, stroke_max=bump_stop(geo, a), preload=preload(q, a),
                        seal_friction=a.seal_friction, stop_stiffness=a.stop_stiffness,
-                       stop_damping=STOP_DAMPING)
+                       stop_damping=a.stop_stiffness * STOP_TIME)
 
 
 def gear(stiffness: float, damping: float, mass: float, sink_speed: float,
@@ -823,7 +825,7 @@ SECTIONS = {
 }
 
 
-def analytic_table(q: QuotedValues, a: Assumptions, rates) -> "object":
+def analytic_table(q: QuotedValues, a: Assumptions, rates):
     """Sec. 3.1's damper at piston speeds ``rates`` [m/s] for both flanges: laminar and
     turbulent damping [N s/m] and the nozzle Reynolds number [-] (a DataFrame)."""
     import pandas as pd
