@@ -42,6 +42,14 @@ from lgmodels.record import Criterion, ReproductionRecord
 from lgmodels.sim.trailing_arm import LinkageResult, TrailingArmGear
 from lgmodels.sim.result import peak_of
 
+__all__ = ["SEED", "CRITERIA", "SECTIONS", "FE_STRESSES", "Assumptions", "Study", "quoted",
+           "implied_motion_ratio", "lever_angle_at_stroke", "motion_ratio_at_stroke", "geometry",
+           "preload", "linkage_travel", "bump_stop", "strut", "gear", "reference", "pymunk_run",
+           "adjustment_speed", "analytic_orifice", "analytic_damping", "reynolds_number",
+           "nozzle_reynolds", "turbulent_damping", "calibrate_damping", "strut_rate",
+           "effective_wheel_damping", "static_wheel_force", "run_study", "build_record",
+           "record_of", "analytic_table"]
+
 SEED = "002"
 #: simulated time of every drop [s]: past the end of compression (the latest maximum stroke
 #: of any scenario is below 0.3 s)
@@ -62,9 +70,21 @@ STOP_TIME = 0.01
 class Assumptions(AssumptionSet):
     """Inputs paper 002 does not give, each with its reason (``REASONS``) and range (``RANGES``).
 
-    Lengths [m], angles [rad], masses [kg], stiffness [N/m], viscosity [Pa s],
-    density [kg/m^3], force [N]; a ``*_reading`` field picks one of two readings
-    of the paper (0 or 1).
+    A ``*_reading`` field picks one of two readings of the paper (0 or 1).
+
+    Parameters
+    ----------
+    lever_length : float [m]; lever_angle : float [rad]  at touchdown, from +x
+    strut_length : float [m]  pin to pin at touchdown; strut_angle : float [rad]  to the lever
+    wheel_radius : float [m]
+    reconcile_stroke : float [-]  fraction of the rig's 82 mm where ds/dy = sqrt(Cz/C)
+    stroke_max : float [m]; stop_stiffness : float [N/m]; seal_friction : float [N]
+    tyre_stiffness : float [N/m]
+    body_mass, lever_mass, wheel_mass : float [kg]
+    viscosity : float [Pa*s]; oil_density : float [kg/m^3]; nozzle_length : float [m]
+    nozzles : int [-]; cylinder_diameter : float [m]; piston_length : float [m]
+    piston_gap : float [m]; discharge_coefficient : float [-]
+    orifice_reading, speed_reading : float [-]  0 or 1
     """
 
     lever_length: float = 0.55
@@ -224,12 +244,21 @@ CRITERIA = _criteria(quoted())
 
 # -- the gear ----------------------------------------------------------------------------------
 def implied_motion_ratio(q: QuotedValues) -> float:
-    """``sqrt(Cz / C)``: the strut-to-wheel ratio that reconciles sec. 3.3's Cz with Table 1 [-]."""
+    """``sqrt(Cz / C)``: the strut-to-wheel ratio that reconciles sec. 3.3's Cz with Table 1 [-].
+
+    Parameters
+    ----------
+    q : QuotedValues  paper 002's quoted values
+    """
     return math.sqrt(q.si("text_values/cz") / q.si("table1/c3"))
 
 
 def lever_angle_at_stroke(geo: TrailingArmGeometry, stroke: float) -> float:
     """Lever angle [rad] at which the strut has shortened by ``stroke`` [m].
+
+    Parameters
+    ----------
+    geo : TrailingArmGeometry  the linkage; stroke : float [m]
 
     Raises
     ------
@@ -249,7 +278,12 @@ def lever_angle_at_stroke(geo: TrailingArmGeometry, stroke: float) -> float:
 
 
 def motion_ratio_at_stroke(geo: TrailingArmGeometry, stroke) -> np.ndarray:
-    """Strut-to-wheel ratio ``ds/dy`` [-] at each strut ``stroke`` [m]."""
+    """Strut-to-wheel ratio ``ds/dy`` [-] at each strut ``stroke`` [m].
+
+    Parameters
+    ----------
+    geo : TrailingArmGeometry  the linkage; stroke : float or array [m]
+    """
     strokes = np.atleast_1d(np.asarray(stroke, dtype=float))
     return np.array([float(geo.motion_ratio(lever_angle_at_stroke(geo, s))) for s in strokes])
 
@@ -257,6 +291,11 @@ def motion_ratio_at_stroke(geo: TrailingArmGeometry, stroke) -> np.ndarray:
 def geometry(q: QuotedValues, a: Assumptions = Assumptions()) -> TrailingArmGeometry:
     """The trailing arm, with the strut pin placed so that ``ds/dy = sqrt(Cz/C)`` at the stroke
     ``a.reconcile_stroke`` x the rig's 82 mm.
+
+    Parameters
+    ----------
+    q : QuotedValues  paper 002's quoted values
+    a : Assumptions  the assumption set
 
     Raises
     ------
@@ -290,12 +329,23 @@ def geometry(q: QuotedValues, a: Assumptions = Assumptions()) -> TrailingArmGeom
 
 
 def preload(q: QuotedValues, a: Assumptions = Assumptions()) -> float:
-    """Strut preload [N]: the 5 MPa filling pressure (sec. 3.2) on the assumed bore."""
+    """Strut preload [N]: the 5 MPa filling pressure (sec. 3.2) on the assumed bore.
+
+    Parameters
+    ----------
+    q : QuotedValues  paper 002's quoted values
+    a : Assumptions  the assumption set
+    """
     return q.si("text_values/filling_pressure") * math.pi / 4 * a.cylinder_diameter**2
 
 
 def linkage_travel(geo: TrailingArmGeometry) -> float:
-    """Strut stroke [m] at which the lever reaches the horizontal (the linkage's own travel)."""
+    """Strut stroke [m] at which the lever reaches the horizontal (the linkage's own travel).
+
+    Parameters
+    ----------
+    geo : TrailingArmGeometry  the linkage
+    """
     return float(geo.strut_length(geo.lever_angle) - geo.strut_length(0.0))
 
 
@@ -304,13 +354,26 @@ def bump_stop(geo: TrailingArmGeometry, a: Assumptions = Assumptions()) -> float
 
     The stop cannot lie beyond the stroke the lever can give before it turns up past
     the horizontal; a short, steep lever with a long assumed stroke meets this cap.
+
+    Parameters
+    ----------
+    geo : TrailingArmGeometry  the linkage
+    a : Assumptions  the assumption set
     """
     return min(a.stroke_max, 0.95 * linkage_travel(geo))
 
 
 def strut(stiffness: float, damping: float, q: QuotedValues,
           a: Assumptions = Assumptions(), geo: TrailingArmGeometry | None = None) -> LinearStrut:
-    """The linear substitute strut ``K`` [N/m], ``C`` [N s/m] with the filling preload."""
+    """The linear substitute strut with the filling preload.
+
+    Parameters
+    ----------
+    stiffness : float [N/m]; damping : float [N*s/m]
+    q : QuotedValues  paper 002's quoted values
+    a : Assumptions  the assumption set
+    geo : TrailingArmGeometry, optional  the placed linkage (default: placed from ``a``)
+    """
     geo = geo or geometry(q, a)
     return LinearStrut(stiffness, damping, stroke_max=bump_stop(geo, a), preload=preload(q, a),
                        seal_friction=a.seal_friction, stop_stiffness=a.stop_stiffness,
@@ -325,7 +388,15 @@ def gear(stiffness: float, damping: float, mass: float, sink_speed: float,
     [kg] (plus the gear body) at ``sink_speed`` [m/s], over ``duration`` [s].
 
     The filling pressure is a preload (sec. 3.2: "the pressure of the chamber filling
-    equal to 5 MPa is also considered"); ``geo`` reuses a placed geometry.
+    equal to 5 MPa is also considered").
+
+    Parameters
+    ----------
+    stiffness : float [N/m]; damping : float [N*s/m]; mass : float [kg]
+    sink_speed : float [m/s]
+    a : Assumptions  the assumption set; q : QuotedValues, optional  paper 002's values
+    elements : int [-]  parallel strut elements; duration : float [s]
+    geo : TrailingArmGeometry, optional  a placed linkage to reuse
     """
     q = q or quoted()
     geo = geo or geometry(q, a)
@@ -337,18 +408,34 @@ def gear(stiffness: float, damping: float, mass: float, sink_speed: float,
 
 @functools.lru_cache(maxsize=512)
 def reference(g: TrailingArmGear) -> LinkageResult:
-    """The scipy reference run of ``g`` (memoised on the frozen gear: all its inputs)."""
+    """The scipy reference run of ``g`` (memoised on the frozen gear: all its inputs).
+
+    Parameters
+    ----------
+    g : TrailingArmGear  the drop
+    """
     return g.run_reference(rtol=RTOL)
 
 
 @functools.lru_cache(maxsize=32)
 def pymunk_run(g: TrailingArmGear) -> LinkageResult:
-    """The pymunk run of ``g`` (memoised on the frozen gear: all its inputs)."""
+    """The pymunk run of ``g`` (memoised on the frozen gear: all its inputs).
+
+    Parameters
+    ----------
+    g : TrailingArmGear  the drop
+    """
     return g.run_pymunk()
 
 
 def adjustment_speed(q: QuotedValues, a: Assumptions = Assumptions()) -> float:
-    """Touchdown speed of the adjustment drop [m/s] under ``a.speed_reading``."""
+    """Touchdown speed of the adjustment drop [m/s] under ``a.speed_reading``.
+
+    Parameters
+    ----------
+    q : QuotedValues  paper 002's quoted values
+    a : Assumptions  the assumption set
+    """
     if a.speed_reading not in (0.0, 1.0):
         raise ValueError(f"speed_reading = {a.speed_reading!r} [-] must be 0 or 1")
     if a.speed_reading == 0.0:
@@ -358,7 +445,13 @@ def adjustment_speed(q: QuotedValues, a: Assumptions = Assumptions()) -> float:
 
 # -- sec. 3.1: the analytic damper ----------------------------------------------------------
 def analytic_orifice(q: QuotedValues, a: Assumptions = Assumptions()) -> float:
-    """The flange orifice diameter [m] behind the paper's analytic C, under ``a.orifice_reading``."""
+    """The flange orifice diameter [m] behind the paper's analytic C, under ``a.orifice_reading``.
+
+    Parameters
+    ----------
+    q : QuotedValues  paper 002's quoted values
+    a : Assumptions  the assumption set
+    """
     if a.orifice_reading not in (0.0, 1.0):
         raise ValueError(f"orifice_reading = {a.orifice_reading!r} [-] must be 0 or 1")
     return q.si("text_values/orifice_small" if a.orifice_reading == 0.0
@@ -369,6 +462,11 @@ def analytic_damping(diameter: float, a: Assumptions = Assumptions()) -> dict:
     """Substitute damping of sec. 3.1 for a flange orifice ``diameter`` [m]: [N s/m] each.
 
     Laminar nozzles (eqs. 9-11) plus the piston's annular shear (eq. 13).
+
+    Parameters
+    ----------
+    diameter : float [m]
+    a : Assumptions  the assumption set
     """
     nozzle = poiseuille_damping(a.viscosity, a.nozzle_length, diameter, a.cylinder_diameter,
                                 a.nozzles)
@@ -391,6 +489,11 @@ def nozzle_reynolds(strut_rate, diameter: float, a: Assumptions = Assumptions())
     """Reynolds number [-] in the flange nozzles at the piston speed ``strut_rate`` [m/s].
 
     The nozzle speed follows from continuity (eq. 11).
+
+    Parameters
+    ----------
+    strut_rate : float or array [m/s]; diameter : float [m]
+    a : Assumptions  the assumption set
     """
     speed = nozzle_velocity(strut_rate, a.cylinder_diameter, diameter, a.nozzles)
     return reynolds_number(a.oil_density, speed, diameter, a.viscosity)
@@ -401,6 +504,11 @@ def turbulent_damping(strut_rate, diameter: float, a: Assumptions = Assumptions(
 
     ``F = ΔP A_p`` with ``ΔP = ½ ρ k_s (Q / n a)^2`` (the orifice law of paper 004,
     sec. 6.4), ``Q = A_p v``, ``k_s = 1/Cd^2``; the linear equivalent is ``F / v``.
+
+    Parameters
+    ----------
+    strut_rate : float or array [m/s]  nonzero; diameter : float [m]
+    a : Assumptions  the assumption set
     """
     piston = math.pi / 4 * a.cylinder_diameter**2
     holes = a.nozzles * math.pi / 4 * diameter**2
@@ -422,6 +530,13 @@ def calibrate_damping(stiffness: float, target_force: float, mass: float, sink_s
     estimate ``C = P / (V (ds/dy)^2)`` usually closes in four or five runs; if it
     does not (or lands on the falling branch) the bracketing scan of
     :func:`lgmodels.calibrate.calibrate_scalar` decides.
+
+    Parameters
+    ----------
+    stiffness : float [N/m]; target_force : float [N]; mass : float [kg]
+    sink_speed : float [m/s]
+    a : Assumptions  the assumption set; q : QuotedValues, optional  paper 002's values
+    geo : TrailingArmGeometry, optional  a placed linkage to reuse
 
     Raises
     ------
@@ -476,7 +591,12 @@ def _secant_log(response, target: float, guess: float, tol: float = 1e-4,
 
 # -- derived quantities of a run -----------------------------------------------------------------
 def strut_rate(result: LinkageResult) -> np.ndarray:
-    """Strut compression rate [m/s] of a linkage run."""
+    """Strut compression rate [m/s] of a linkage run.
+
+    Parameters
+    ----------
+    result : LinkageResult  the run
+    """
     return -result.gear.geometry.dl_dphi(result.phi) * result.omega
 
 
@@ -486,6 +606,10 @@ def effective_wheel_damping(result: LinkageResult) -> float:
     ``c_w = ∫ C ṡ² dt / ∫ ẏ² dt`` with ``ẏ = L cos φ ω`` the axle's vertical speed
     relative to the body: the constant wheel damper that dissipates the same energy
     over the same wheel motion (the strut's ``C (ds/dy)²``, weighted by ``ẏ²``).
+
+    Parameters
+    ----------
+    result : LinkageResult  a run of a linear strut
     """
     g = result.gear.geometry
     s_dot = strut_rate(result)
@@ -499,6 +623,11 @@ def static_wheel_force(geo: TrailingArmGeometry, strut_: LinearStrut, stroke: fl
 
     Virtual work on the lever, ``F_w dy = F_s ds``: ``F_w = F_s (ds/dy)`` (lever weight
     neglected against the strut force).
+
+    Parameters
+    ----------
+    geo : TrailingArmGeometry  the linkage; strut_ : LinearStrut  the strut
+    stroke : float [m]
     """
     return float(strut_.spring_force(stroke) * motion_ratio_at_stroke(geo, stroke)[0])
 
@@ -506,7 +635,16 @@ def static_wheel_force(geo: TrailingArmGeometry, strut_: LinearStrut, stroke: fl
 # -- the study at one assumption set ------------------------------------------------------------
 @dataclass(frozen=True)
 class Study:
-    """Every run of paper 002's record at one assumption set (scipy unless named pymunk)."""
+    """Every run of paper 002's record at one assumption set (scipy unless named pymunk).
+
+    Parameters
+    ----------
+    assumptions : Assumptions; quoted : QuotedValues; geometry : TrailingArmGeometry
+    calibration : Calibration  the fitted strut damping
+    adjust_speed : float [m/s]  touchdown speed of the adjustment drop
+    adjust, adjust_pymunk, split_pymunk, verify, raised, drop_3d : LinkageResult  the drops
+    table1 : tuple  of LinkageResult, Table 1's three rows
+    """
 
     assumptions: Assumptions
     quoted: QuotedValues
@@ -535,7 +673,12 @@ class Study:
         return runs
 
     def motion_ratio_table(self, points: int = 9):
-        """Motion ratio and wheel-referred damping ``C (ds/dy)^2`` over the rig's stroke."""
+        """Motion ratio and wheel-referred damping ``C (ds/dy)^2`` over the rig's stroke.
+
+        Parameters
+        ----------
+        points : int [-]  strokes from 0 to 82 mm
+        """
         import pandas as pd
 
         strokes = np.linspace(0.0, self.quoted.si("text_values/shaft_rig"), points)
@@ -544,7 +687,12 @@ class Study:
                              "wheel_damping_N_s_m": self.damping * mr**2})
 
     def damper_forces(self, result: LinkageResult | None = None) -> dict:
-        """Spring (``F_0 + K s``) and damping (``C ṡ``) force histories [N] of a run."""
+        """Spring (``F_0 + K s``) and damping (``C ṡ``) force histories [N] of a run.
+
+        Parameters
+        ----------
+        result : LinkageResult, optional  the run (default: the 3D drop)
+        """
         r = result or self.drop_3d
         s = r.gear.strut
         return {"time": r.time, "spring": np.asarray(s.spring_force(r.stroke), float),
@@ -565,7 +713,12 @@ class Study:
 
 
 def run_study(a: Assumptions = Assumptions()) -> Study:
-    """Calibrate C at the adjustment drop, then run every drop of the record at ``a``."""
+    """Calibrate C at the adjustment drop, then run every drop of the record at ``a``.
+
+    Parameters
+    ----------
+    a : Assumptions  the assumption set
+    """
     q = quoted()
     geo = geometry(q, a)
     k3, m_r = q.si("table1/k3"), q.si("text_values/reduced_mass")
@@ -596,12 +749,22 @@ def run_study(a: Assumptions = Assumptions()) -> Study:
 
 
 def build_record(a: Assumptions = Assumptions()) -> ReproductionRecord:
-    """Every row of paper 002's record at the assumptions ``a`` (calibration included)."""
+    """Every row of paper 002's record at the assumptions ``a`` (calibration included).
+
+    Parameters
+    ----------
+    a : Assumptions  the assumption set
+    """
     return record_of(run_study(a))
 
 
 def record_of(st: Study) -> ReproductionRecord:
-    """The reproduction record of one :class:`Study`."""
+    """The reproduction record of one :class:`Study`.
+
+    Parameters
+    ----------
+    st : Study  the runs at one assumption set
+    """
     q, a, C = st.quoted, st.assumptions, CRITERIA
     rec = ReproductionRecord(SEED)
     _inputs_rows(rec, q, C)
@@ -827,7 +990,14 @@ SECTIONS = {
 
 def analytic_table(q: QuotedValues, a: Assumptions, rates):
     """Sec. 3.1's damper at piston speeds ``rates`` [m/s] for both flanges: laminar and
-    turbulent damping [N s/m] and the nozzle Reynolds number [-] (a DataFrame)."""
+    turbulent damping [N s/m] and the nozzle Reynolds number [-] (a DataFrame).
+
+    Parameters
+    ----------
+    q : QuotedValues  paper 002's quoted values
+    a : Assumptions  the assumption set
+    rates : array [m/s]  piston speeds
+    """
     import pandas as pd
 
     rates = np.asarray(rates, dtype=float)
