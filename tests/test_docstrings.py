@@ -56,7 +56,7 @@ PENDING = {
     "lgmodels.laws.beam", "lgmodels.laws.crush", "lgmodels.laws.gas", "lgmodels.laws.hydraulics",
     "lgmodels.laws.strut", "lgmodels.laws.tyre",
     "lgmodels.papers", "lgmodels.papers.p000_acap", "lgmodels.papers.p001_skid",
-    "lgmodels.papers.p002_transport", "lgmodels.papers.p003_uav", "lgmodels.papers.p004_parsifal",
+    "lgmodels.papers.p003_uav", "lgmodels.papers.p004_parsifal",
     "lgmodels.sim", "lgmodels.sim.crash", "lgmodels.sim.drop", "lgmodels.sim.landing",
     "lgmodels.sim.result", "lgmodels.sim.skid", "lgmodels.sim.trailing_arm",
 }
