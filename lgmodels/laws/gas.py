@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from lgmodels.laws import _xp as xp
 
-__all__ = ["polytropic_pressure", "polytropic_work", "polytropic_work_at", "two_stage_engagement_volume",
-           "two_stage_pressures", "two_stage_energy"]
+__all__ = ["polytropic_pressure", "polytropic_work", "polytropic_work_at",
+           "two_stage_engagement_volume", "two_stage_pressures", "two_stage_energy"]
 
 
 def polytropic_pressure(p0, v0, v, n):
@@ -55,7 +55,7 @@ def polytropic_work_at(p0, v0, p, v, n):
 
     Parameters
     ----------
-    p0 : [Pa]; v0 : [m^3]; p : [Pa] pressure at ``v`` [m^3]; n : [-]
+    p0 : [Pa]; v0 : [m^3]; p : [Pa] pressure at ``v``; v : [m^3]; n : [-]
 
     Returns
     -------
@@ -72,6 +72,12 @@ def two_stage_engagement_volume(p_low0, v_low0, p_high0, n):
     The floating piston of the high-pressure chamber moves once the low-pressure
     gas reaches the high chamber's initial pressure (paper 004, section 4.1):
     ``V_e = V_L0 (P_L0 / P_H0)^(1/n)``.
+
+    Parameters
+    ----------
+    p_low0, p_high0 : float [Pa]  initial pressures of the low and high chambers
+    v_low0 : float [m^3]          initial gas volume of the low chamber
+    n : float [-]                 polytropic exponent
 
     Returns
     -------
@@ -117,6 +123,13 @@ def two_stage_energy(swept, p_low0, v_low0, p_high0, v_high0, n):
 
     Piecewise sum of :func:`polytropic_work` over the two stages of
     :func:`two_stage_pressures`.
+
+    Parameters
+    ----------
+    swept : float or array [m^3]  volume swept by the piston (area x stroke)
+    p_low0, p_high0 : float [Pa]  initial pressures of the low and high chambers
+    v_low0, v_high0 : float [m^3] initial gas volumes
+    n : float [-]                 polytropic exponent
 
     Returns
     -------

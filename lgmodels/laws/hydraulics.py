@@ -9,7 +9,12 @@ __all__ = ["pressure_drop_coefficient", "orifice_pressure_drop", "poiseuille_pre
 
 
 def pressure_drop_coefficient(discharge_coefficient):
-    """Orifice pressure-drop coefficient ``k_s = 1 / Cd^2`` [-]."""
+    """Orifice pressure-drop coefficient ``k_s = 1 / Cd^2`` [-].
+
+    Parameters
+    ----------
+    discharge_coefficient : float [-]  ``Cd``
+    """
     return 1.0 / discharge_coefficient**2
 
 
@@ -51,7 +56,15 @@ def poiseuille_pressure_drop(flow, viscosity, length, diameter):
 
 
 def nozzle_velocity(piston_speed, cylinder_diameter, nozzle_diameter, count):
-    """Outflow velocity from continuity, ``u = (1/n) (D/d)^2 v`` [m/s] (paper 002, eqs. 10-11)."""
+    """Outflow velocity from continuity, ``u = (1/n) (D/d)^2 v`` [m/s] (paper 002, eqs. 10-11).
+
+    Parameters
+    ----------
+    piston_speed : float or array [m/s]  ``v``
+    cylinder_diameter : float [m]        ``D``
+    nozzle_diameter : float [m]          ``d``
+    count : float [-]                    number of nozzles ``n``
+    """
     return (cylinder_diameter / nozzle_diameter) ** 2 * piston_speed / count
 
 
@@ -61,6 +74,14 @@ def poiseuille_damping(viscosity, length, nozzle_diameter, cylinder_diameter, co
     The flow of one nozzle is ``Q = (π d^2/4) u`` with ``u`` from eq. (11);
     its Poiseuille drop (eq. 9) acts on the piston area ``π D^2/4``:
     ``c = 8 π μ l (D/d)^4 / n`` (paper 002, sec. 3.1).
+
+    Parameters
+    ----------
+    viscosity : float [Pa s]       dynamic viscosity ``μ``
+    length : float [m]             nozzle length ``l``
+    nozzle_diameter : float [m]    ``d``
+    cylinder_diameter : float [m]  ``D``
+    count : float [-]              number of nozzles ``n``
     """
     return 8.0 * math.pi * viscosity * length * (cylinder_diameter / nozzle_diameter) ** 4 / count
 

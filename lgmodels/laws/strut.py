@@ -55,7 +55,14 @@ def end_stop_force(stroke, rate, stroke_max, stiffness, damping):
 
 
 def end_stop_energy(stroke, stroke_max, stiffness):
-    """Elastic energy ``½ k p^2`` stored in the end stops [J]."""
+    """Elastic energy ``½ k p^2`` stored in the end stops [J].
+
+    The potential of the spring part of :func:`end_stop_force`.
+
+    Parameters
+    ----------
+    stroke : float or array [m]; stroke_max : [m]; stiffness : [N/m]
+    """
     pen = xp.maximum(stroke - stroke_max, 0.0) + xp.maximum(-stroke, 0.0)
     return 0.5 * stiffness * pen**2
 

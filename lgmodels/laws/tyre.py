@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from lgmodels.laws import _xp as xp
 
-__all__ = ["power_law_tyre_force", "power_law_tyre_energy", "power_law_tyre_energy_at", "magic_formula_friction",
-           "slip_ratio"]
+__all__ = ["power_law_tyre_force", "power_law_tyre_energy", "power_law_tyre_energy_at",
+           "magic_formula_friction", "slip_ratio"]
 
 
 def power_law_tyre_force(deflection, rated_load, rated_deflection, exponent):
@@ -29,15 +29,27 @@ def power_law_tyre_force(deflection, rated_load, rated_deflection, exponent):
 
 
 def power_law_tyre_energy(deflection, rated_load, rated_deflection, exponent):
-    """Elastic energy ``∫F dδ = F δ / (m + 1)`` of :func:`power_law_tyre_force` [J]."""
+    """Elastic energy ``∫F dδ = F δ / (m + 1)`` of :func:`power_law_tyre_force` [J].
+
+    Parameters
+    ----------
+    deflection : float or array [m]; rated_load : [N]; rated_deflection : [m]
+    exponent : [-]
+    """
     d = xp.maximum(deflection, 0.0)
     return power_law_tyre_energy_at(power_law_tyre_force(d, rated_load, rated_deflection,
                                                          exponent), d, exponent)
 
 
 def power_law_tyre_energy_at(force, deflection, exponent):
-    """:func:`power_law_tyre_energy` from the force [N] already known at ``deflection`` [m]:
-    ``F max(δ, 0) / (m + 1)`` [J] (``exponent`` [-] is ``m``)."""
+    """:func:`power_law_tyre_energy` from the force already known at ``deflection``.
+
+    ``F max(δ, 0) / (m + 1)`` [J].
+
+    Parameters
+    ----------
+    force : float or array [N]; deflection : float or array [m]; exponent : [-] ``m``
+    """
     return force * xp.maximum(deflection, 0.0) / (exponent + 1.0)
 
 
