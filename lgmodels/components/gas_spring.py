@@ -27,8 +27,19 @@ def gas_pressures_scalar(stroke, p_low0, v_low0, p_high0, v_high0, area, n, v_e,
     The branch of :func:`lgmodels.laws.gas.two_stage_pressures` taken with an
     ``if`` (a single chamber: ``v_e = -inf``, ``two_stage = 0``); plain float
     code, so the Python right-hand sides and the compiled ones
-    (:mod:`lgmodels.sim.integrate`) run this one function. Arguments as
-    :meth:`TwoStageGasSpring.kernel_params` (``[Pa]``, ``[m^3]``, ``[m^2]``, ``[-]``).
+    (:mod:`lgmodels.sim.integrate`) run this one function. The arguments after
+    ``stroke`` are :meth:`TwoStageGasSpring.kernel_params` (``GAS_PARAMS``).
+
+    Parameters
+    ----------
+    stroke : float [m]
+    p_low0, p_high0 : float [Pa]  initial pressures of the low and high chambers
+    v_low0, v_high0 : float [m^3] initial gas volumes
+    area : float [m^2]            pneumatic area
+    n : float [-]                 polytropic exponent
+    v_e : float [m^3]             low-chamber volume at which the second stage engages
+                                  (``-inf`` for a single chamber)
+    two_stage : float [-]         1.0 for a two-stage spring, 0.0 for a single chamber
     """
     v_low = v_low0 - area * stroke
     if v_low < v_e:
@@ -39,8 +50,20 @@ def gas_pressures_scalar(stroke, p_low0, v_low0, p_high0, v_high0, area, n, v_e,
 
 
 def gas_energy_scalar(stroke, p_low0, v_low0, p_high0, v_high0, area, n, v_e, two_stage):
-    """Energy [J] stored from zero stroke to ``stroke`` [m], on floats (:func:`gas_energy_at`
-    with the pressure of :func:`gas_pressures_scalar`; arguments as that function)."""
+    """Energy [J] stored from zero stroke to ``stroke``, on floats.
+
+    :func:`gas_energy_at` with the pressure of :func:`gas_pressures_scalar`.
+
+    Parameters
+    ----------
+    stroke : float [m]
+    p_low0, p_high0 : float [Pa]  initial pressures of the low and high chambers
+    v_low0, v_high0 : float [m^3] initial gas volumes
+    area : float [m^2]            pneumatic area
+    n : float [-]                 polytropic exponent
+    v_e : float [m^3]             low-chamber volume at which the second stage engages
+    two_stage : float [-]         1.0 for a two-stage spring, 0.0 for a single chamber
+    """
     p = gas_pressures_scalar(stroke, p_low0, v_low0, p_high0, v_high0, area, n, v_e,
                              two_stage)[0]
     return gas_energy_at(stroke, p, p_low0, v_low0, p_high0, v_high0, area, n, v_e)
@@ -53,8 +76,17 @@ def gas_energy_at(stroke, p, p_low0, v_low0, p_high0, v_high0, area, n, v_e):
     ``if`` (the second stage's work is exactly zero before it engages), each
     stage's work from the known pressure
     (:func:`~lgmodels.laws.gas.polytropic_work_at`): a simulation that has the
-    pressure evaluates no second power (tested equal to the law). Other
-    arguments as :func:`gas_pressures_scalar`.
+    pressure evaluates no second power (tested equal to the law).
+
+    Parameters
+    ----------
+    stroke : float [m]
+    p : float [Pa]                low-chamber pressure at ``stroke``
+    p_low0, p_high0 : float [Pa]  initial pressures of the low and high chambers
+    v_low0, v_high0 : float [m^3] initial gas volumes
+    area : float [m^2]            pneumatic area
+    n : float [-]                 polytropic exponent
+    v_e : float [m^3]             low-chamber volume at which the second stage engages
     """
     v_low = v_low0 - area * stroke
     if v_low < v_e:
@@ -92,12 +124,18 @@ class GasSpring:
         return self.v0 / self.area
 
     def pressures(self, stroke):
-        """``(p_low, p_high)`` [Pa]; one chamber, so both are the same."""
+        """``(p_low, p_high)`` [Pa]; one chamber, so both are the same.
+
+        stroke : float or array [m]
+        """
         p = gas.polytropic_pressure(self.p0, self.v0, self.v0 - self.area * stroke, self.n)
         return p, p
 
     def pressure(self, stroke):
-        """Gas pressure at ``stroke`` [m] -> [Pa]."""
+        """Gas pressure [Pa] at ``stroke``.
+
+        stroke : float or array [m]
+        """
         return self.pressures(stroke)[0]
 
     def kernel_params(self) -> tuple:
@@ -110,15 +148,24 @@ class GasSpring:
         return lambda stroke: gas_pressures_scalar(stroke, *q)[0]
 
     def force(self, stroke):
-        """Gas force ``P A`` at ``stroke`` [m] -> [N]."""
+        """Gas force ``P A`` [N] at ``stroke``.
+
+        stroke : float or array [m]
+        """
         return self.pressure(stroke) * self.area
 
     def energy(self, stroke):
-        """Energy stored from zero stroke to ``stroke`` [m] -> [J]."""
+        """Energy [J] stored from zero stroke to ``stroke``.
+
+        stroke : float or array [m]
+        """
         return gas.polytropic_work(self.p0, self.v0, self.v0 - self.area * stroke, self.n)
 
     def static_stroke(self, load: float) -> float:
-        """Stroke [m] at which the gas force equals ``load`` [N] (isothermal)."""
+        """Stroke [m] at which the gas force equals ``load`` (isothermal).
+
+        load : float [N]
+        """
         return _solve_stroke(dataclasses.replace(self, n=1.0), load)
 
 
@@ -173,7 +220,7 @@ class TwoStageGasSpring:
         Parameters
         ----------
         p_low0, p_high0 : [Pa]; static_load : [N] per strut; p_static : [Pa];
-        static_stroke : [m]; p_max : [Pa] at ``max_stroke`` [m];
+        static_stroke : [m]; p_max : [Pa] at ``max_stroke``; max_stroke : [m];
         n : [-] exponent of the returned (dynamic) spring;
         n_static : [-] exponent of the static curve the table describes
 
@@ -227,12 +274,18 @@ class TwoStageGasSpring:
         return (self.v_low0 + self.v_high0) / self.area
 
     def pressures(self, stroke):
-        """``(p_low, p_high)`` chamber pressures at ``stroke`` [m] -> [Pa]."""
+        """``(p_low, p_high)`` chamber pressures [Pa] at ``stroke``.
+
+        stroke : float or array [m]
+        """
         return gas.two_stage_pressures(self.area * stroke, self.p_low0, self.v_low0,
                                        self.p_high0, self.v_high0, self.n)
 
     def pressure(self, stroke):
-        """Pressure acting on the pneumatic area (the low chamber's) [Pa]."""
+        """Pressure [Pa] acting on the pneumatic area (the low chamber's) at ``stroke``.
+
+        stroke : float or array [m]
+        """
         return self.pressures(stroke)[0]
 
     def kernel_params(self) -> tuple:
@@ -252,16 +305,25 @@ class TwoStageGasSpring:
         return lambda stroke: gas_pressures_scalar(stroke, *q)[0]
 
     def force(self, stroke):
-        """Gas force at ``stroke`` [m] -> [N]."""
+        """Gas force [N] at ``stroke``.
+
+        stroke : float or array [m]
+        """
         return self.pressure(stroke) * self.area
 
     def energy(self, stroke):
-        """Energy stored from zero stroke to ``stroke`` [m] -> [J]."""
+        """Energy [J] stored from zero stroke to ``stroke``.
+
+        stroke : float or array [m]
+        """
         return gas.two_stage_energy(self.area * stroke, self.p_low0, self.v_low0,
                                     self.p_high0, self.v_high0, self.n)
 
     def static_stroke(self, load: float) -> float:
-        """Stroke [m] at which the isothermal gas force equals ``load`` [N]."""
+        """Stroke [m] at which the isothermal gas force equals ``load``.
+
+        load : float [N]
+        """
         return _solve_stroke(dataclasses.replace(self, n=1.0), load)
 
 
@@ -278,6 +340,13 @@ def _solve_stroke(spring, load: float) -> float:
 
 
 def gas_force_curve(spring, stroke_max: float, points: int = 200):
-    """Static curve ``(stroke [m], force [N])`` of a gas spring up to ``stroke_max``."""
+    """Static curve ``(stroke [m], force [N])`` of a gas spring up to ``stroke_max``.
+
+    Parameters
+    ----------
+    spring : GasSpring or TwoStageGasSpring
+    stroke_max : float [m]
+    points : int [-]  number of strokes, evenly spaced from zero
+    """
     x = np.linspace(0.0, stroke_max, points)
     return x, spring.force(x)

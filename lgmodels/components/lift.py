@@ -11,9 +11,20 @@ __all__ = ["Lift", "lift_fraction_scalar"]
 
 
 def lift_fraction_scalar(t, ratio, dump_ratio, dump_delay, dump_time, dumped):
-    """``L/W`` [-] at ``t`` [s] on floats (:meth:`Lift.fraction`; ``dumped`` 0: constant
-    ``ratio``); plain float code shared by the Python and compiled right-hand sides.
-    ``dump_delay``, ``dump_time`` [s]; ``ratio``, ``dump_ratio`` [-]."""
+    """``L/W`` [-] at ``t`` on floats (:meth:`Lift.fraction`).
+
+    Plain float code shared by the Python and compiled right-hand sides; the
+    arguments after ``t`` are :meth:`Lift.kernel_params`.
+
+    Parameters
+    ----------
+    t : float [s]             time after touchdown
+    ratio : float [-]         ``L/W`` at touchdown
+    dump_ratio : float [-]    ``L/W`` after the ground spoilers deploy
+    dump_delay : float [s]    delay of the spoiler deployment after touchdown
+    dump_time : float [s]     duration of the lift decay
+    dumped : float [-]        1.0 if the lift is dumped, 0.0 for a constant ``ratio``
+    """
     if dumped:
         return dumped_lift_fraction(t, ratio, dump_ratio, dump_delay, dump_time)
     return ratio
@@ -48,7 +59,10 @@ class Lift:
         require_positive("dump_time", self.dump_time, "s")
 
     def fraction(self, t):
-        """``L/W`` [-] at time ``t`` [s] after touchdown (floats or arrays)."""
+        """``L/W`` [-] at time ``t`` after touchdown.
+
+        t : float or array [s]
+        """
         if self.dump_ratio is None:
             return self.ratio + 0.0 * t
         return dumped_lift_fraction(t, self.ratio, self.dump_ratio, self.dump_delay,

@@ -71,7 +71,10 @@ class Orifice:
         return pressure_drop_coefficient(self.discharge_coefficient)
 
     def area(self, stroke, flow):
-        """Open area [m^2] at ``stroke`` [m] for the direction of ``flow`` [m^3/s]."""
+        """Open area [m^2] at ``stroke`` for the direction of ``flow``.
+
+        stroke : float or array [m]; flow : float or array [m^3/s]
+        """
         recoil = self.area_compression if self.area_recoil is None else self.area_recoil
         a = xp.where(flow >= 0.0, self.area_compression, recoil)
         if self.pin_stroke:
@@ -79,7 +82,10 @@ class Orifice:
         return a
 
     def pressure_drop(self, flow, stroke, density):
-        """Pressure drop [Pa] for ``flow`` [m^3/s] at ``stroke`` [m], oil ``density`` [kg/m^3]."""
+        """Pressure drop [Pa] for ``flow`` at ``stroke``, signed like ``flow``.
+
+        flow : float or array [m^3/s]; stroke : float or array [m]; density : float [kg/m^3]
+        """
         return orifice_pressure_drop(flow, self.area(stroke, flow), density, self.k_s)
 
     def kernel_params(self) -> tuple:
@@ -91,7 +97,9 @@ class Orifice:
     def scalar_pressure_drop(self, density: float):
         """A float-only ``(flow [m^3/s], stroke [m]) -> pressure drop [Pa]`` for an integrator.
 
-        Same law as :meth:`pressure_drop` with the oil ``density`` [kg/m^3] bound.
+        Same law as :meth:`pressure_drop` with the oil density bound.
+
+        density : float [kg/m^3]
         """
         a_c, a_r, k_s = self.kernel_params()
         pin_s, pin_f = np.asarray(self.pin_stroke, float), np.asarray(self.pin_factor, float)

@@ -19,7 +19,15 @@ __all__ = ["Event", "Peak", "EnergyAudit", "SimulationResult", "peak_of", "first
 
 @dataclass(frozen=True)
 class Peak:
-    """The largest value of a series: ``value`` [``unit``] at ``time`` [s]."""
+    """The largest value of a series: ``value`` [``unit``] at ``time`` [s].
+
+    Attributes
+    ----------
+    name : str           what the peak is (``"peak ground load"``)
+    value : float [``unit``]  the peak value, in ``unit``
+    time : float [s]     when it happened
+    unit : str           SI unit of ``value``, a pint spelling (``"N"``, ``"m"``)
+    """
 
     name: str
     value: float
@@ -42,7 +50,7 @@ def peak_of(name: str, time, series, unit: str, *, absolute: bool = False,
 
     Parameters
     ----------
-    name : str  what the peak is; time : array [s]; series : array [unit]
+    name : str  what the peak is; time : array [s]; series : array [``unit``]
     unit : str  unit of ``series``
     absolute : bool  peak of ``|series|`` instead of ``series``
     refine : bool  refine between samples (smooth maxima only)
@@ -77,7 +85,9 @@ def first_crossing(time, series, level: float, *, downward: bool = False) -> flo
 
     Parameters
     ----------
-    time : array [s]; series : array [unit]; level : float [unit]
+    time : array [s]
+    series : array [``level``]  a quantity in any unit
+    level : float [``series``]  in the unit of ``series``
     downward : bool  the first time ``series`` falls to ``level`` instead
 
     Returns
@@ -112,7 +122,7 @@ def refined_peak(name: str, time, series, unit: str, window, *, absolute: bool =
 
     Parameters
     ----------
-    name : str; time : array [s]; series : array [unit]; unit : str
+    name : str; time : array [s]; series : array [``unit``]; unit : str
     window : callable ``(lo, hi) -> (fine_time [s], fine_series [unit])``
     absolute : bool  peak of ``|series|``
     """
@@ -151,7 +161,16 @@ class SimulationResult(Protocol):
 
 @dataclass(frozen=True)
 class Event:
-    """Something that happened in a run: ``name`` at ``time`` [s] with a ``value`` in ``unit``."""
+    """Something that happened in a run: ``name`` at ``time`` [s] with a ``value`` in ``unit``.
+
+    Attributes
+    ----------
+    name : str           what happened (``"touchdown"``, ``"bottoming"``)
+    time : float [s]     when it happened
+    value : float [``unit``]  the quantity that marks it (a sink speed, a stroke)
+    unit : str           SI unit of ``value``, a pint spelling
+    note : str           a short explanation (may be empty)
+    """
 
     name: str
     time: float
@@ -171,6 +190,15 @@ class EnergyAudit:
     ``input = kinetic0 + work_gravity + work_external`` must equal
     ``kinetic + stored + dissipated`` at every instant; ``residual`` is their
     difference and ``rel_error`` its largest magnitude over the largest input.
+
+    Attributes
+    ----------
+    time : array [s]
+    kinetic : array [J]         kinetic energy of the moving masses
+    work_gravity : array [J]    work done by gravity since the start
+    work_external : array [J]   work done by other external forces (lift...)
+    stored : dict[str, array] [J]      elastic energy by element (``"strut"``, ``"tyre"``)
+    dissipated : dict[str, array] [J]  energy dissipated by element
     """
 
     time: np.ndarray
