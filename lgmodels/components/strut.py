@@ -20,7 +20,8 @@ from lgmodels.laws.strut import (coulomb_friction, end_stop_energy, end_stop_for
 from lgmodels.validation import require_non_negative, require_positive
 
 __all__ = ["Strut", "StrutForces", "OleoStrut", "LinearStrut", "strut_forces_scalar",
-           "strut_energy_scalar", "strut_energy_at", "stop_elastic_force"]
+           "strut_energy_scalar", "strut_energy_at", "stop_elastic_force", "linear_spring_force",
+           "linear_spring_energy"]
 
 #: ``(stroke [m], rate [m/s]) -> (force [N], dissipated power [W])`` on floats
 ScalarStrutLaw = Callable[[float, float], tuple[float, float]]
@@ -30,19 +31,34 @@ KIND_LINEAR, KIND_OLEO = 0.0, 1.0
 
 
 def stop_elastic_force(stroke, stroke_max, stiffness):
-    """Elastic part ``k (max(s - s_max, 0) - max(-s, 0))`` [N] of the end-stop force
-    (:func:`lgmodels.laws.strut.end_stop_force`) at ``stroke`` [m]; ``stroke_max`` [m],
-    ``stiffness`` [N/m]; floats or arrays."""
+    """Elastic part ``k (max(s - s_max, 0) - max(-s, 0))`` [N] of the end-stop force.
+
+    The spring part of :func:`lgmodels.laws.strut.end_stop_force`, on floats or arrays.
+
+    Parameters
+    ----------
+    stroke : float or array [m]; stroke_max : float [m]; stiffness : float [N/m]
+    """
     return stiffness * (xp.maximum(stroke - stroke_max, 0.0) - xp.maximum(-stroke, 0.0))
 
 
 def linear_spring_force(stroke, preload, stiffness):
-    """Linear spring ``F_0 + k s`` [N] at ``stroke`` [m] (``preload`` [N], ``stiffness`` [N/m])."""
+    """Linear spring ``F_0 + k s`` [N] at ``stroke``.
+
+    Parameters
+    ----------
+    stroke : float or array [m]; preload : float [N] ``F_0``; stiffness : float [N/m] ``k``
+    """
     return preload + stiffness * stroke
 
 
 def linear_spring_energy(stroke, preload, stiffness):
-    """Energy ``F_0 s + ½ k s^2`` [J] of :func:`linear_spring_force` from zero ``stroke`` [m]."""
+    """Energy ``F_0 s + ½ k s^2`` [J] of :func:`linear_spring_force` from zero stroke.
+
+    Parameters
+    ----------
+    stroke : float or array [m]; preload : float [N] ``F_0``; stiffness : float [N/m] ``k``
+    """
     return preload * stroke + 0.5 * stiffness * stroke**2
 
 
@@ -56,7 +72,11 @@ def strut_forces_scalar(stroke, rate, q):
 
     Parameters
     ----------
-    stroke : float [m]; rate : float [m/s]; q : sequence of floats  ``kernel_params()``
+    stroke : float [m]; rate : float [m/s]
+    q : sequence of floats, the strut's ``kernel_params()`` in SI: kind [-] (linear 0,
+        oleo 1), stroke_max [m], stop stiffness [N/m] and damping [N s/m], seal friction
+        [N] and its speed [m/s], then the spring's (:meth:`LinearStrut.kernel_params`,
+        :meth:`OleoStrut.kernel_params`)
 
     Returns
     -------
@@ -85,8 +105,16 @@ def strut_forces_scalar(stroke, rate, q):
 
 
 def strut_energy_scalar(stroke, q):
-    """Elastic energy [J] stored from zero ``stroke`` [m] (spring plus stops), on floats:
-    the float twin of :meth:`_EndStops.stored_energy` for ``kernel_params()`` ``q``."""
+    """Elastic energy [J] stored from zero stroke (spring plus stops), on floats.
+
+    The float twin of :meth:`_EndStops.stored_energy` for the strut's ``kernel_params()``.
+
+    Parameters
+    ----------
+    stroke : float [m]
+    q : sequence of floats, the strut's ``kernel_params()`` in SI: kind [-], stroke_max [m],
+        ... (as :func:`strut_forces_scalar`)
+    """
     if q[0] == KIND_LINEAR:
         return strut_energy_at(stroke, 0.0, q)
     smax = q[1]
@@ -96,8 +124,16 @@ def strut_energy_scalar(stroke, q):
 
 
 def strut_energy_at(stroke, p_low, q):
-    """:func:`strut_energy_scalar` given the gas pressure ``p_low`` [Pa] that
-    :func:`strut_forces_scalar` returned at ``stroke`` [m] (unused by a linear strut)."""
+    """:func:`strut_energy_scalar` given the gas pressure that
+    :func:`strut_forces_scalar` returned at ``stroke``.
+
+    Parameters
+    ----------
+    stroke : float [m]
+    p_low : float [Pa]  low-chamber gas pressure at ``stroke`` (unused by a linear strut)
+    q : sequence of floats, the strut's ``kernel_params()`` in SI: kind [-], stroke_max [m],
+        ... (as :func:`strut_forces_scalar`)
+    """
     smax = q[1]
     stops = end_stop_energy(stroke, smax, q[2])
     if q[0] == KIND_LINEAR:
@@ -134,22 +170,40 @@ class Strut(Protocol):
     stroke_max: float
 
     def force(self, stroke, rate):
-        """Total force [N] at ``stroke`` [m] and ``rate`` [m/s] (floats or arrays)."""
+        """Total force [N] (floats or arrays).
+
+        stroke : float or array [m]; rate : float or array [m/s]
+        """
 
     def forces(self, stroke, rate) -> StrutForces:
-        """Force breakdown [N] and gas pressures [Pa]."""
+        """Force breakdown [N] and gas pressures [Pa].
+
+        stroke : float or array [m]; rate : float or array [m/s]
+        """
 
     def force_and_dissipation(self, stroke, rate):
-        """Total force [N] and dissipated power [W]."""
+        """Total force [N] and dissipated power [W].
+
+        stroke : float or array [m]; rate : float or array [m/s]
+        """
 
     def spring_force(self, stroke):
-        """Static spring force [N] at ``stroke`` [m]."""
+        """Static spring force [N].
+
+        stroke : float or array [m]
+        """
 
     def conservative_force(self, stroke):
-        """Force derived from :meth:`stored_energy` [N]."""
+        """Force derived from :meth:`stored_energy` [N].
+
+        stroke : float or array [m]
+        """
 
     def stored_energy(self, stroke):
-        """Elastic energy stored from zero stroke [J]."""
+        """Elastic energy stored from zero stroke [J].
+
+        stroke : float or array [m]
+        """
 
     def scalar_force_and_dissipation(self) -> ScalarStrutLaw:
         """A float-only :meth:`force_and_dissipation` for an integrator's right-hand side."""
@@ -248,8 +302,11 @@ class OleoStrut(_EndStops):
     recoil_orifice : Orifice or None  flow ``A_E ṡ`` (compression positive)
     oil_density : float [kg/m^3]
     stroke_max : float [m]          stroke at the bump stop
-    seal_friction, friction_speed, stop_stiffness, stop_damping : keyword-only, see
-                                    ``_EndStops`` (seal friction 0: neglected, as the paper)
+    seal_friction : float [N]       keyword-only: Coulomb seal friction level
+                                    (0: neglected, as the paper)
+    friction_speed : float [m/s]    keyword-only: smoothing speed of the friction
+    stop_stiffness : float [N/m]    keyword-only: stiffness of the top-out and bump stops
+    stop_damping : float [N s/m]    keyword-only: damping of the stops
     """
 
     gas: GasSpring | TwoStageGasSpring
@@ -274,7 +331,13 @@ class OleoStrut(_EndStops):
 
     @classmethod
     def simple(cls, gas, orifice: Orifice, stroke_max: float, **kw) -> "OleoStrut":
-        """Single-area strut: all displaced oil passes one orifice (``A_I = A_p``, no recoil chamber)."""
+        """Single-area strut: all displaced oil passes one orifice (``A_I = A_p``, no recoil chamber).
+
+        Parameters
+        ----------
+        gas : GasSpring or TwoStageGasSpring; orifice : Orifice; stroke_max : float [m]
+        **kw  further :class:`OleoStrut` fields
+        """
         return cls(gas=gas, area_inner=gas.area, main_orifice=orifice,
                    stroke_max=stroke_max, **kw)
 
@@ -285,17 +348,26 @@ class OleoStrut(_EndStops):
 
     def spring_force(self, stroke):
         """Static gas force [N]; beyond ``stroke_max`` the piston is on its stop
-        and the gas is no longer compressed (the stop takes the excess)."""
+        and the gas is no longer compressed (the stop takes the excess).
+
+        stroke : float or array [m]
+        """
         return self.gas.force(xp.minimum(stroke, self.stroke_max))
 
     def spring_energy(self, stroke):
-        """Gas energy [J], with the frozen gas force's work past ``stroke_max``."""
+        """Gas energy [J], with the frozen gas force's work past ``stroke_max``.
+
+        stroke : float or array [m]
+        """
         beyond = xp.maximum(stroke - self.stroke_max, 0.0)
         return (self.gas.energy(xp.minimum(stroke, self.stroke_max))
                 + self.gas.force(self.stroke_max) * beyond)
 
     def forces(self, stroke, rate) -> StrutForces:
-        """Force breakdown at ``stroke`` [m] and ``rate`` [m/s]."""
+        """Force breakdown [N] and gas pressures [Pa].
+
+        stroke : float or array [m]; rate : float or array [m/s]
+        """
         p_low, p_high = self.gas.pressures(xp.minimum(stroke, self.stroke_max))
         dp_i = self.main_orifice.pressure_drop(self.area_inner * rate, stroke, self.oil_density)
         if self.recoil_orifice is None:
@@ -377,8 +449,8 @@ class LinearStrut(_EndStops):
     ----------
     stiffness : float [N/m]; damping : float [N s/m]; stroke_max : float [m]
     preload : float [N]  force at zero stroke
-    seal_friction, friction_speed, stop_stiffness, stop_damping : keyword-only, as
-        :class:`OleoStrut`
+    seal_friction : float [N]; friction_speed : float [m/s]  keyword-only, as :class:`OleoStrut`
+    stop_stiffness : float [N/m]; stop_damping : float [N s/m]  keyword-only, as :class:`OleoStrut`
     """
 
     stiffness: float
@@ -393,15 +465,24 @@ class LinearStrut(_EndStops):
         require_non_negative("preload", self.preload, "N")
 
     def spring_force(self, stroke):
-        """Spring force ``F_0 + k s`` [N]."""
+        """Spring force ``F_0 + k s`` [N].
+
+        stroke : float or array [m]
+        """
         return linear_spring_force(stroke, self.preload, self.stiffness)
 
     def spring_energy(self, stroke):
-        """Spring energy ``F_0 s + ½ k s^2`` [J]."""
+        """Spring energy ``F_0 s + ½ k s^2`` [J].
+
+        stroke : float or array [m]
+        """
         return linear_spring_energy(stroke, self.preload, self.stiffness)
 
     def forces(self, stroke, rate) -> StrutForces:
-        """Force breakdown at ``stroke`` [m] and ``rate`` [m/s] (no gas: pressures are NaN-free zeros)."""
+        """Force breakdown [N] (no gas: the pressures are NaN-free zeros [Pa]).
+
+        stroke : float or array [m]; rate : float or array [m/s]
+        """
         spring = self.spring_force(stroke)
         damping = self.damping * rate
         friction = self._friction(rate)
