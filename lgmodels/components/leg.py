@@ -36,7 +36,20 @@ def leg_forces_kernel(z, theta, vx, q, stroke, omega, k):
     Written on the ``_xp`` helpers and the laws only, so the one function
     serves arrays (:meth:`GearLeg.forces`), floats (:meth:`GearLeg.scalar_forces`,
     the Python right-hand side) and the compiled landing right-hand side
-    (:mod:`lgmodels.sim.integrate`). Arguments as :meth:`GearLeg.forces`.
+    (:mod:`lgmodels.sim.integrate`).
+
+    Parameters
+    ----------
+    z : [m] c.g. height; theta : [rad] pitch; vx : [m/s] forward speed;
+    q : [rad/s] pitch rate; stroke : [m]; omega : [rad/s] wheel speed
+    (floats or equal-shaped arrays)
+    k : sequence of floats, the leg's ``kernel_params()`` in SI: attachment [m], axis [-],
+        length [m], wheel, strut and tyre parameters (:meth:`GearLeg.kernel_params`)
+
+    Returns
+    -------
+    tuple
+        The fields of :class:`LegForces`, in order.
     """
     ax, az, dbx, dbz, length, radius = k[0], k[1], k[2], k[3], k[4], k[5]
     c, s = xp.cos(theta), xp.sin(theta)

@@ -12,20 +12,41 @@ __all__ = ["Tyre", "tyre_force_scalar", "tyre_energy_scalar", "tyre_energy_at"]
 
 
 def tyre_force_scalar(deflection, count, rated_load, rated_deflection, exponent):
-    """Force [N] of ``count`` tyres at ``deflection`` [m] (``rated_load`` [N],
-    ``rated_deflection`` [m], ``exponent`` [-]): :meth:`Tyre.force` as plain float code
-    that the Python and the compiled right-hand sides share."""
+    """Force [N] of ``count`` tyres at ``deflection``.
+
+    :meth:`Tyre.force` as plain float code that the Python and the compiled
+    right-hand sides share; the arguments after ``deflection`` are
+    :meth:`Tyre.kernel_params`.
+
+    Parameters
+    ----------
+    deflection : float [m]; count : float [-] number of tyres
+    rated_load : float [N] of one tyre; rated_deflection : float [m]; exponent : float [-]
+    """
     return count * power_law_tyre_force(deflection, rated_load, rated_deflection, exponent)
 
 
 def tyre_energy_scalar(deflection, count, rated_load, rated_deflection, exponent):
-    """Elastic energy [J] of :func:`tyre_force_scalar` (arguments the same)."""
+    """Elastic energy [J] of :func:`tyre_force_scalar`.
+
+    Parameters
+    ----------
+    deflection : float [m]; count : float [-] number of tyres
+    rated_load : float [N] of one tyre; rated_deflection : float [m]; exponent : float [-]
+    """
     return count * power_law_tyre_energy(deflection, rated_load, rated_deflection, exponent)
 
 
 def tyre_energy_at(force, deflection, exponent):
-    """:func:`tyre_energy_scalar` from the total force [N] of :func:`tyre_force_scalar`
-    at ``deflection`` [m] (``exponent`` [-]): the same law without a second power."""
+    """:func:`tyre_energy_scalar` from the force of :func:`tyre_force_scalar`.
+
+    The same law without a second power.
+
+    Parameters
+    ----------
+    force : float or array [N] total force of the tyres at ``deflection``
+    deflection : float or array [m]; exponent : float [-]
+    """
     return power_law_tyre_energy_at(force, deflection, exponent)
 
 
@@ -63,17 +84,29 @@ class Tyre:
 
     @classmethod
     def linear(cls, stiffness: float, count: int = 1, **kw) -> "Tyre":
-        """Linear tyre of ``stiffness`` [N/m] each."""
+        """Linear tyre of ``stiffness`` each.
+
+        Parameters
+        ----------
+        stiffness : float [N/m] of one tyre; count : int [-] number of tyres
+        **kw  further :class:`Tyre` fields (``max_deflection``)
+        """
         require_positive("stiffness", stiffness, "N/m")
         return cls(rated_load=stiffness, rated_deflection=1.0, exponent=1.0, count=count, **kw)
 
     def force(self, deflection):
-        """Total vertical force [N] at ``deflection`` [m] (zero in the air)."""
+        """Total vertical force [N] (zero in the air).
+
+        deflection : float or array [m]
+        """
         return self.count * power_law_tyre_force(deflection, self.rated_load,
                                                  self.rated_deflection, self.exponent)
 
     def energy(self, deflection):
-        """Elastic energy [J] stored at ``deflection`` [m]."""
+        """Elastic energy [J] stored at ``deflection``.
+
+        deflection : float or array [m]
+        """
         return self.count * power_law_tyre_energy(deflection, self.rated_load,
                                                   self.rated_deflection, self.exponent)
 

@@ -46,11 +46,17 @@ class Wheel:
         require_positive("stiffness", self.stiffness, "-")
 
     def slip(self, ground_speed, omega):
-        """Slip ratio [-] at wheel-centre ``ground_speed`` [m/s] and wheel speed ``omega`` [rad/s]."""
+        """Slip ratio [-] at a wheel-centre ground speed and a wheel speed.
+
+        ground_speed : float or array [m/s]; omega : float or array [rad/s]
+        """
         return slip_ratio(ground_speed, omega, self.radius)
 
     def friction(self, slip):
-        """Friction coefficient [-] at ``slip`` [-] (floats or arrays)."""
+        """Friction coefficient [-] at a slip ratio.
+
+        slip : float or array [-]
+        """
         return magic_formula_friction(slip, self.mu_peak, self.shape, self.stiffness)
 
 
@@ -72,5 +78,8 @@ class SpinUp(Wheel):
         require_positive("forward_speed", self.forward_speed, "m/s")
 
     def mu(self, omega):
-        """Friction coefficient [-] at wheel speed ``omega`` [rad/s]."""
+        """Friction coefficient [-] at a wheel speed.
+
+        omega : float or array [rad/s]
+        """
         return self.friction(self.slip(self.forward_speed, omega))
