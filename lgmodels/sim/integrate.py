@@ -69,14 +69,20 @@ def available() -> bool:
 
 
 def jitable(fn):
-    """Make the plain float function ``fn`` callable from compiled code; returns ``fn``."""
+    """Make a plain float function callable from compiled code; returns it unchanged.
+
+    fn : callable  a plain Python function of floats
+    """
     if AVAILABLE:
         register_jitable(fn)
     return fn
 
 
 def njit(fn):
-    """``numba.njit(cache=True)`` (or ``fn`` itself without numba)."""
+    """``numba.njit(cache=True)`` (or ``fn`` itself without numba).
+
+    fn : callable  the function to compile
+    """
     return numba.njit(cache=True)(fn) if AVAILABLE else fn
 
 
@@ -223,12 +229,14 @@ def dopri5(rhs, y0, t_out, p, q, rtol, atol, max_step, max_steps):
 
     Parameters
     ----------
-    rhs : compiled ``rhs(t, y, p, q, dy)`` writing ``dy/dt`` into ``dy``
-    y0 : array [SI]          state at ``t_out[0]``
+    rhs : callable, compiled ``rhs(t [s], y, p, q, dy)`` writing ``dy/dt`` into ``dy``
+    y0 : array [``rhs``]     state at ``t_out[0]``, each component in the SI unit of the
+                             state ``rhs`` integrates
     t_out : array [s]        increasing output times
-    p, q : arrays            parameters passed through to ``rhs``
-    rtol : float [-]; atol : array [SI]  tolerances (scipy's error norm)
-    max_step : float [s]     largest step; max_steps : int  step budget
+    p, q : array [``rhs``]   parameters passed through to ``rhs``, in the SI units it reads
+    rtol : float [-]; atol : array [``y0``]  tolerances (scipy's error norm), in the unit of
+                             each component of ``y0``
+    max_step : float [s]     largest step; max_steps : int [-]  step budget
 
     Returns
     -------
@@ -354,7 +362,22 @@ def dopri5(rhs, y0, t_out, p, q, rtol, atol, max_step, max_steps):
 
 
 def dense_states(t_steps, y_steps, q_steps, times):
-    """States at ``times`` [s] from the steps' interpolants (:func:`dopri5`'s output)."""
+    """States at ``times`` from the steps' interpolants (:func:`dopri5`'s output).
+
+    Parameters
+    ----------
+    t_steps : array [s]            ``(m + 1,)`` boundaries of the accepted steps
+    y_steps : array [``y0``]       ``(m, n)`` state at the start of each step, in the units
+                                   of :func:`dopri5`'s ``y0``
+    q_steps : array [``y0``]       ``(m, n, 4)`` interpolant coefficients of each step, in
+                                   the unit of ``y0`` per second (sums of the stages' ``dy/dt``)
+    times : array [s]              where to evaluate (within ``[t_steps[0], t_steps[-1]]``:
+                                   outside, the first or last step's polynomial extrapolates)
+
+    Returns
+    -------
+    array ``(len(times), n)`` [``y0``]
+    """
     m = y_steps.shape[0]
     n = y_steps.shape[1]
     out = np.empty((times.size, n))
