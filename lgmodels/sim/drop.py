@@ -80,17 +80,43 @@ def drop_rhs(t, y, p, q, dy):
 
     Parameters
     ----------
-    t : float [s]; y : sequence of 8 floats [SI]; p : :meth:`DropTest.kernel_params`;
-    q : the strut's ``kernel_params()``; dy : mutable sequence of 8 floats (written)
+    t : float [s]
+    y : sequence of 8 floats, the state: z1 [m], v1 [m/s], z2 [m],
+        v2 [m/s], strut energy dissipated [J], lift work [J], wheel speed [rad/s],
+        slip energy [J]
+    p : sequence of 21 floats in SI, masses [kg], gravity [m/s^2], lift weight [N],
+        touchdown stroke [m], the lift's, the spin-up's and the tyre's parameters
+        (:meth:`DropTest.kernel_params`)
+    q : sequence of floats, the strut's ``kernel_params()`` in SI: kind [-],
+        stroke_max [m], ... (:func:`~lgmodels.components.strut.strut_forces_scalar`)
+    dy : mutable sequence of 8 floats, written: ``dy/dt`` of ``y``, v1 [m/s],
+        a1 [m/s^2], v2 [m/s], a2 [m/s^2], strut dissipated power [W], lift power [W],
+        wheel acceleration [rad/s^2], slip power [W]
     """
     f_strut, p_diss, _, _, _, _ = strut_forces_scalar(p[_S0] + y[2] - y[0], y[3] - y[1], q)
     drop_motion(t, y, p, f_strut, p_diss, dy)
 
 
 def drop_motion(t, y, p, f_strut, p_diss, dy):
-    """The equations of motion given the strut force [N] and its dissipated power [W]
-    (the rest as :func:`drop_rhs`; a strut without kernel parameters computes them
-    with its own float law)."""
+    """The equations of motion given the strut force and its dissipated power.
+
+    :func:`drop_rhs` after the strut (a strut without kernel parameters
+    computes its force with its own float law and calls this directly).
+
+    Parameters
+    ----------
+    t : float [s]
+    y : sequence of 8 floats, the state: z1 [m], v1 [m/s], z2 [m],
+        v2 [m/s], strut energy dissipated [J], lift work [J], wheel speed [rad/s],
+        slip energy [J]
+    p : sequence of 21 floats in SI, masses [kg], gravity [m/s^2], lift weight [N],
+        touchdown stroke [m], the lift's, the spin-up's and the tyre's parameters
+        (:meth:`DropTest.kernel_params`)
+    f_strut : float [N]  strut force, positive resisting compression
+    p_diss : float [W]   power the strut dissipates
+    dy : mutable sequence of 8 floats, written: ``dy/dt`` of ``y``, v1 [m/s], a1 [m/s^2],
+        ... (as :func:`drop_rhs`)
+    """
     v1, z2, v2, omega = y[1], y[2], y[3], y[6]
     f_tyre = _tyre_force(-z2, p)
     lift = _lift(t, p)
@@ -111,9 +137,26 @@ def drop_motion(t, y, p, f_strut, p_diss, dy):
 
 
 def drop_series(t, y, p, q, out):
-    """The recorded quantities (:data:`SERIES`) of one state into ``out`` [SI]:
-    strut force breakdown and pressures, tyre force, lift, spin-up drag, and the
-    strut (from zero stroke) and tyre elastic energies."""
+    """The recorded quantities (:data:`SERIES`) of one state into ``out``.
+
+    Strut force breakdown and pressures, tyre force, lift, spin-up drag, and the
+    strut (from zero stroke) and tyre elastic energies.
+
+    Parameters
+    ----------
+    t : float [s]
+    y : sequence of 8 floats, the state: z1 [m], v1 [m/s], z2 [m],
+        v2 [m/s], strut energy dissipated [J], lift work [J], wheel speed [rad/s],
+        slip energy [J]
+    p : sequence of 21 floats in SI, masses [kg], gravity [m/s^2], lift weight [N],
+        touchdown stroke [m], the lift's, the spin-up's and the tyre's parameters
+        (:meth:`DropTest.kernel_params`)
+    q : sequence of floats, the strut's ``kernel_params()`` in SI: kind [-],
+        stroke_max [m], ... (:func:`~lgmodels.components.strut.strut_forces_scalar`)
+    out : mutable sequence of 10 floats, written (:data:`SERIES`): strut force [N],
+        gas force [N], damping force [N], p_low [Pa], p_high [Pa], tyre force [N],
+        lift [N], spin-up drag [N], strut energy [J], tyre energy [J]
+    """
     z1, z2, omega = y[0], y[2], y[6]
     s = p[_S0] + z2 - z1
     total, _, spring, damping, p_low, p_high = strut_forces_scalar(s, y[3] - y[1], q)
@@ -302,9 +345,15 @@ class DropTest:
         return rhs
 
     def kernel_params(self, s0: float) -> tuple:
-        """The parameter vector of :func:`drop_rhs` (floats, SI) for touchdown stroke
-        ``s0`` [m]: masses, gravity, lift weight, ``s0``, the lift's and the spin-up's
-        parameters (flag first) and the tyre's."""
+        """The parameter vector of :func:`drop_rhs` (floats, SI).
+
+        Masses [kg], gravity [m/s^2], lift weight [N], ``s0`` [m], the lift's and the
+        spin-up's parameters (flag first) and the tyre's.
+
+        Parameters
+        ----------
+        s0 : float [m]  stroke at touchdown (:meth:`initial_stroke`)
+        """
         su = self.spin_up
         spin = (0.0,) * 7 if su is None else \
             (1.0, su.mu_peak, su.shape, su.stiffness, su.radius, su.inertia, su.forward_speed)
@@ -321,7 +370,9 @@ class DropTest:
 
         Parameters
         ----------
-        y0 : sequence of 8 floats [SI]; t_eval : array [s]; s0 : float [m] stroke at touchdown
+        y0 : sequence of 8 floats, the state at ``t_eval[0]``: z1 [m], v1 [m/s], z2 [m],
+            v2 [m/s], energies [J], wheel speed [rad/s] (rows as :meth:`rhs_function`)
+        t_eval : array [s]; s0 : float [m] stroke at touchdown
         """
         rhs = self.rhs_function(s0)
         atol = self._atol()
@@ -360,12 +411,21 @@ class DropTest:
         return DropResult.from_states(self, t, self.integrate(y0, t, s0), s0)
 
     def run_many(self, sink_speeds) -> list["DropResult"]:
-        """The same gear dropped at each of ``sink_speeds`` [m/s]."""
+        """The same gear dropped at each of ``sink_speeds``.
+
+        sink_speeds : sequence of float [m/s]
+        """
         return [dataclasses.replace(self, sink_speed=float(v)).run() for v in sink_speeds]
 
     def sweep_sink_speed(self, sink_speeds):
-        """Touchdown reports (one row per sink speed [m/s]) as a DataFrame; the
-        time series are not kept, so a long sweep stays small in memory."""
+        """Touchdown reports (one row per sink speed) as a DataFrame.
+
+        The time series are not kept, so a long sweep stays small in memory.
+
+        Parameters
+        ----------
+        sink_speeds : sequence of float [m/s]
+        """
         import pandas as pd
 
         return pd.DataFrame([dataclasses.replace(self, sink_speed=float(v)).run()
@@ -442,6 +502,28 @@ class DropResult:
     ``audit``; the wheel's spin-up is horizontal and balances separately
     (friction work at the contact = wheel kinetic energy + ``slip_energy``).
     Peaks are refined between samples (:func:`~lgmodels.sim.result.peak_of`).
+
+    Attributes
+    ----------
+    test : DropTest                the test that was run
+    time : array [s]               output samples
+    z_sprung, z_unsprung : array [m]     heights of the masses from their touchdown positions
+    v_sprung, v_unsprung : array [m/s]   their vertical speeds (up positive)
+    stroke : array [m]             strut stroke (compression positive)
+    stroke_rate : array [m/s]
+    strut_force, gas_force, damping_force : array [N]  total strut force and its parts
+    tyre_force : array [N]         vertical ground force
+    tyre_deflection : array [m]
+    p_low, p_high : array [Pa]     gas pressures (zero for a strut without gas)
+    lift : array [N]               lift on the sprung mass
+    acc_sprung, acc_unsprung : array [m/s^2]
+    drag : array [N]               spin-up drag (zero without a spin-up)
+    wheel_speed : array [rad/s]
+    slip_energy : array [J]        energy dissipated by tyre slip during spin-up
+    audit : EnergyAudit            vertical energy balance
+    states : array ``(8, samples)``, the state rows: z1 [m], v1 [m/s], z2 [m], v2 [m/s],
+        energies [J], wheel speed [rad/s] (as :meth:`DropTest.rhs_function`)
+    solution : _Solution or None   the compiled run's dense output (None for LSODA)
     """
 
     test: DropTest
@@ -475,8 +557,15 @@ class DropResult:
     # -- record -----------------------------------------------------------------------
     @classmethod
     def from_states(cls, test: DropTest, t, y, s0: float) -> "DropResult":
-        """The result of the state history ``y`` (rows as :meth:`DropTest.rhs_function`)
-        at times ``t`` [s], stroke at touchdown ``s0`` [m]; every series vectorised."""
+        """The result of a state history; every series vectorised.
+
+        Parameters
+        ----------
+        test : DropTest; t : array [s] sample times
+        y : array ``(8, len(t))``, the state rows: z1 [m], v1 [m/s], z2 [m], v2 [m/s],
+            energies [J], wheel speed [rad/s] (as :meth:`DropTest.rhs_function`)
+        s0 : float [m]  stroke at touchdown
+        """
         z1, v1, z2, v2, e_diss, w_lift, omega, e_slip = y
         s = s0 + z2 - z1
         rate = v2 - v1
@@ -503,7 +592,13 @@ class DropResult:
     @classmethod
     def from_solution(cls, test: DropTest, t, sol: _Solution) -> "DropResult":
         """The result of a compiled run: samples and series from the compiled
-        :func:`drop_series` (the same float laws), vectorised arithmetic only."""
+        :func:`drop_series` (the same float laws), vectorised arithmetic only.
+
+        Parameters
+        ----------
+        test : DropTest; t : array [s] sample times
+        sol : _Solution  the compiled run (:meth:`_Solution.solve`)
+        """
         y, ser = sol.y, sol.series
         z1, v1, z2, v2, e_diss, w_lift, omega, e_slip = y.T
         s0 = sol.s0
@@ -680,7 +775,13 @@ class DropResult:
         })
 
     def plot(self, axes=None, label: str | None = None):
-        """Stroke, forces, pressures and load-stroke curve; returns the figure."""
+        """Stroke, forces, pressures and load-stroke curve; returns the figure.
+
+        Parameters
+        ----------
+        axes : Axes, an array of 4 matplotlib axes, optional (to overlay several runs)
+        label : str, optional  legend label of this run
+        """
         from lgmodels.plotting import plot_drop
 
         return plot_drop(self, axes=axes, label=label)
