@@ -48,17 +48,17 @@ from lgmodels import units
 # exports (laws.crush and laws.strut both define an ``end_stop_force``). THE LEAD EMPTIES
 # THIS SET once those branches are merged and fixed.
 PENDING = {
-    "lgmodels.components", "lgmodels.components.leg", "lgmodels.sim.integrate",
-    "lgmodels.components.crash_gear", "lgmodels.components.gas_spring",
-    "lgmodels.components.lift", "lgmodels.components.orifice", "lgmodels.components.soil",
-    "lgmodels.components.strut", "lgmodels.components.trailing_arm", "lgmodels.components.tube",
-    "lgmodels.components.tube_chain", "lgmodels.components.tyre", "lgmodels.components.wheel",
-    "lgmodels.laws.beam", "lgmodels.laws.crush", "lgmodels.laws.gas", "lgmodels.laws.hydraulics",
-    "lgmodels.laws.strut", "lgmodels.laws.tyre",
+    "lgmodels.components.crash_gear", "lgmodels.components.soil",
+    "lgmodels.components.trailing_arm", "lgmodels.components.tube",
+    "lgmodels.components.tube_chain",
+    "lgmodels.laws.beam", "lgmodels.laws.crush",
+    # laws.strut documents every parameter and has a complete __all__; it stays here only
+    # because lgmodels.laws withholds its ``end_stop_force`` (laws.crush defines another)
+    "lgmodels.laws.strut",
     "lgmodels.papers", "lgmodels.papers.p000_acap", "lgmodels.papers.p001_skid",
     "lgmodels.papers.p002_transport", "lgmodels.papers.p003_uav", "lgmodels.papers.p004_parsifal",
-    "lgmodels.sim", "lgmodels.sim.crash", "lgmodels.sim.drop", "lgmodels.sim.landing",
-    "lgmodels.sim.result", "lgmodels.sim.skid", "lgmodels.sim.trailing_arm",
+    "lgmodels.sim.crash", "lgmodels.sim.landing", "lgmodels.sim.skid",
+    "lgmodels.sim.trailing_arm",
 }
 
 #: packages that re-export everything their public submodules export

@@ -5,30 +5,53 @@ One module per model: ``drop`` (a gear's drop test or vertical landing),
 fuselage on gear springs), ``trailing_arm`` and ``skid`` (pymunk linkages,
 through ``_pymunk``, the only module importing pymunk), ``cantilever`` (the
 hinge-chain check); the result protocol
-and shared peak/event code are in ``result``.
+and shared peak/event code are in ``result``; the compiled Dormand-Prince
+integrator is ``integrate``.
+
+The names of ``integrate`` are exported lazily (resolved on first access):
+importing it imports numba (a few tenths of a second, and a ``gc.freeze``),
+which ``import lgmodels.sim`` does not do; the simulations import it only when
+they take the compiled path.
 """
+
+import importlib
 
 from lgmodels.components.lift import Lift
 from lgmodels.components.wheel import SpinUp
 from lgmodels.sim.cantilever import cantilever, cantilever_reference
-from lgmodels.sim.crash import CrashResult, RigidCrash
-from lgmodels.sim.drop import DropResult, DropTest
+from lgmodels.sim.crash import STATE_COLUMNS, CrashResult, RigidCrash
+from lgmodels.sim.drop import DropResult, DropTest, drop_motion, drop_rhs, drop_series
 from lgmodels.sim.landing import LandingResult, LegSeries, PlanarLanding
 from lgmodels.sim.skid import SkidGear, SkidResult
 from lgmodels.sim.trailing_arm import LinkageResult, TrailingArmGear
 from lgmodels.sim.result import (EnergyAudit, Event, Peak, SimulationResult, TouchdownReport,
-                                 first_crossing, peak_of)
+                                 first_crossing, peak_of, refined_peak)
+
+#: names of :mod:`lgmodels.sim.integrate` exported here on first access (see above)
+_LAZY_INTEGRATE = ("AVAILABLE", "available", "jitable", "njit", "dopri5", "dense_states",
+                   "STATUS_OK", "STATUS_MAX_STEPS", "STATUS_STEP_TOO_SMALL", "STATUS_NOT_FINITE")
 
 __all__ = [
     # drop test
-    "DropTest", "DropResult", "TouchdownReport", "Lift", "SpinUp",
+    "DropTest", "DropResult", "TouchdownReport", "Lift", "SpinUp", "drop_rhs", "drop_motion",
+    "drop_series",
     # planar landing
     "PlanarLanding", "LandingResult", "LegSeries",
     # rigid crash
-    "RigidCrash", "CrashResult",
+    "RigidCrash", "CrashResult", "STATE_COLUMNS",
     # pymunk linkages
     "TrailingArmGear", "LinkageResult", "SkidGear", "SkidResult", "cantilever",
     "cantilever_reference",
     # shared result pieces
     "SimulationResult", "EnergyAudit", "Event", "Peak", "peak_of", "first_crossing",
+    "refined_peak",
+    # the compiled integrator (lazy)
+    *_LAZY_INTEGRATE,
 ]
+
+
+def __getattr__(name):
+    # not cached: a test that monkeypatches ``integrate.AVAILABLE`` is seen here too
+    if name in _LAZY_INTEGRATE:
+        return getattr(importlib.import_module("lgmodels.sim.integrate"), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
