@@ -8,7 +8,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 __all__ = ["tube_section", "plastic_moment", "ramberg_osgood_strain", "ramberg_osgood_stress",
-           "moment_curvature", "bilinear_fit", "hinge_return_map"]
+           "ramberg_osgood_stresses", "moment_curvature", "bilinear_fit", "hinge_return_map"]
 
 
 def tube_section(outer_diameter, inner_diameter):
@@ -42,6 +42,39 @@ def ramberg_osgood_stress(strain, modulus, sigma_02, exponent, ultimate):
                       0.0, ultimate, xtol=1e-3)
 
 
+def ramberg_osgood_stresses(strain, modulus, sigma_02, exponent, ultimate):
+    """:func:`ramberg_osgood_stress` on an array of strains at once [Pa].
+
+    The same root of :func:`ramberg_osgood_strain` (capped at the ultimate
+    stress), found by Newton's method from ``σ = E |ε|``: the strain is convex
+    and increasing in the stress for ``σ > 0``, so the iterates fall
+    monotonically onto the root from above and never leave ``[0, σu]``.
+
+    Parameters
+    ----------
+    strain : array [-]; modulus : float [Pa]; sigma_02 : float [Pa]; exponent : float [-]
+    ultimate : float [Pa]
+
+    Returns
+    -------
+    array [Pa]  same shape as ``strain``
+    """
+    strain = np.asarray(strain, dtype=float)
+    e = np.abs(strain)
+    capped = ramberg_osgood_strain(ultimate, modulus, sigma_02, exponent) <= e
+    sig = np.minimum(modulus * e, ultimate)
+    for _ in range(60):
+        ratio = (sig / sigma_02) ** exponent
+        gap = sig / modulus + 0.002 * ratio - e
+        slope = 1.0 / modulus + 0.002 * exponent * ratio / np.maximum(sig, 1e-300)
+        step = gap / slope
+        sig = sig - step
+        if np.all(np.abs(step) <= 1e-9 * sigma_02):
+            break
+    sig = np.where(capped, ultimate, np.maximum(sig, 0.0))
+    return np.copysign(sig, strain) * (strain != 0.0)
+
+
 def moment_curvature(curvature, outer_diameter, inner_diameter, modulus, sigma_02, exponent,
                      ultimate, rings: int = 24, points: int = 48):
     """Bending moment [N m] of a tube at ``curvature`` [1/m] by integrating the stress-strain curve.
@@ -50,19 +83,21 @@ def moment_curvature(curvature, outer_diameter, inner_diameter, modulus, sigma_0
     curve is integrated over the annulus (``rings`` radial x ``points``
     circumferential Gauss-Legendre / midpoint cells). This is the moment that
     Cozzone's method approximates from the same curve (paper 001, ref. 8).
+    ``curvature`` may be an array: one moment per curvature (every cell of
+    every curvature is solved in one vectorised call).
     """
     ro, ri = outer_diameter / 2, inner_diameter / 2
     r_nodes, r_w = np.polynomial.legendre.leggauss(rings)
     r = 0.5 * (ro - ri) * r_nodes + 0.5 * (ro + ri)
     wr = 0.5 * (ro - ri) * r_w
     phi = (np.arange(points) + 0.5) * 2 * math.pi / points
-    m = 0.0
-    for rk, wk in zip(r, wr):
-        y = rk * np.sin(phi)
-        sig = np.array([ramberg_osgood_stress(curvature * yy, modulus, sigma_02, exponent,
-                                              ultimate) for yy in y])
-        m += float(np.sum(sig * y)) * rk * wk * (2 * math.pi / points)
-    return m
+    y = r[:, None] * np.sin(phi)[None, :]                     # (rings, points)
+    kap = np.atleast_1d(np.asarray(curvature, dtype=float))
+    sig = ramberg_osgood_stresses(kap[:, None, None] * y[None], modulus, sigma_02, exponent,
+                                  ultimate)
+    # ring by ring, as the cell weights r_k w_k (2 pi / points) say
+    m = np.sum(np.sum(sig * y[None], axis=2) * (r * wr)[None, :], axis=1) * (2 * math.pi / points)
+    return float(m[0]) if np.ndim(curvature) == 0 else m
 
 
 def bilinear_fit(outer_diameter, inner_diameter, modulus, sigma_02, exponent, ultimate,
@@ -87,8 +122,8 @@ def bilinear_fit(outer_diameter, inner_diameter, modulus, sigma_02, exponent, ul
     m_y = moment_curvature(kappa_y, outer_diameter, inner_diameter, modulus, sigma_02,
                            exponent, ultimate)
     kappas = np.linspace(kappa_y, strain_range / c, 12)[1:]
-    moms = np.array([moment_curvature(k, outer_diameter, inner_diameter, modulus, sigma_02,
-                                      exponent, ultimate) for k in kappas])
+    moms = moment_curvature(kappas, outer_diameter, inner_diameter, modulus, sigma_02,
+                            exponent, ultimate)
     dk = kappas - kappa_y
     slope = float(np.sum(dk * (moms - m_y)) / np.sum(dk * dk))
     return {"EI": ei, "yield_moment": m_y, "yield_curvature": kappa_y,

@@ -1,36 +1,94 @@
 """Paper 001: helicopter skid landing gear with elasto-plastic cross tubes, in various soils.
 
-Front view of the gear (:class:`lgmodels.sim.skid.SkidGear`): two cross
-tubes as chains of rigid segments with bilinear elasto-plastic hinges, two
-skids on the soil with Coulomb friction, two viscous dampers on the rear tube,
-the fuselage rigid. The paper gives the material (7075-T6), not the tube
-sizes, the helicopter weight or the gear geometry: those are
-:class:`Assumptions`; the wall thickness is calibrated on Table 2's 0.40 case.
+*Multi-body simulation of a helicopter landing with skid landing gear in various
+attitude and soil conditions.* Front view of the gear
+(:class:`lgmodels.sim.skid.SkidGear`): two cross tubes as chains of rigid
+segments with bilinear elasto-plastic hinges, two skids on the soil with
+Coulomb friction, two viscous dampers on the rear tube, the fuselage rigid. The
+paper gives the material (7075-T6), not the tube sizes, the helicopter weight
+or the gear geometry: those are :class:`Assumptions`, each with a plausible
+range (``RANGES``) fixed from physics and the paper's text before any
+sensitivity run; the wall thickness is calibrated on Table 2's friction-0.40
+c.g. travel inside every call of :func:`build_record`.
+
+The study's runs (:func:`study_runs`) are memoised in memory, per process,
+keyed by every assumption that enters the run (the probe locations and the
+condition-C attitude only post-process or enter one run): a sensitivity
+scenario that moves only a probe location re-uses the nominal drops instead of
+repeating them. Nothing is written to disk; ``study_runs.cache_info()`` shows it.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
 from lgmodels import units as u
 from lgmodels.components.tube import Material, Tube
 from lgmodels.components.tube_chain import TubeChain
-from lgmodels.laws.energy import equivalent_drop_mass, free_drop_height
-from lgmodels.papers.assumptions import AssumptionSet
+from lgmodels.laws.beam import ramberg_osgood_stress
+from lgmodels.laws.energy import equivalent_drop_mass, free_drop_height, sink_speed_from_height
+from lgmodels.papers.assumptions import AssumptionSet, Range
 from lgmodels.papers.quoted import QuotedValues
-from lgmodels.sim.skid import SkidGear
+from lgmodels.record import Criterion, ReproductionRecord
+from lgmodels.sim.skid import SkidGear, SkidResult
+
+__all__ = ["SEED", "CRITERIA", "NUMERICS", "Assumptions", "StudyRuns", "quoted", "tube_nodes",
+           "gear", "calibrate", "study_runs", "build_record", "static_curve", "probe_moment",
+           "load_factor", "compression_phase"]
 
 SEED = "001"
+
+#: the study's numerics (DESIGN.md: each row's duration and step stated). dt = 4e-5 s with
+#: the segments' rotary inertia scaled 400x keeps dt * omega of the stiffest hinge at the
+#: 0.04 of SkidGear's defaults (2e-5 s, 100x) for half the steps; measured at the nominal
+#: assumptions it moves c.g. travel by -0.5 % and the Table 2 moments by at most -1.3 %
+#: (location D), well inside every tolerance below. dt scales with segment^2 (the hinge
+#: frequency goes as 1/segment^2). Level drops run to 0.06 s after the onset of rebound
+#: (at the nominal the moments peak up to 0.025 s after it, in one Latin-hypercube corner
+#: 0.04 s after; :func:`probe_moment` raises if a peak sits at the end of the window, so a
+#: window too short fails its scenario visibly); condition C and the light-weight drop need
+#: only the compression phase ("up to the rebound phase") and stop at its end.
+NUMERICS = {"dt_at_155mm": 4e-5, "inertia_scale": 400.0, "level_tail": 0.06,
+            "max_duration": 0.4, "light_weight": 0.7}
+
+#: tolerances, fixed before any comparison; each reason says where it comes from
+CRITERIA = {
+    "arith": Criterion(0.01, "arithmetic on the paper's own values: 1 %"),
+    "closure": Criterion(0.01, "the calibration target: the wall scale is fitted to 0.2 %, "
+                               "judged within 1 %"),
+    "cg": Criterion(0.0112, "not looser than the paper's own model-test gap on the maximum "
+                            "c.g. displacement (Table 1: +1.12 %)"),
+    "moment": Criterion(0.10, "the paper reports no model-test gap for moments; 10 %, twice "
+                              "its largest stated gap (5 %, cond. C peak deceleration)"),
+    "points": Criterion(5.0, "'about 20 %': a number rounded to the nearest 10 points, so "
+                             "within 5 points", absolute=True),
+    "ratio": Criterion(0.25, "'up to 100 % higher': a ratio of about 2, one significant "
+                             "figure: within 25 %"),
+    "order": Criterion(10**0.5 - 1.0, "'one order of magnitude lesser': at most 10^-0.5 of "
+                                      "the loaded clamp (nearer 0.1 than 1 on a log scale)",
+                       check="at most"),
+    "flat": Criterion(2.0, "'does not show a remarkable increase' while the rear tube's "
+                           "+4.3 % (Table 2, loc. D) is 'evident': the study reads 'not "
+                           "remarkable' as under half that, 2 points above the paper's own "
+                           "Table 2 change", check="at most", absolute=True),
+    "at_least": Criterion(0.0, "the direction the paper states: at least the threshold",
+                          check="at least"),
+    "at_most": Criterion(0.0, "the direction the paper states: at most the threshold",
+                         check="at most"),
+    "penetration": Criterion(0.25, "'a maximum penetration of 2 mm' after 'a rough "
+                                   "estimation': one significant figure, within 25 %"),
+    "input": Criterion(0.10, "a model input the paper states: within 10 %"),
+}
 
 
 @dataclass(frozen=True)
 class Assumptions(AssumptionSet):
-    """Inputs paper 001 does not give, each with its reason (``REASONS``). Lengths [m]."""
+    """Inputs paper 001 does not give, each with its reason and range. SI units (lengths [m])."""
 
     design_mass: float = 2850.0
     half_track: float = 1.10
@@ -49,27 +107,92 @@ class Assumptions(AssumptionSet):
     soil_damping: float = 2e4
     roll_gyration: float = 0.9
     cg_height: float = 1.2
+    friction_reduction: float = 1.0
+    probe_a: float = 0.0
+    probe_b: float = 0.5
+    probe_c: float = 0.62
+    probe_d: float = 0.0
+    roll_c: float = 5.0 * u.deg
+    lateral_c: float = 0.25
 
     REASONS = {
-        "design_mass": "maximum design mass of a 3 t class helicopter (A109 class, Agusta tests)",
+        "design_mass": "maximum design mass [kg] of a 3 t class helicopter (A109 class, Agusta tests)",
         "half_track": "skid half-track",
         "top_height": "height of the tubes' straight central part above the ground",
         "top_half_width": "half-width of the straight central part",
         "clamp_half_width": "forward-tube clamps at +-0.40 m",
-        "segment": "segment length, near the paper's 115 mm",
+        "segment": "segment length: coarser than the paper's 115 mm (cost ~ 1/segment^3)",
         "forward_od": "forward tube outer diameter",
         "rear_od": "rear tube outer diameter (the more massive member)",
-        "wall_scale": "scale on both walls: calibrated on Table 2's 0.40 c.g. displacement",
+        "wall_scale": "scale on both walls [-]: calibrated on Table 2's 0.40 c.g. displacement "
+                      "inside every scenario (no range: a fitted parameter)",
         "forward_wall": "forward tube wall before the scale",
         "rear_wall": "rear tube wall before the scale",
-        "skid_mass": "each skid",
+        "skid_mass": "each skid [kg]",
         "damper_c": "each rear-tube damper [N s/m]",
         "soil_stiffness": "soil contact [N/m]: about 2 mm penetration at the peak reaction",
         "soil_damping": "soil contact damping [N s/m]",
         "roll_gyration": "fuselage roll radius of gyration",
         "cg_height": "c.g. above the ground at touchdown",
+        "friction_reduction": "simulated friction over Table 2's column label [-]: 1 reads the "
+                              "labels as the simulated coefficients",
+        "probe_a": "location A: |x| on the forward tube's straight part (the centre)",
+        "probe_b": "location B: position along the forward tube's leg, corner 0 to skid 1 [-]",
+        "probe_c": "location C: |x| on the rear tube (the corner)",
+        "probe_d": "location D: |x| on the rear tube (the centre)",
+        "roll_c": "cond. C roll at touchdown [rad] (left side down: the pinned clamp's side)",
+        "lateral_c": "cond. C lateral speed over the sink speed [-]",
     }
 
+    RANGES = {
+        "design_mass": Range(2450.0, 3000.0, "A109 family maximum masses: 2450 kg (A109A) "
+                             "to 3000 kg (A109E Power)", unit="kg"),
+        "half_track": Range(1.0, 1.2, "skid track 2.0-2.4 m for a 3 t light twin (no "
+                            "dimension in the paper)", unit="m"),
+        "top_height": Range(0.45, 0.65, "cross-tube height above the skids +-0.1 m (not in "
+                            "the paper)", unit="m"),
+        "top_half_width": Range(0.50, 0.75, "the straight part spans the fuselage underside, "
+                                "1.0-1.5 m wide", unit="m"),
+        "clamp_half_width": Range(0.30, 0.48, "clamps on the straight part, inboard of its "
+                                  "ends (below the lowest top_half_width)", unit="m"),
+        "segment": Range(0.115, 0.155, "the paper's 'about 115 mm' beam length (Sec. 2) to "
+                         "the nominal", unit="m"),
+        "forward_od": Range(0.060, 0.070, "+-5 mm: 7075 cross tubes of 2.5-3 in for a 3 t "
+                            "gear ('variable outer diameters', Sec. 2)", unit="m"),
+        "rear_od": Range(0.070, 0.080, "+-5 mm, the rear 'more massive' (Sec. 2)", unit="m"),
+        "forward_wall": Range(0.004, 0.006, "+-1 mm before the calibrated scale: only the "
+                              "forward/rear split survives the calibration", unit="m"),
+        "rear_wall": Range(0.005, 0.007, "+-1 mm before the calibrated scale", unit="m"),
+        "skid_mass": Range(4.0, 9.0, "an aluminium skid tube of about 2.5 m with shoes",
+                           unit="kg"),
+        "damper_c": Range(1500.0, 6000.0, "a factor 2 either way: the force-velocity curve "
+                          "(Sec. 3) is not given", unit="N s/m"),
+        "soil_stiffness": Range(1.2e7, 2.0e7, "Sec. 3 'a maximum penetration of 2 mm', read "
+                                "as 1.5-2.5 mm at the nominal peak skid reaction", unit="N/m"),
+        "soil_damping": Range(1e4, 4e4, "a factor 2 either way: the tuned contact's hysteresis "
+                              "and faster pressure rise (Sec. 4) are not quantified",
+                              unit="N s/m"),
+        "roll_gyration": Range(0.7, 1.1, "fuselage roll radius of gyration of a 3 t helicopter "
+                               "+-0.2 m", unit="m"),
+        "cg_height": Range(1.0, 1.4, "c.g. 1.0-1.4 m above the ground on skids", unit="m"),
+        "friction_reduction": Range(0.75, 1.0, "two readings of Sec. 4-5: the drop simulation's "
+                                    "friction was tuned from the towing 0.40 to 0.30 (x0.75) and "
+                                    "the columns are 'equivalent to ... static friction "
+                                    "coefficients', or the labels are the simulated values",
+                                    levels=(0.75, 1.0)),
+        "probe_a": Range(0.0, 0.40, "Fig. 20: 'the central and most loaded portion' of the "
+                         "forward tube, between its centre and the clamps", unit="m"),
+        "probe_b": Range(0.15, 0.85, "Fig. 19: 'the forward member inclined terminal part', "
+                         "away from its ends"),
+        "probe_c": Range(0.15, 0.62, "Sec. 5: C and D on the rear member; C off the centre, "
+                         "on the straight part up to the corner", unit="m"),
+        "probe_d": Range(0.0, 0.15, "D (Table 2's largest moment) at the rear tube's centre, "
+                         "within a segment of the pin", unit="m"),
+        "roll_c": Range(3.0 * u.deg, 8.0 * u.deg, "Fig. 5 (not in the text): a roll of a few "
+                        "degrees", unit="rad"),
+        "lateral_c": Range(0.0, 0.5, "a lateral speed up to half the sink speed (friction 0.40 "
+                           "reacts a side load up to 0.4 of the vertical)"),
+    }
 
     def tubes(self) -> tuple[Tube, Tube]:
         """Forward and rear tubes (7075-T6) with the scaled walls."""
@@ -79,8 +202,19 @@ class Assumptions(AssumptionSet):
                 Tube(self.rear_od, self.rear_od - 2 * r_wall, m))
 
 
+#: assumptions that never enter a drop (probe locations: post-processing only)
+_POSTPROCESS = ("probe_a", "probe_b", "probe_c", "probe_d")
+#: assumptions that enter only the condition-C drop (passed to it explicitly)
+_COND_C = ("roll_c", "lateral_c")
+
+
 def quoted() -> QuotedValues:
     """Paper 001's quoted values."""
+    return _quoted()
+
+
+@functools.lru_cache(maxsize=1)
+def _quoted() -> QuotedValues:
     return QuotedValues.load(SEED)
 
 
@@ -100,10 +234,15 @@ def tube_nodes(a: Assumptions) -> np.ndarray:
 
 def gear(a: Assumptions = Assumptions(), q: QuotedValues | None = None, mu: float | None = None,
          mass: float | None = None, sink_speed: float | None = None, roll: float = 0.0,
-         lateral_speed: float = 0.0, travel: float = 0.17, duration: float = 0.5) -> SkidGear:
+         lateral_speed: float = 0.0, travel: float = 0.17, duration: float = 0.5,
+         **numerics) -> SkidGear:
     """The drop of the equivalent mass (rotor lift 2/3 of the weight, sec. 4).
 
-    ``travel`` [m] is the ``d`` of ``W_e = W (h + (1 - L/W) d)/(h + d)``.
+    ``travel`` [m] is the ``d`` of ``W_e = W (h + (1 - L/W) d)/(h + d)``. Every
+    interior node of both tubes is a probe (``F<i>``, ``R<i>`` by node index):
+    :func:`probe_moment` picks the paper's locations from them. ``numerics``
+    (``dt`` [s], ``inertia_scale`` [-], ``stop_after_rebound`` [s]) go to
+    :class:`SkidGear` (its defaults otherwise).
     """
     q = q or quoted()
     mu = q.si("text_values/friction_towing") if mu is None else mu
@@ -116,14 +255,14 @@ def gear(a: Assumptions = Assumptions(), q: QuotedValues | None = None, mu: floa
     centre = len(nodes) // 2
     clamp = [int(np.argmin(np.abs(nodes[:, 0] - s * a.clamp_half_width)
                            + 10 * (nodes[:, 1] < a.top_height - 1e-9))) for s in (-1, 1)]
-    corner = int(np.argmin(np.abs(nodes[:, 0] + a.top_half_width) + np.abs(nodes[:, 1] - a.top_height)))
     seg = float(np.hypot(*(nodes[1] - nodes[0])))
+    interior = range(1, len(nodes) - 1)
     tubes = (
         # forward clamps: one pinned, one free along the tube (sec. 2: no axial reaction)
-        TubeChain("forward", nodes, fwd.hinge(seg), fwd.material.density * fwd.section[0],
-                  (clamp[0],), {"A": centre}, sliders=(clamp[1],)),
-        TubeChain("rear", nodes, rear.hinge(seg), rear.material.density * rear.section[0],
-                  (centre,), {"C": corner, "D": centre}),
+        TubeChain("forward", nodes, _hinge(fwd, seg), fwd.material.density * fwd.section[0],
+                  (clamp[0],), {f"F{i}": i for i in interior}, sliders=(clamp[1],)),
+        TubeChain("rear", nodes, _hinge(rear, seg), rear.material.density * rear.section[0],
+                  (centre,), {f"R{i}": i for i in interior}),
     )
     gear_mass = sum(t.mass_per_length * seg * (len(nodes) - 1) for t in tubes) + 2 * a.skid_mass
     fus = m_e - gear_mass
@@ -134,33 +273,337 @@ def gear(a: Assumptions = Assumptions(), q: QuotedValues | None = None, mu: floa
                     cg=(0.0, a.cg_height), skid_mass=a.skid_mass, dampers=dampers,
                     soil_stiffness=a.soil_stiffness, soil_damping=a.soil_damping,
                     mu_static=mu, mu_dynamic=mu, sink_speed=v, roll=roll,
-                    lateral_speed=lateral_speed, duration=duration)
+                    lateral_speed=lateral_speed, duration=duration, **numerics)
 
 
-def calibrate_walls(target: float, a: Assumptions = Assumptions(), q: QuotedValues | None = None,
-                    duration: float = 0.3, bounds=(0.6, 1.6)) -> Assumptions:
-    """Wall scale giving the c.g. displacement ``target`` [m] at friction 0.40 (Table 2).
+@functools.lru_cache(maxsize=512)
+def _hinge(tube: Tube, length: float):
+    """The tube's hinge law for ``length`` [m] (memoised: keyed by the frozen tube and length)."""
+    return tube.hinge(length)
 
-    The equivalent mass uses ``d = target``: the drop rig's mass is one number
-    for every test, fixed once.
+
+# -- the study's runs ------------------------------------------------------------------
+
+def _drop_key(a: Assumptions) -> Assumptions:
+    """``a`` with the assumptions that do not enter a level drop set to their defaults."""
+    defaults = Assumptions()
+    return dataclasses.replace(a, **{k: getattr(defaults, k) for k in _POSTPROCESS + _COND_C})
+
+
+def _study_numerics(a: Assumptions, stop_after: float) -> dict:
+    dt = NUMERICS["dt_at_155mm"] * (a.segment / 0.155) ** 2
+    return {"dt": dt, "inertia_scale": NUMERICS["inertia_scale"],
+            "duration": NUMERICS["max_duration"], "stop_after_rebound": stop_after}
+
+
+@functools.lru_cache(maxsize=1024)
+def _drop(a: Assumptions, mu: float, mass: float, roll: float, lateral: float,
+          stop_after: float) -> SkidResult:
+    """One drop of the study, memoised on every input (``a`` is a :func:`_drop_key`)."""
+    q = quoted()
+    return gear(a, q, mu=mu, mass=mass, roll=roll, lateral_speed=lateral,
+                travel=q.si("table2/cg_040"), **_study_numerics(a, stop_after)).run()
+
+
+def _level(a: Assumptions, scale: float, mu: float, mass: float | None = None) -> SkidResult:
+    key = dataclasses.replace(_drop_key(a), wall_scale=float(scale))
+    return _drop(key, float(mu), float(mass or a.design_mass), 0.0, 0.0,
+                 NUMERICS["level_tail"])
+
+
+@functools.lru_cache(maxsize=256)
+def calibrate(a: Assumptions, tolerance: float = 2e-3, start: float = 0.86,
+              max_iter: int = 8) -> tuple[float, SkidResult]:
+    """Wall scale giving Table 2's friction-0.40 c.g. travel, and the drop at that scale.
+
+    The 0.40 column is simulated at ``0.40 friction_reduction``. Secant iterations on
+    ``ln d(s)`` from ``start`` (a start only: the root does not depend on it), the
+    first step from ``d ~ 1/s`` (plastic work ~ wall); stops when the travel is within
+    ``tolerance`` [-] of the target. The equivalent mass uses ``d`` = the target: the
+    drop rig's mass is one number for every test.
 
     Raises
     ------
-    ValueError  if no scale in ``bounds`` reaches the target
+    ValueError  if it does not converge in ``max_iter`` runs or leaves 0.3..3 [-]
     """
-    q = q or quoted()
+    q = quoted()
+    a = _drop_key(a)
+    target = q.si("table2/cg_040")
+    mu = q.si("text_values/friction_towing") * a.friction_reduction
+    s_prev = f_prev = None
+    s = start
+    for _ in range(max_iter):
+        r = _level(a, s, mu)
+        f = math.log(r.max_cg_displacement / target)
+        if abs(f) <= tolerance:
+            return s, r
+        if f_prev is None or f == f_prev:
+            s_next = s * math.exp(f)                 # d ~ 1/s
+        else:
+            s_next = s - f * (s - s_prev) / (f - f_prev)
+        s_prev, f_prev, s = s, f, s_next
+        if not 0.3 < s < 3.0:
+            raise ValueError(f"calibration: wall_scale left 0.3..3 [-] ({s:.3g}) reaching a "
+                             f"c.g. travel of {target:.4f} m")
+    raise ValueError(f"calibration: no wall_scale [-] within {tolerance} of {target:.4f} m "
+                     f"in {max_iter} runs")
 
-    def gap(scale):
-        g = gear(dataclasses.replace(a, wall_scale=scale), q, mu=0.40, travel=target,
-                 duration=duration)
-        return g.run().max_cg_displacement - target
 
-    lo, hi = gap(bounds[0]), gap(bounds[1])
-    if lo * hi > 0:
-        raise ValueError(f"calibration: no wall_scale in {bounds} [-] gives a c.g. displacement "
-                         f"of {target:.4f} m (ends give {lo + target:.4f} and {hi + target:.4f} m)")
-    return dataclasses.replace(a, wall_scale=brentq(gap, *bounds, xtol=2e-3))
+@dataclass(frozen=True)
+class StudyRuns:
+    """The drops of one assumption set: the calibrated scale, the Table 2 frictions,
+    condition C and the light-weight drop (Figs. 22-24)."""
 
+    assumptions: Assumptions        # with the calibrated wall_scale
+    frictions: dict                 # Table 2 column label -> simulated friction [-]
+    level: dict                     # Table 2 column label -> SkidResult
+    cond_c: SkidResult
+    light: SkidResult
+
+
+def _friction_labels() -> dict:
+    """Table 2's columns: key suffix -> the friction coefficient that labels it [-]."""
+    t = quoted().frame
+    rows = t[(t["table"] == "table2") & t["key"].str.startswith("cg_")]
+    return {k[3:]: float(f) for k, f in zip(rows["key"], rows["friction"])}
+
+
+def study_runs(a: Assumptions) -> StudyRuns:
+    """Every drop :func:`build_record` needs at ``a``, calibration included (memoised)."""
+    q = quoted()
+    scale, level40 = calibrate(_drop_key(a))
+    cal = dataclasses.replace(a, wall_scale=scale)
+    frictions = {k: mu * a.friction_reduction for k, mu in _friction_labels().items()}
+    level = {"040": level40, **{k: _level(cal, scale, frictions[k]) for k in ("025", "010")}}
+    v = q.si("text_values/sink_speed")
+    # roll < 0 and a leftward speed: the side of the pinned (left) clamp goes down first
+    cond_c = _drop(_drop_key(cal), frictions["040"], cal.design_mass, -a.roll_c,
+                   -a.lateral_c * v, 0.0)
+    light = _drop(_drop_key(cal), frictions["040"], NUMERICS["light_weight"] * cal.design_mass,
+                  0.0, 0.0, 0.0)
+    return StudyRuns(cal, frictions, level, cond_c, light)
+
+
+study_runs.cache_info = lambda: {"drops": _drop.cache_info(), "calibrations": calibrate.cache_info()}
+
+
+# -- what a row reads from a drop ------------------------------------------------------
+
+def _pair(nodes: np.ndarray, i: int) -> tuple[int, int]:
+    return i, len(nodes) - 1 - i
+
+
+def _top_node(a: Assumptions, nodes: np.ndarray, x: float) -> int:
+    """Interior node of the straight part nearest ``|x| = x`` [m] on the right half."""
+    on_top = np.nonzero(np.abs(nodes[:, 1] - a.top_height) < 1e-9)[0]
+    right = on_top[nodes[on_top, 0] >= -1e-9]
+    return int(right[np.argmin(np.abs(nodes[right, 0] - x))])
+
+
+def _leg_node(a: Assumptions, nodes: np.ndarray, fraction: float) -> int:
+    """Interior node of the right leg nearest ``fraction`` of the way from corner to skid."""
+    corner = _top_node(a, nodes, a.top_half_width)
+    legs = np.arange(corner, len(nodes) - 1)           # the corner .. the last interior node
+    pos = (legs - corner) / (len(nodes) - 1 - corner)
+    return int(legs[np.argmin(np.abs(pos - fraction))])
+
+
+def probe_moment(r: SkidResult, a: Assumptions, location: str,
+                 until: float | None = None) -> float:
+    """Peak |moment| [N m] at a Table 2 / Figs. 19-20 location (``A``-``D``) of drop ``r``.
+
+    The location's hinge comes from the ``probe_*`` assumption; the larger of the two
+    symmetric hinges counts. ``until`` [s] limits the window.
+
+    Raises
+    ------
+    ValueError  if the peak sits at the end of the simulated window (the run was too short)
+    """
+    nodes = tube_nodes(a)
+    tube, i = {"A": ("F", lambda: _top_node(a, nodes, a.probe_a)),
+               "B": ("F", lambda: _leg_node(a, nodes, a.probe_b)),
+               "C": ("R", lambda: _top_node(a, nodes, a.probe_c)),
+               "D": ("R", lambda: _top_node(a, nodes, a.probe_d))}[location]
+    n = len(r.time) if until is None else int(np.searchsorted(r.time, until, side="right"))
+    series = np.max([np.abs(r.moments[f"{tube}{j}"][:n]) for j in _pair(nodes, i())], axis=0)
+    k = int(np.argmax(series))
+    if until is None and k >= len(r.time) - 2 and r.time[-1] < r.gear.duration:
+        raise ValueError(f"moment at {location} peaks at the end of the run ({r.time[-1]:.3f} s)")
+    return float(series[k])
+
+
+def compression_phase(r: SkidResult) -> float:
+    """Time of the onset of rebound [s]: the first sample where the fuselage moves up."""
+    up = np.nonzero(r.cg_vy[1:] > 0.0)[0]
+    return float(r.time[up[0] + 1]) if up.size else float(r.time[-1])
+
+
+def load_factor(r: SkidResult, landing_mass: float) -> float:
+    """Peak vertical load factor on the landing weight [-]: ``m_e (g + a_max) / (W g)``.
+
+    From the c.g. acceleration (the paper's accelerometers, Figs. 8, 21, 23), not the
+    ground reaction: the latter jumps at touchdown with the soil damper's ``c v`` on
+    the skids (refined between samples it reads 3.16 at 0.7 ms against 2.97 later at
+    the nominal), a transient the fuselage does not feel.
+    """
+    m_drop = r.gear.fuselage_mass + r.gear.gear_mass
+    return float(m_drop * (r.gear.gravity + np.max(r.cg_acceleration))
+                 / (landing_mass * r.gear.gravity))
+
+
+def _clamp_peak(r: SkidResult, which: int, until: float) -> float:
+    n = int(np.searchsorted(r.time, until, side="right"))
+    return float(np.max(r.clamp_force[:n, which]))
+
+
+# -- the record ------------------------------------------------------------------------
+
+def build_record(a: Assumptions = Assumptions()) -> ReproductionRecord:
+    """Every row of paper 001's record at one assumption set (calibration inside).
+
+    Cost (in-process, this machine, under load): a cold call runs 5-8 drops of
+    0.1-0.25 s simulated (the calibration's 1-4, two more frictions, cond. C, the
+    light drop) at about 0.25-0.4 s CPU each, 1.3-3 s CPU in all; a call whose drops
+    are memoised (a probe-location scenario), a few milliseconds.
+    """
+    q = quoted()
+    C = CRITERIA
+    runs = study_runs(a)
+    cal = runs.assumptions
+    rec = ReproductionRecord(SEED)
+    fwd, rear = cal.tubes()
+    seg = float(np.hypot(*np.diff(tube_nodes(cal)[:2], axis=0)[0]))
+    my = {"A": _hinge(fwd, seg).yield_moment, "B": _hinge(fwd, seg).yield_moment,
+          "C": _hinge(rear, seg).yield_moment, "D": _hinge(rear, seg).yield_moment}
+    lvl = runs.level["040"]
+
+    # Sec. 2-4: the model's inputs and the drop condition
+    rec.add(q.item("text_values/sink_speed"), "sink speed of the rotorcraft rule's 8 in free drop",
+            "m/s", q.si("text_values/sink_speed"),
+            sink_speed_from_height(q.si("text_values/rotorcraft_drop"), u.g0), C["arith"],
+            "derived", "v = sqrt(2 g h), h = 8 in", row_id="sink_speed_8in")
+    b = fwd.bilinear()
+    m = fwd.material
+    rec.add(q.item("text_values/yield_factor"), "bilinear yield point: outer-fibre stress over "
+            "the 0.2 % yield strength", "1", q.si("text_values/yield_factor"),
+            ramberg_osgood_stress(b["yield_curvature"] * fwd.outer_diameter / 2, m.modulus,
+                                  m.sigma_02, m.exponent, m.ultimate) / m.sigma_02,
+            C["arith"], "derived", "the law is identified at this point: holds by construction",
+            row_id="yield_factor")
+    rec.add(q.item("text_values/segment_length"), "cross-tube beam (segment) length", "m",
+            q.si("text_values/segment_length"), seg, C["input"], "assumed",
+            "coarser than the paper's for speed", row_id="segment_length")
+    rec.add(q.item("text_values/penetration"), "maximum skid penetration into the soil (cond. A)",
+            "m", q.si("text_values/penetration"), float(np.max(lvl.penetration)),
+            C["penetration"], "calibrated", "the soil stiffness was set by hand for about 2 mm",
+            row_id="penetration")
+
+    # Sec. 4: drop-test comparisons that need the test curves
+    for key, rid in (("err_accel_a", "err_accel_a"), ("err_accel_c", "err_accel_c")):
+        rec.add(q.item(f"text_values/{key}"), q.quantity(f"text_values/{key}"), "%",
+                q.si(f"text_values/{key}") * 100, None, C["points"], "predicted",
+                "model-versus-test errors: the test curves are not tabulated", row_id=rid)
+    for key in ("cg", "fwd", "aft"):
+        rec.add(q.item(f"table1/{key}"), q.quantity(f"table1/{key}"), "%",
+                q.si(f"table1/{key}") * 100, None, C["points"], "predicted",
+                "Table 1 gives errors, not the measured values they compare",
+                row_id=f"table1_{key}")
+    rec.add(q.item("text_values/damper_fig9"), q.quantity("text_values/damper_fig9"), "N",
+            q.si("text_values/damper_fig9"), None, C["moment"], "predicted",
+            "Fig. 9's test and simulated curves are not tabulated and the text gives no number",
+            row_id="damper_fig9")
+
+    # Sec. 4, cond. A and C: clamp loads up to the rebound ("up to" twice in the text)
+    t_a, t_c = compression_phase(lvl), compression_phase(runs.cond_c)
+    left_a = _clamp_peak(lvl, 0, t_a)
+    left_c, right_c = _clamp_peak(runs.cond_c, 0, t_c), _clamp_peak(runs.cond_c, 1, t_c)
+    rec.add(q.item("text_values/lateral_load_ratio"), "left forward clamp peak, cond. C over "
+            "cond. A, up to the rebound", "1", q.si("text_values/lateral_load_ratio"),
+            left_c / left_a, C["ratio"], "predicted", "cond. C attitude assumed (roll_c, "
+            "lateral_c)", row_id="clamp_ratio_c", null_model=2.0,
+            null_note="the whole reaction on one skid doubles the clamp load")
+    rec.add(q.item("text_values/other_clamp_c"), q.quantity("text_values/other_clamp_c"), "1",
+            q.si("text_values/other_clamp_c"), right_c / left_c, C["order"], "predicted",
+            "the right clamp is the forward tube's slider", row_id="other_clamp_c")
+    rec.add(q.item("text_values/plastic_a"), q.quantity("text_values/plastic_a"), "1",
+            q.si("text_values/plastic_a"), probe_moment(lvl, cal, "A") / my["A"],
+            C["at_least"], "predicted", "a hinge at or past yield carries My + H alpha",
+            row_id="plastic_a")
+    rec.add(q.item("text_values/elastic_b"), q.quantity("text_values/elastic_b"), "1",
+            q.si("text_values/elastic_b"), probe_moment(lvl, cal, "B") / my["B"],
+            C["at_most"], "predicted", row_id="elastic_b")
+
+    # Sec. 5, Table 2: c.g. travel and moments at three frictions
+    cg = {k: r.max_cg_displacement for k, r in runs.level.items()}
+    for key, r in runs.level.items():
+        label = f"friction {int(key) / 100:.2f}"
+        if key == "040":
+            rec.add(q.item("table2/cg_040"), f"maximum c.g. displacement, {label}", "m",
+                    q.si("table2/cg_040"), cg[key], C["closure"], "calibrated",
+                    "wall_scale fitted here in every scenario", row_id="cg_040")
+        else:
+            rec.add(q.item(f"table2/cg_{key}"), f"maximum c.g. displacement, {label}", "m",
+                    q.si(f"table2/cg_{key}"), cg[key], C["cg"], "predicted",
+                    f"simulated at friction {runs.frictions[key]:.4g}", row_id=f"cg_{key}",
+                    null_model=cg["040"], null_note="no friction effect: the calibration point")
+        for loc in "ACD":
+            rec.add(q.item(f"table2/m{loc.lower()}_{key}"), f"moment at location {loc}, {label}",
+                    "N m", q.si(f"table2/m{loc.lower()}_{key}"), probe_moment(r, cal, loc),
+                    C["moment"], "predicted", "location from the probe_* assumptions",
+                    row_id=f"m{loc.lower()}_{key}", null_model=my[loc],
+                    null_note="the tube's bilinear yield moment at the calibrated walls")
+    increase = 100 * (cg["010"] / cg["040"] - 1)
+    rec.add(q.item("text_values/low_friction_increase"), "c.g. deflection increase at friction "
+            "0.10 over 0.40", "%", q.si("text_values/low_friction_increase") * 100, increase,
+            C["points"], "predicted", row_id="low_friction_increase", null_model=0.0,
+            null_note="no friction effect")
+    rec.add(q.item("text_values/low_friction_increase"), "c.g. deflection increase at friction "
+            "0.10 over 0.40 from Table 2's own values", "%",
+            q.si("text_values/low_friction_increase") * 100,
+            100 * (q.si("table2/cg_010") / q.si("table2/cg_040") - 1), C["points"], "derived",
+            "the text's 'about 20 %' against its Table 2", row_id="increase_table2")
+    paper_flat = 100 * (q.si("table2/ma_010") / q.si("table2/ma_040") - 1)
+    rec.add(q.item("table2/ma_010"), "forward-tube moment (A) change from friction 0.40 to "
+            "0.10, 'no remarkable increase'", "%", paper_flat,
+            100 * (probe_moment(runs.level["010"], cal, "A") / probe_moment(lvl, cal, "A") - 1),
+            C["flat"], "predicted", "paper value: Table 2's own change at A",
+            row_id="fwd_moment_flat")
+    rec.add(q.item("table2/ma_040"), "forward-tube bilinear yield moment at most Table 2's "
+            "moment at A (A yields, Fig. 20)", "N m", q.si("table2/ma_040"), my["A"],
+            C["at_most"], "predicted", "the yield moment follows from the calibrated walls",
+            row_id="yield_moment_fwd")
+
+    # Sec. 5, Figs. 22-24: landing weight (rotor lift 2/3 of each weight)
+    w_light = NUMERICS["light_weight"]
+    n_full = load_factor(lvl, cal.design_mass)
+    n_light = load_factor(runs.light, w_light * cal.design_mass)
+    rec.add(q.item("text_values/load_factor_trend"), "load factor falls as landing weight rises "
+            "(minus the slope)", "1", q.si("text_values/load_factor_trend"),
+            -(n_full - n_light) / (1.0 - w_light), C["at_least"], "predicted",
+            f"peak c.g. load factor at {w_light} and 1.0 of the design weight",
+            row_id="load_factor_trend")
+    rec.add(q.item("text_values/ground_reaction_trend"),
+            q.quantity("text_values/ground_reaction_trend"), "1",
+            q.si("text_values/ground_reaction_trend"),
+            n_light * w_light / n_full, C["at_most"], "predicted",
+            f"ground reaction from the c.g. load factor, {w_light} of the design weight",
+            row_id="ground_reaction_trend")
+    t_l = compression_phase(runs.light)
+    rec.add(q.item("text_values/fwd_clamp_saturation"),
+            q.quantity("text_values/fwd_clamp_saturation"), "1",
+            q.si("text_values/fwd_clamp_saturation"),
+            _clamp_peak(runs.light, 1, t_l) / _clamp_peak(lvl, 1, t_a) / w_light,
+            C["at_least"], "predicted", "right forward clamp (Fig. 24), compression phase",
+            row_id="fwd_clamp_saturation")
+    rec.add(q.item("text_values/obstruction_side_accel"),
+            q.quantity("text_values/obstruction_side_accel"), "1",
+            q.si("text_values/obstruction_side_accel"), None, C["at_least"], "predicted",
+            "needs the obstruction's stiffness, height and position (not given) and a lateral "
+            "stop, which the front-view model does not have", row_id="obstruction_side_accel")
+    return rec
+
+
+# -- the classic method ----------------------------------------------------------------
 
 def static_curve(a: Assumptions, which: str, loads) -> np.ndarray:
     """Classic design method: skid deflection [m] of one tube half under vertical skid loads [N].
@@ -177,7 +620,7 @@ def static_curve(a: Assumptions, which: str, loads) -> np.ndarray:
     nodes = tube_nodes(a)
     support_x = a.clamp_half_width if which == "forward" else 0.0
     seg = float(np.hypot(*(nodes[1] - nodes[0])))
-    hinge = tube.hinge(seg)
+    hinge = _hinge(tube, seg)
     right = nodes[nodes[:, 0] >= support_x - 1e-9]
     arms = a.half_track - right[:-1, 0]           # hinges from the support to the skid
     k, my, h = hinge.stiffness, hinge.yield_moment, hinge.hardening
@@ -188,3 +631,173 @@ def static_curve(a: Assumptions, which: str, loads) -> np.ndarray:
         theta = np.where(m <= my, m / k, my / k + (m - my) / k_t)
         out.append(float(np.sum(theta * arms)))
     return np.array(out)
+
+
+# -- figures (matplotlib imported on use) --------------------------------------------------
+
+def plot_bending_laws(a: Assumptions):
+    """Moment-curvature of both tubes: the section integral and the paper's bilinear law (Fig. 4).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    from lgmodels.laws.beam import moment_curvature
+
+    fig, ax = plt.subplots(figsize=(7, 4.2), constrained_layout=True)
+    for name, tube in zip(("forward", "rear"), a.tubes()):
+        b, m = tube.bilinear(), tube.material
+        kap = np.linspace(0, 5 * b["yield_curvature"], 30)
+        mom = moment_curvature(kap, tube.outer_diameter, tube.inner_diameter, m.modulus,
+                               m.sigma_02, m.exponent, m.ultimate)
+        bil = np.where(kap <= b["yield_curvature"], b["secant_stiffness"] * kap,
+                       b["yield_moment"] + b["plastic_slope"] * (kap - b["yield_curvature"]))
+        ax.plot(kap, mom / 1e3, label=f"{name}: section integral")
+        ax.plot(kap, bil / 1e3, "--", label=f"{name}: bilinear (yield 3 % above 0.2 % stress)")
+    ax.set(xlabel="curvature [1/m]", ylabel="moment [kN m]",
+           title="Fig. 4 analogue: cross-tube bending laws (calibrated walls)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    return fig
+
+
+def section_table(a: Assumptions) -> "pd.DataFrame":  # noqa: F821
+    """Tube sections and bending-law numbers per tube [SI]: yield and plastic moments."""
+    import pandas as pd
+
+    rows = []
+    seg = float(np.hypot(*np.diff(tube_nodes(a)[:2], axis=0)[0]))
+    for name, tube in zip(("forward", "rear"), a.tubes()):
+        h = _hinge(tube, seg)
+        rows.append({"tube": name, "D_m": tube.outer_diameter, "d_m": tube.inner_diameter,
+                     "first_yield_N_m": tube.first_yield_moment,
+                     "bilinear_yield_N_m": h.yield_moment, "plastic_N_m": tube.plastic_moment,
+                     "hinge_k_N_m_per_rad": h.stiffness})
+    return pd.DataFrame(rows)
+
+
+def plot_condition_c(runs: StudyRuns, q: QuotedValues | None = None):
+    """Figs. 7, 17, 18 analogue: forward clamp loads, level drop and cond. C, with the paper's
+    'up to 100 % higher' and 'one order of magnitude lesser' marked; and the skid penetration
+    with Sec. 3's 2 mm.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    from lgmodels.plotting import mark_paper_value
+
+    q = q or quoted()
+    lvl, c = runs.level["040"], runs.cond_c
+    left_a = _clamp_peak(lvl, 0, compression_phase(lvl))
+    fig, axs = plt.subplots(1, 3, figsize=(15, 3.9), constrained_layout=True)
+    axs[0].plot(lvl.time, lvl.clamp_force[:, 0] / 1e3, label="cond. A (level)")
+    axs[0].plot(c.time, c.clamp_force[:, 0] / 1e3, label="cond. C, left clamp")
+    mark_paper_value(axs[0], y=q.si("text_values/lateral_load_ratio") * left_a, scale=1e-3,
+                     label="Sec. 4: 'up to 100 % higher' than cond. A")
+    axs[0].set(title="Figs. 7 and 17 analogue", ylabel="left forward clamp load [kN]")
+    axs[1].plot(c.time, c.clamp_force[:, 1] / 1e3, label="cond. C, right clamp")
+    axs[1].axvline(compression_phase(c), color="k", lw=0.8, label="onset of rebound")
+    mark_paper_value(axs[1], y=q.si("text_values/other_clamp_c")
+                     * _clamp_peak(c, 0, compression_phase(c)), scale=1e-3,
+                     label="Sec. 4: 'one order of magnitude lesser'")
+    axs[1].set(title="Fig. 18 analogue", ylabel="right forward clamp load [kN]")
+    axs[2].plot(lvl.time, lvl.penetration * 1e3, label=["left skid", "right skid"])
+    mark_paper_value(axs[2], y=q.si("text_values/penetration"), scale=1e3,
+                     label="Sec. 3: maximum penetration 2 mm")
+    axs[2].set(title="Skid penetration (cond. A)", ylabel="penetration [mm]")
+    for ax in axs:
+        ax.set_xlabel("time [s]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    return fig
+
+
+def plot_friction(runs: StudyRuns, q: QuotedValues | None = None):
+    """Fig. 21 analogue and Table 2's c.g. travel: the three frictions, paper values marked.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    from lgmodels.plotting import mark_paper_value
+
+    q = q or quoted()
+    fig, axs = plt.subplots(1, 2, figsize=(12, 4), constrained_layout=True)
+    for key, r in runs.level.items():
+        lab = f"column {int(key) / 100:.2f} (simulated {runs.frictions[key]:.3g})"
+        line, = axs[0].plot(r.time, r.cg_displacement * 1e3, label=lab)
+        mark_paper_value(axs[0], x=float(r.time[np.argmax(r.cg_displacement)]),
+                         y=q.si(f"table2/cg_{key}"), scale=1e3, color=line.get_color(),
+                         label=f"Table 2: {q.si(f'table2/cg_{key}') * 1e3:.0f} mm")
+        axs[1].plot(r.time, r.cg_acceleration / u.g0, label=lab)
+    axs[0].set(xlabel="time [s]", ylabel="c.g. displacement [mm]", title="Table 2 row 1 analogue")
+    axs[1].set(xlabel="time [s]", ylabel="c.g. vertical acceleration [g]",
+               title="Fig. 21 analogue")
+    for ax in axs:
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    return fig
+
+
+def plot_moments(runs: StudyRuns, q: QuotedValues | None = None):
+    """Table 2 rows 2-4: our peak moments at A, C, D per friction beside the paper's.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    from lgmodels.plotting import mark_paper_value
+
+    q = q or quoted()
+    a = runs.assumptions
+    fig, ax = plt.subplots(figsize=(7, 4), constrained_layout=True)
+    labels = _friction_labels()
+    for loc, colour in zip("ACD", ("tab:blue", "tab:orange", "tab:green")):
+        mu = [labels[k] for k in runs.level]
+        ax.plot(mu, [probe_moment(r, a, loc) / 1e3 for r in runs.level.values()], "o-",
+                color=colour, label=f"model, location {loc}")
+        for k in runs.level:
+            mark_paper_value(ax, x=labels[k], y=q.si(f"table2/m{loc.lower()}_{k}"), scale=1e-3,
+                             color=colour, marker="x",
+                             label=f"Table 2, location {loc}" if k == "040" else None)
+    ax.set(xlabel="friction coefficient (Table 2 column) [-]", ylabel="peak moment [kN m]",
+           title="Table 2 analogue: moments in the cross tubes")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    return fig
+
+
+def plot_weight(runs: StudyRuns):
+    """Figs. 23-24 analogue: load factor and right forward-clamp load at two landing weights.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    a = runs.assumptions
+    w = [NUMERICS["light_weight"], 1.0]
+    drops = [runs.light, runs.level["040"]]
+    fig, axs = plt.subplots(1, 2, figsize=(11, 3.8), constrained_layout=True)
+    axs[0].plot([x * a.design_mass for x in w],
+                [load_factor(r, x * a.design_mass) for r, x in zip(drops, w)], "o-")
+    axs[0].set(xlabel="landing mass [kg]", ylabel="peak vertical load factor [-]",
+               title="Fig. 23 analogue")
+    for r, x in zip(drops, w):
+        axs[1].plot(r.time, r.clamp_force[:, 1] / 1e3, label=f"{x * a.design_mass:.0f} kg")
+    axs[1].set(xlabel="time [s]", ylabel="right forward clamp load [kN]",
+               title="Fig. 24 analogue (compression phase)")
+    for ax in axs:
+        ax.grid(alpha=0.3)
+    axs[1].legend(fontsize=7)
+    return fig

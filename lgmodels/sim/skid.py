@@ -57,6 +57,11 @@ class SkidGear:
     inertia_scale : float [-]  rotary-inertia scaling of the tube segments for the explicit step
         (mass scaling as in explicit FE codes: the tubes weigh ~1 % of the drop mass and
         their segments barely spin, so the global response is kept; the audit shows it)
+    solver_iterations : int [-]  pymunk's constraint-solver iterations per step (pins, grooves)
+    stop_after_rebound : float [s], optional  end the run this long after the onset of rebound
+        (the first recorded sample at which the fuselage moves up again); ``None``: run the
+        whole ``duration``. A row that needs only the compression phase (c.g. travel, the
+        first-phase clamp loads) is served by a run that stops there.
     """
 
     tubes: tuple[TubeChain, ...]
@@ -79,6 +84,8 @@ class SkidGear:
     gravity: float = g0
     hinge_damping_ratio: float = 0.05
     inertia_scale: float = 100.0
+    stop_after_rebound: float | None = None
+    solver_iterations: int = 30
 
     def __post_init__(self):
         require_positive("fuselage_mass", self.fuselage_mass, "kg")
@@ -88,6 +95,8 @@ class SkidGear:
         require_in_range("sink_speed", self.sink_speed, "m/s", 0.0, 20.0)
         require_positive("duration", self.duration, "s")
         require_positive("dt", self.dt, "s")
+        if self.stop_after_rebound is not None and not self.stop_after_rebound >= 0.0:
+            raise ValueError(f"stop_after_rebound = {self.stop_after_rebound!r} [s] must be >= 0")
 
     @property
     def soil(self) -> SoilContact:
@@ -162,7 +171,7 @@ def _hinge_rows(gear: SkidGear, tube: TubeChain, segs, nodes, space):
 
 def _build(gear: SkidGear) -> _Scene:
     """Bodies, hinges, fuselage pins and sliders, skid pins and dampers, in pymunk's add order."""
-    space = pm.new_space(gear.gravity, iterations=30)
+    space = pm.new_space(gear.gravity, iterations=gear.solver_iterations)
     place = _placement(gear)
     v0 = (gear.lateral_speed, -gear.sink_speed)
     fus = pm.add_body(space, gear.fuselage_mass, gear.fuselage_inertia, place(gear.cg), v0,
@@ -282,6 +291,7 @@ def _simulate(gear: SkidGear, scene: _Scene) -> "SkidResult":
     y_ref = state[:, 2].copy()
     forces = scene.batch.forces
     e_pl = e_hd = e_damp = e_soil = e_fric = 0.0          # work since touchdown [J]
+    stop_at = steps                                       # last step, moved up at rebound
     for k in range(steps + 1):
         forces[:, :2] = 0.0
         de_pl, de_hd = scene.hinges.torques(state, forces[:, 2], dt)
@@ -297,7 +307,12 @@ def _simulate(gear: SkidGear, scene: _Scene) -> "SkidResult":
         if recording:
             rec.store(k // every, scene, state, y_ref, gear.gravity, normal, friction, damper_f,
                       (e_pl, e_hd, e_damp, e_soil, e_fric), e_soil_el)
-        if k == steps:
+            if (gear.stop_after_rebound is not None and stop_at == steps and k > 0
+                    and state[scene.fus_row, 4] > 0.0):
+                # the onset of rebound: end on the recording grid after the extra time
+                extra = int(math.ceil(gear.stop_after_rebound / dt / every)) * every
+                stop_at = min(steps, k + extra)
+        if k == stop_at:
             break
         scene.batch.write()
         scene.space.step(dt)
@@ -305,7 +320,8 @@ def _simulate(gear: SkidGear, scene: _Scene) -> "SkidResult":
             # pymunk: the impulse magnitude of the last step
             rec.clamp[k // every] = [j.impulse / dt for j in scene.pins]
         state = scene.batch.read()
-    return rec.result(gear, np.arange(n_rec) * every * dt)
+    n_used = stop_at // every + 1
+    return rec.trimmed(n_used).result(gear, np.arange(n_used) * every * dt)
 
 
 @dataclass
@@ -320,17 +336,26 @@ class _Record:
     clamp: np.ndarray
     plastic: np.ndarray       # accumulated plastic rotation per tube [rad]
     audit: np.ndarray
+    penetration: np.ndarray   # depth of each skid below the soil surface [m]
 
     @classmethod
     def empty(cls, n: int, scene: _Scene, gear: SkidGear) -> "_Record":
         return cls(np.empty((n, 3)), np.zeros((n, 2)), np.zeros((n, 2)),
                    np.zeros((n, len(scene.dampers))), {p: np.zeros(n) for p in scene.probes},
                    np.zeros((n, len(scene.pins))), np.zeros((n, len(gear.tubes))),
-                   np.zeros((n, 8)))
+                   np.zeros((n, 8)), np.zeros((n, 2)))
+
+    def trimmed(self, n: int) -> "_Record":
+        """The first ``n`` samples (a run that stopped early)."""
+        return _Record(*(a[:n] for a in (self.cg, self.normal, self.friction, self.damper)),
+                       {p: m[:n] for p, m in self.moments.items()},
+                       *(a[:n] for a in (self.clamp, self.plastic, self.audit,
+                                         self.penetration)))
 
     def store(self, r, scene, state, y_ref, gravity, normal, friction, damper_f, e, e_soil_el):
         _, x, y, vx, vy, w = state.T
         self.cg[r] = (x[scene.fus_row], y[scene.fus_row], vy[scene.fus_row])
+        self.penetration[r] = [-y[j] for j in scene.skid_rows]
         self.normal[r], self.friction[r], self.damper[r] = normal, friction, damper_f
         h = scene.hinges
         for p, j in scene.probes.items():
@@ -346,7 +371,8 @@ class _Record:
         names = [tube.name for tube in gear.tubes]
         return SkidResult(gear, t, *self.cg.T, self.normal, self.friction, self.damper,
                           self.moments, self.clamp, self.audit,
-                          {n: self.plastic[:, i] for i, n in enumerate(names)})
+                          {n: self.plastic[:, i] for i, n in enumerate(names)},
+                          self.penetration)
 
 
 # -- the result ----------------------------------------------------------------------
@@ -358,7 +384,8 @@ class SkidResult:
     ``normal``/``friction`` [N] per skid (left, right); ``damper_force`` [N];
     ``moments`` [N m] at the probed hinges; ``clamp_force`` [N] in each
     fuselage pin (forward-tube clamps and the rear-tube pin); ``plastic``
-    [rad] accumulated plastic rotation of each tube's hinges.
+    [rad] accumulated plastic rotation of each tube's hinges; ``penetration`` [m]
+    depth of each skid (left, right) below the soil surface (negative: above it).
     """
 
     gear: SkidGear
@@ -373,6 +400,7 @@ class SkidResult:
     clamp_force: np.ndarray
     _audit: np.ndarray
     plastic: dict[str, np.ndarray] = field(default_factory=dict)
+    penetration: np.ndarray | None = None
 
     @property
     def cg_displacement(self) -> np.ndarray:

@@ -64,3 +64,21 @@ def test_hinge_return_map_vectorised_equals_the_scalar_calls():
         one = beam.hinge_return_map(float(theta[i]), float(tp[i]), float(acc[i]), k, my, h)
         assert [float(v) for v in one] == [float(v[i]) for v in vec]
     assert np.any(vec[3] != 0.0) and np.any(vec[3] == 0.0)    # both branches were taken
+
+
+def test_vectorised_ramberg_osgood_inverse_equals_the_scalar_root():
+    rng = np.random.default_rng(7)
+    eps = np.concatenate([rng.uniform(-0.05, 0.05, 200), [0.0, 1e-9, -0.3, 0.3]])
+    vec = beam.ramberg_osgood_stresses(eps, E, S02, N, SU)
+    ref = np.array([beam.ramberg_osgood_stress(e, E, S02, N, SU) for e in eps])
+    # brentq's xtol is 1e-3 Pa: the two roots agree to that
+    np.testing.assert_allclose(vec, ref, rtol=0, atol=2e-3)
+    assert vec[-1] == SU and vec[-2] == -SU and vec[200] == 0.0
+
+
+def test_moment_curvature_array_equals_one_call_per_curvature():
+    kap = np.array([0.0, 0.05, 0.4, 1.5])
+    many = beam.moment_curvature(kap, 0.065, 0.055, E, S02, N, SU)
+    one = [beam.moment_curvature(k, 0.065, 0.055, E, S02, N, SU) for k in kap]
+    assert isinstance(one[1], float)
+    np.testing.assert_allclose(many, one, rtol=1e-14, atol=0)

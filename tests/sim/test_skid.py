@@ -15,7 +15,7 @@ def test_skid_drop_energy_audit_and_friction_trend():
     assert high.audit.rel_error < 1e-2 and low.audit.rel_error < 1e-2
     assert high.audit.final()["dissipated_plastic_J"] > 0
     assert low.max_cg_displacement > high.max_cg_displacement
-    assert {"time_s", "cg_displacement_m", "moment_A_N_m"} <= set(high.to_dataframe().columns)
+    assert {"time_s", "cg_displacement_m", "moment_F9_N_m"} <= set(high.to_dataframe().columns)
     names = [e.name for e in high.events]
     assert "yield of the rear tube" in names and "yield of the forward tube" in names
     # the energy the plastic hinges took is what the audit calls plastic
@@ -29,7 +29,8 @@ def test_skid_result_protocol_peaks_and_events():
     peaks = r.peaks
     assert peaks["cg_displacement"].value >= r.max_cg_displacement
     assert peaks["cg_displacement"].value == pytest.approx(r.max_cg_displacement, rel=1e-3)
-    assert peaks["moment_A"].value == pytest.approx(r.max_moment("A"), rel=1e-2)
+    centre = f"F{len(r.gear.tubes[0].nodes) // 2}"          # every hinge is a probe
+    assert peaks[f"moment_{centre}"].value == pytest.approx(r.max_moment(centre), rel=1e-2)
     assert 0.0 < peaks["load_factor"].time <= r.time[-1]
     ev = r.events
     assert ev[0].name == "touchdown" and ev[0].value == r.gear.sink_speed
@@ -48,3 +49,28 @@ def test_bad_skid_inputs():
         dataclasses.replace(g, mu_static=-0.1)
     with pytest.raises(ValueError, match="dt = 0.001"):
         dataclasses.replace(g, dt=1e-3).run()
+
+
+def test_stop_after_rebound_ends_the_run_after_the_travel_peak():
+    full = p.gear(duration=0.2, dt=4e-5, inertia_scale=400.0).run()
+    short = dataclasses.replace(full.gear, stop_after_rebound=0.01).run()
+    up = np.nonzero(full.cg_vy[1:] > 0)[0][0] + 1            # first sample moving up
+    assert short.time[-1] == pytest.approx(full.time[up] + 0.01, abs=full.gear.record_step)
+    n = len(short.time)
+    # the same run up to where it stopped: identical samples
+    np.testing.assert_array_equal(short.cg_y, full.cg_y[:n])
+    np.testing.assert_array_equal(short.moments["R9"], full.moments["R9"][:n])
+    assert short.max_cg_displacement == full.max_cg_displacement
+    with pytest.raises(ValueError, match="stop_after_rebound"):
+        dataclasses.replace(full.gear, stop_after_rebound=-1.0)
+
+
+def test_penetration_is_the_skid_depth_that_the_soil_law_sees():
+    # without soil damping the recorded normal force is k p at every recorded sample
+    g = dataclasses.replace(p.gear(duration=0.03), soil_damping=0.0)
+    r = g.run()
+    assert r.penetration.shape == r.normal.shape and np.max(r.penetration) > 1e-4
+    inside = r.penetration > 0.0
+    np.testing.assert_allclose(r.normal[inside], g.soil_stiffness * r.penetration[inside],
+                               rtol=1e-12)
+    assert np.all(r.normal[~inside] == 0.0)

@@ -1,0 +1,111 @@
+"""Paper 001's record builder: ranges, calibration per scenario, and the row formulas by hand."""
+
+import dataclasses
+import math
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from lgmodels import units as u
+from lgmodels.papers import p001_skid as p
+from lgmodels.papers.assumptions import Range
+from lgmodels.record import STATUSES
+
+
+@pytest.fixture(scope="module")
+def nominal():
+    return p.build_record(p.Assumptions())
+
+
+def test_every_assumption_but_the_calibrated_scale_has_a_valid_range():
+    ranges = p.Assumptions.ranges()
+    fields = {f.name for f in dataclasses.fields(p.Assumptions)}
+    assert set(ranges) == fields - {"wall_scale"}
+    for name, rng in ranges.items():
+        assert isinstance(rng, Range) and rng.low < rng.high and rng.source.strip(), name
+        assert rng.low <= getattr(p.Assumptions(), name) <= rng.high, name
+    assert ranges["friction_reduction"].levels == (0.75, 1.0)
+    # the probe ranges stay on the tube parts their locations name, at every geometry end
+    a = p.Assumptions()
+    assert ranges["probe_a"].high <= ranges["clamp_half_width"].low + 0.1
+    assert ranges["clamp_half_width"].high < ranges["top_half_width"].low
+    assert ranges["probe_c"].high <= a.top_half_width
+    assert set(p.Assumptions().table().columns) >= {"low", "high", "source"}
+
+
+def test_build_record_values_are_finite_and_row_ids_stable(nominal):
+    df = nominal.to_dataframe()
+    assert df["row_id"].is_unique
+    with_model = df[df["status"] != "not reproducible"]
+    assert np.isfinite(with_model["model"]).all() and len(with_model) >= 25
+    assert set(df["status"]) <= set(STATUSES)
+    assert {"cg_040", "cg_025", "cg_010", "ma_040", "mc_010", "md_025", "clamp_ratio_c",
+            "other_clamp_c", "penetration", "load_factor_trend"} <= set(df["row_id"])
+    # paper values come from data/001, never from the model
+    q = p.quoted()
+    assert nominal.row("cg_010")["paper"] == q.si("table2/cg_010")
+    assert nominal.row("cg_040")["kind"] == "calibrated"
+    assert nominal.row("yield_factor")["kind"] == "derived"
+
+
+@pytest.mark.slow
+def test_the_calibrated_row_recalibrates_in_each_scenario(nominal):
+    heavy = dataclasses.replace(p.Assumptions(), design_mass=3000.0)
+    runs0, runs1 = p.study_runs(p.Assumptions()), p.study_runs(heavy)
+    # a heavier helicopter needs stiffer walls for the same 171 mm
+    assert runs1.assumptions.wall_scale > runs0.assumptions.wall_scale * 1.01
+    rec = p.build_record(heavy)
+    target = p.quoted().si("table2/cg_040")
+    assert rec.row("cg_040")["model"] == pytest.approx(target, rel=2e-3)
+    assert rec.row("cg_040")["status"] == "reproduced"
+    # a post-processing assumption re-uses the drops: the same scale, another moment at A
+    moved = dataclasses.replace(p.Assumptions(), probe_a=0.3)
+    assert p.study_runs(moved).assumptions.wall_scale == runs0.assumptions.wall_scale
+    assert p.build_record(moved).row("ma_040")["model"] != nominal.row("ma_040")["model"]
+
+
+def test_friction_reading_scales_every_column():
+    q = p.quoted()
+    labels = p._friction_labels()
+    assert labels == {"040": q.si("text_values/friction_towing"), "025": 0.25, "010": 0.10}
+
+
+def test_probe_nodes_by_hand():
+    a = p.Assumptions()
+    nodes = p.tube_nodes(a)
+    centre = len(nodes) // 2
+    assert p._top_node(a, nodes, 0.0) == centre
+    corner = p._top_node(a, nodes, a.top_half_width)
+    assert nodes[corner] == pytest.approx([a.top_half_width, a.top_height])
+    # the leg's middle: half way (in nodes) between the corner and the skid
+    mid = p._leg_node(a, nodes, 0.5)
+    assert corner < mid < len(nodes) - 1
+    assert p._pair(nodes, 2) == (2, len(nodes) - 3)
+
+
+def _fake(time, vy, acc_peak=None, clamp=None, mass=(1000.0, 20.0)):
+    gear = SimpleNamespace(fuselage_mass=mass[0], gear_mass=mass[1], gravity=u.g0, duration=1.0)
+    cg_acc = np.zeros_like(time) if acc_peak is None else np.where(time == time[2], acc_peak, 0.0)
+    return SimpleNamespace(time=time, cg_vy=np.asarray(vy, float), gear=gear,
+                           cg_acceleration=cg_acc, clamp_force=clamp)
+
+
+def test_load_factor_compression_phase_and_clamp_peak_by_hand():
+    t = np.array([0.0, 0.1, 0.2, 0.3, 0.4])
+    r = _fake(t, [-2.0, -1.0, -0.1, 0.5, 1.0], acc_peak=2.0 * u.g0,
+              clamp=np.array([[0, 0], [5, 1], [7, 2], [9, 3], [4, 1]], float))
+    # the first sample moving up
+    assert p.compression_phase(r) == 0.3
+    # m_e (g + a) / (W g) = 1020 * 3 g / (1500 g)
+    assert p.load_factor(r, 1500.0) == pytest.approx(1020.0 * 3.0 / 1500.0)
+    assert p._clamp_peak(r, 0, 0.2) == 7.0 and p._clamp_peak(r, 1, 0.4) == 3.0
+
+
+def test_criteria_limits_by_hand():
+    c = p.CRITERIA
+    assert c["order"].passes(0.1, 0.316) and not c["order"].passes(0.1, 0.317)
+    assert c["points"].passes(20.0, 24.9) and not c["points"].passes(20.0, 25.1)
+    assert c["cg"].tolerance == pytest.approx(p.quoted().si("table1/cg"))
+    assert c["flat"].passes(-0.16, 1.8) and not c["flat"].passes(-0.16, 1.9)
+    assert math.isclose(c["at_least"].tolerance, 0.0)
