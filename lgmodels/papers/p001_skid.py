@@ -65,17 +65,17 @@ CRITERIA = {
                             "c.g. displacement (Table 1: +1.12 %)"),
     "moment": Criterion(0.10, "the paper reports no model-test gap for moments; 10 %, twice "
                               "its largest stated gap (5 %, cond. C peak deceleration)"),
-    "points": Criterion(5.0, "'about 20 %': a number rounded to the nearest 10 points, so "
-                             "within 5 points", absolute=True),
+    "points": Criterion(0.05, "'about 20 %': a number rounded to the nearest 10 points, so "
+                              "within 5 points (0.05)", absolute=True),
     "ratio": Criterion(0.25, "'up to 100 % higher': a ratio of about 2, one significant "
                              "figure: within 25 %"),
     "order": Criterion(10**0.5 - 1.0, "'one order of magnitude lesser': at most 10^-0.5 of "
                                       "the loaded clamp (nearer 0.1 than 1 on a log scale)",
                        check="at most"),
-    "flat": Criterion(2.0, "'does not show a remarkable increase' while the rear tube's "
-                           "+4.3 % (Table 2, loc. D) is 'evident': the study reads 'not "
-                           "remarkable' as under half that, 2 points above the paper's own "
-                           "Table 2 change", check="at most", absolute=True),
+    "flat": Criterion(0.02, "'does not show a remarkable increase' while the rear tube's "
+                            "+4.3 % (Table 2, loc. D) is 'evident': the study reads 'not "
+                            "remarkable' as under half that, 2 points (0.02) above the "
+                            "paper's own Table 2 change", check="at most", absolute=True),
     "at_least": Criterion(0.0, "the direction the paper states: at least the threshold",
                           check="at least"),
     "at_most": Criterion(0.0, "the direction the paper states: at most the threshold",
@@ -317,9 +317,9 @@ def calibrate(a: Assumptions, tolerance: float = 2e-3, start: float = 0.86,
     """Wall scale giving Table 2's friction-0.40 c.g. travel, and the drop at that scale.
 
     The 0.40 column is simulated at ``0.40 friction_reduction``. Secant iterations on
-    ``ln d(s)`` from ``start`` (a start only: the root does not depend on it), the
-    first step from ``d ~ 1/s`` (plastic work ~ wall); stops when the travel is within
-    ``tolerance`` [-] of the target. The equivalent mass uses ``d`` = the target: the
+    ``ln d`` against ``ln s`` from ``start`` (a start only: the root does not depend on
+    it), the first step from ``d ~ s^-0.8`` (the local slope measured at the nominal);
+    stops when the travel is within ``tolerance`` [-] (in ``ln d``) of the target. The equivalent mass uses ``d`` = the target: the
     drop rig's mass is one number for every test.
 
     Raises
@@ -330,18 +330,19 @@ def calibrate(a: Assumptions, tolerance: float = 2e-3, start: float = 0.86,
     a = _drop_key(a)
     target = q.si("table2/cg_040")
     mu = q.si("text_values/friction_towing") * a.friction_reduction
-    s_prev = f_prev = None
+    x_prev = f_prev = None
     s = start
     for _ in range(max_iter):
         r = _level(a, s, mu)
         f = math.log(r.max_cg_displacement / target)
         if abs(f) <= tolerance:
             return s, r
+        x = math.log(s)
         if f_prev is None or f == f_prev:
-            s_next = s * math.exp(f)                 # d ~ 1/s
+            x_next = x + f / 0.8                     # d ~ s^-0.8
         else:
-            s_next = s - f * (s - s_prev) / (f - f_prev)
-        s_prev, f_prev, s = s, f, s_next
+            x_next = x - f * (x - x_prev) / (f - f_prev)
+        x_prev, f_prev, s = x, f, math.exp(x_next)
         if not 0.3 < s < 3.0:
             raise ValueError(f"calibration: wall_scale left 0.3..3 [-] ({s:.3g}) reaching a "
                              f"c.g. travel of {target:.4f} m")
@@ -500,12 +501,12 @@ def build_record(a: Assumptions = Assumptions()) -> ReproductionRecord:
 
     # Sec. 4: drop-test comparisons that need the test curves
     for key, rid in (("err_accel_a", "err_accel_a"), ("err_accel_c", "err_accel_c")):
-        rec.add(q.item(f"text_values/{key}"), q.quantity(f"text_values/{key}"), "%",
-                q.si(f"text_values/{key}") * 100, None, C["points"], "predicted",
+        rec.add(q.item(f"text_values/{key}"), q.quantity(f"text_values/{key}"), "1",
+                q.si(f"text_values/{key}"), None, C["points"], "predicted",
                 "model-versus-test errors: the test curves are not tabulated", row_id=rid)
     for key in ("cg", "fwd", "aft"):
-        rec.add(q.item(f"table1/{key}"), q.quantity(f"table1/{key}"), "%",
-                q.si(f"table1/{key}") * 100, None, C["points"], "predicted",
+        rec.add(q.item(f"table1/{key}"), q.quantity(f"table1/{key}"), "1",
+                q.si(f"table1/{key}"), None, C["points"], "predicted",
                 "Table 1 gives errors, not the measured values they compare",
                 row_id=f"table1_{key}")
     rec.add(q.item("text_values/damper_fig9"), q.quantity("text_values/damper_fig9"), "N",
@@ -552,20 +553,20 @@ def build_record(a: Assumptions = Assumptions()) -> ReproductionRecord:
                     C["moment"], "predicted", "location from the probe_* assumptions",
                     row_id=f"m{loc.lower()}_{key}", null_model=my[loc],
                     null_note="the tube's bilinear yield moment at the calibrated walls")
-    increase = 100 * (cg["010"] / cg["040"] - 1)
+    increase = cg["010"] / cg["040"] - 1
     rec.add(q.item("text_values/low_friction_increase"), "c.g. deflection increase at friction "
-            "0.10 over 0.40", "%", q.si("text_values/low_friction_increase") * 100, increase,
+            "0.10 over 0.40", "1", q.si("text_values/low_friction_increase"), increase,
             C["points"], "predicted", row_id="low_friction_increase", null_model=0.0,
             null_note="no friction effect")
     rec.add(q.item("text_values/low_friction_increase"), "c.g. deflection increase at friction "
-            "0.10 over 0.40 from Table 2's own values", "%",
-            q.si("text_values/low_friction_increase") * 100,
-            100 * (q.si("table2/cg_010") / q.si("table2/cg_040") - 1), C["points"], "derived",
+            "0.10 over 0.40 from Table 2's own values", "1",
+            q.si("text_values/low_friction_increase"),
+            q.si("table2/cg_010") / q.si("table2/cg_040") - 1, C["points"], "derived",
             "the text's 'about 20 %' against its Table 2", row_id="increase_table2")
-    paper_flat = 100 * (q.si("table2/ma_010") / q.si("table2/ma_040") - 1)
+    paper_flat = q.si("table2/ma_010") / q.si("table2/ma_040") - 1
     rec.add(q.item("table2/ma_010"), "forward-tube moment (A) change from friction 0.40 to "
-            "0.10, 'no remarkable increase'", "%", paper_flat,
-            100 * (probe_moment(runs.level["010"], cal, "A") / probe_moment(lvl, cal, "A") - 1),
+            "0.10, 'no remarkable increase'", "1", paper_flat,
+            probe_moment(runs.level["010"], cal, "A") / probe_moment(lvl, cal, "A") - 1,
             C["flat"], "predicted", "paper value: Table 2's own change at A",
             row_id="fwd_moment_flat")
     rec.add(q.item("table2/ma_040"), "forward-tube bilinear yield moment at most Table 2's "

@@ -105,7 +105,7 @@ def test_load_factor_compression_phase_and_clamp_peak_by_hand():
 def test_criteria_limits_by_hand():
     c = p.CRITERIA
     assert c["order"].passes(0.1, 0.316) and not c["order"].passes(0.1, 0.317)
-    assert c["points"].passes(20.0, 24.9) and not c["points"].passes(20.0, 25.1)
+    assert c["points"].passes(0.20, 0.249) and not c["points"].passes(0.20, 0.251)
     assert c["cg"].tolerance == pytest.approx(p.quoted().si("table1/cg"))
-    assert c["flat"].passes(-0.16, 1.8) and not c["flat"].passes(-0.16, 1.9)
+    assert c["flat"].passes(-0.0016, 0.018) and not c["flat"].passes(-0.0016, 0.019)
     assert math.isclose(c["at_least"].tolerance, 0.0)
