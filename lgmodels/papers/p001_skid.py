@@ -37,7 +37,7 @@ from lgmodels.papers.quoted import QuotedValues
 from lgmodels.record import Criterion, ReproductionRecord
 from lgmodels.sim.skid import SkidGear, SkidResult
 
-__all__ = ["SEED", "CRITERIA", "NUMERICS", "Assumptions", "StudyRuns", "quoted", "tube_nodes",
+__all__ = ["SEED", "CRITERIA", "NUMERICS", "AUDIT_LIMIT", "Assumptions", "StudyRuns", "quoted", "tube_nodes",
            "gear", "calibrate", "study_runs", "build_record", "static_curve", "probe_moment",
            "load_factor", "compression_phase"]
 
@@ -55,6 +55,9 @@ SEED = "001"
 #: only the compression phase ("up to the rebound phase") and stop at its end.
 NUMERICS = {"dt_at_155mm": 4e-5, "inertia_scale": 400.0, "level_tail": 0.06,
             "max_duration": 0.4, "light_weight": 0.7}
+
+#: largest energy-audit residual over the input energy [-] a study drop may have
+AUDIT_LIMIT = 1e-2
 
 #: tolerances, fixed before any comparison; each reason says where it comes from
 CRITERIA = {
@@ -382,6 +385,11 @@ def study_runs(a: Assumptions) -> StudyRuns:
                    -a.lateral_c * v, 0.0)
     light = _drop(_drop_key(cal), frictions["040"], NUMERICS["light_weight"] * cal.design_mass,
                   0.0, 0.0, 0.0)
+    for name, r in (*level.items(), ("cond_c", cond_c), ("light", light)):
+        # an energy audit that does not close makes the scenario fail visibly
+        if not r.audit.rel_error < AUDIT_LIMIT:
+            raise ValueError(f"drop {name}: energy audit residual {r.audit.rel_error:.3g} [-] "
+                             f"exceeds {AUDIT_LIMIT}")
     return StudyRuns(cal, frictions, level, cond_c, light)
 
 

@@ -109,3 +109,9 @@ def test_criteria_limits_by_hand():
     assert c["cg"].tolerance == pytest.approx(p.quoted().si("table1/cg"))
     assert c["flat"].passes(-0.0016, 0.018) and not c["flat"].passes(-0.0016, 0.019)
     assert math.isclose(c["at_least"].tolerance, 0.0)
+
+
+def test_a_drop_whose_audit_does_not_close_fails_its_scenario(nominal, monkeypatch):
+    monkeypatch.setattr(p, "AUDIT_LIMIT", 1e-9)
+    with pytest.raises(ValueError, match="energy audit residual"):
+        p.study_runs(p.Assumptions())
