@@ -37,9 +37,10 @@ from lgmodels.papers.quoted import QuotedValues
 from lgmodels.record import Criterion, ReproductionRecord
 from lgmodels.sim.skid import SkidGear, SkidResult
 
-__all__ = ["SEED", "CRITERIA", "NUMERICS", "AUDIT_LIMIT", "Assumptions", "StudyRuns", "quoted", "tube_nodes",
-           "gear", "calibrate", "study_runs", "build_record", "static_curve", "probe_moment",
-           "load_factor", "compression_phase"]
+__all__ = ["SEED", "CRITERIA", "NUMERICS", "AUDIT_LIMIT", "Assumptions", "StudyRuns", "quoted",
+           "tube_nodes", "gear", "calibrate", "study_runs", "build_record", "static_curve",
+           "probe_moment", "load_factor", "compression_phase", "section_table",
+           "plot_bending_laws", "plot_condition_c", "plot_friction", "plot_moments", "plot_weight"]
 
 SEED = "001"
 
@@ -119,7 +120,8 @@ class Assumptions(AssumptionSet):
     lateral_c: float = 0.25
 
     REASONS = {
-        "design_mass": "maximum design mass [kg] of a 3 t class helicopter (A109 class, Agusta tests)",
+        "design_mass": "maximum design mass [kg] of a 3 t class helicopter (A109 class, Agusta "
+                       "tests)",
         "half_track": "skid half-track",
         "top_height": "height of the tubes' straight central part above the ground",
         "top_half_width": "half-width of the straight central part",
@@ -320,10 +322,11 @@ def calibrate(a: Assumptions, tolerance: float = 2e-3, start: float = 0.86,
     """Wall scale giving Table 2's friction-0.40 c.g. travel, and the drop at that scale.
 
     The 0.40 column is simulated at ``0.40 friction_reduction``. Secant iterations on
-    ``ln d`` against ``ln s`` from ``start`` (a start only: the root does not depend on
+    ``ln d`` against ``ln s`` from ``start`` (a start only: the root, to the tolerance, does not depend on
     it), the first step from ``d ~ s^-0.8`` (the local slope measured at the nominal);
-    stops when the travel is within ``tolerance`` [-] (in ``ln d``) of the target. The equivalent mass uses ``d`` = the target: the
-    drop rig's mass is one number for every test.
+    stops when the travel is within ``tolerance`` [-] (in ``ln d``) of the target. The
+    equivalent mass uses ``d`` = the target: the drop rig's mass is one number for every
+    test.
 
     Raises
     ------
@@ -393,7 +396,8 @@ def study_runs(a: Assumptions) -> StudyRuns:
     return StudyRuns(cal, frictions, level, cond_c, light)
 
 
-study_runs.cache_info = lambda: {"drops": _drop.cache_info(), "calibrations": calibrate.cache_info()}
+study_runs.cache_info = lambda: {"drops": _drop.cache_info(),  # noqa: E731 - the memo's state
+                                 "calibrations": calibrate.cache_info()}
 
 
 # -- what a row reads from a drop ------------------------------------------------------
