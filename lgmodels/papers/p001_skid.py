@@ -324,9 +324,9 @@ def calibrate(a: Assumptions, tolerance: float = 2e-3, start: float = 0.86,
     The 0.40 column is simulated at ``0.40 friction_reduction``. Secant iterations on
     ``ln d`` against ``ln s`` from ``start`` (a start only: to the tolerance, the root
     does not depend on it), the first step from ``d ~ s^-0.8`` (the local slope measured
-    at the nominal); stops when the travel is within ``tolerance`` [-] (in ``ln d``) of the target. The
-    equivalent mass uses ``d`` = the target: the drop rig's mass is one number for every
-    test.
+    at the nominal); stops when the travel is within ``tolerance`` [-] (in ``ln d``) of
+    the target. The equivalent mass uses ``d`` = the target: the drop rig's mass is one
+    number for every test.
 
     Raises
     ------
