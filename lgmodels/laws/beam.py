@@ -12,7 +12,12 @@ __all__ = ["tube_section", "plastic_moment", "ramberg_osgood_strain", "ramberg_o
 
 
 def tube_section(outer_diameter, inner_diameter):
-    """Area [m^2], second moment [m^4] and elastic section modulus [m^3] of a tube."""
+    """Area [m^2], second moment [m^4] and elastic section modulus [m^3] of a tube.
+
+    Parameters
+    ----------
+    outer_diameter, inner_diameter : float [m]
+    """
     do, di = outer_diameter, inner_diameter
     area = math.pi / 4 * (do**2 - di**2)
     inertia = math.pi / 64 * (do**4 - di**4)
@@ -20,17 +25,36 @@ def tube_section(outer_diameter, inner_diameter):
 
 
 def plastic_moment(outer_diameter, inner_diameter, yield_stress):
-    """Fully plastic moment of a tube, ``Mp = σy (D^3 - d^3) / 6`` [N m]."""
+    """Fully plastic moment of a tube, ``Mp = σy (D^3 - d^3) / 6`` [N m].
+
+    Parameters
+    ----------
+    outer_diameter, inner_diameter : float [m]
+    yield_stress : float [Pa]
+    """
     return yield_stress * (outer_diameter**3 - inner_diameter**3) / 6.0
 
 
 def ramberg_osgood_strain(stress, modulus, sigma_02, exponent):
-    """Strain of ``ε = σ/E + 0.002 (σ/σ0.2)^n`` (Ramberg-Osgood, 0.2 % offset) [-]."""
+    """Strain of ``ε = σ/E + 0.002 (σ/σ0.2)^n`` (Ramberg-Osgood, 0.2 % offset) [-].
+
+    Parameters
+    ----------
+    stress : float or array [Pa]
+    modulus : float [Pa]; sigma_02 : float [Pa]  0.2 % proof stress; exponent : float [-]
+    """
     return stress / modulus + 0.002 * np.sign(stress) * np.abs(stress / sigma_02) ** exponent
 
 
 def ramberg_osgood_stress(strain, modulus, sigma_02, exponent, ultimate):
-    """Inverse of :func:`ramberg_osgood_strain`, capped at the ultimate stress [Pa]."""
+    """Inverse of :func:`ramberg_osgood_strain`, capped at the ultimate stress [Pa].
+
+    Parameters
+    ----------
+    strain : float [-]
+    modulus : float [Pa]; sigma_02 : float [Pa]  0.2 % proof stress; exponent : float [-]
+    ultimate : float [Pa]
+    """
     strain = float(strain)
     if strain == 0.0:
         return 0.0
@@ -85,6 +109,14 @@ def moment_curvature(curvature, outer_diameter, inner_diameter, modulus, sigma_0
     Cozzone's method approximates from the same curve (paper 001, ref. 8).
     ``curvature`` may be an array: one moment per curvature (every cell of
     every curvature is solved in one vectorised call).
+
+    Parameters
+    ----------
+    curvature : float or array [1/m]
+    outer_diameter, inner_diameter : float [m]
+    modulus : float [Pa]; sigma_02 : float [Pa]  0.2 % proof stress; exponent : float [-]
+    ultimate : float [Pa]
+    rings, points : int [-]  integration cells across and around the wall
     """
     ro, ri = outer_diameter / 2, inner_diameter / 2
     r_nodes, r_w = np.polynomial.legendre.leggauss(rings)
@@ -108,6 +140,14 @@ def bilinear_fit(outer_diameter, inner_diameter, modulus, sigma_02, exponent, ul
     above the 0.2 % yield strength; the plastic branch is the least-squares line
     through it fitted to :func:`moment_curvature` up to an outer-fibre strain of
     ``strain_range``.
+
+    Parameters
+    ----------
+    outer_diameter, inner_diameter : float [m]
+    modulus : float [Pa]; sigma_02 : float [Pa]  0.2 % proof stress; exponent : float [-]
+    ultimate : float [Pa]
+    yield_factor : float [-]  outer-fibre stress at the yield point over ``sigma_02``
+    strain_range : float [-]  outer-fibre strain up to which the plastic branch is fitted
 
     Returns
     -------

@@ -92,7 +92,22 @@ CRITERIA = {
 
 @dataclass(frozen=True)
 class Assumptions(AssumptionSet):
-    """Inputs paper 001 does not give, each with its reason and range. SI units (lengths [m])."""
+    """Inputs paper 001 does not give, each with its reason (``REASONS``) and range (``RANGES``).
+
+    Parameters
+    ----------
+    design_mass : float [kg]; skid_mass : float [kg] each
+    half_track, top_height, top_half_width, clamp_half_width : float [m]  gear geometry
+    segment : float [m]  target segment length of the tube chains
+    forward_od, rear_od, forward_wall, rear_wall : float [m]  tube sections before the scale
+    wall_scale : float [-]  calibrated (no range)
+    damper_c : float [N s/m]; soil_stiffness : float [N/m]; soil_damping : float [N s/m]
+    roll_gyration, cg_height : float [m]
+    friction_reduction : float [-]  simulated friction over Table 2's column label
+    probe_a, probe_c, probe_d : float [m]  ``|x|`` of locations A, C, D on their tubes
+    probe_b : float [-]  location B along the forward leg (corner 0, skid 1)
+    roll_c : float [rad]; lateral_c : float [-]  cond. C roll and lateral speed / sink speed
+    """
 
     design_mass: float = 2850.0
     half_track: float = 1.10
@@ -224,7 +239,12 @@ def _quoted() -> QuotedValues:
 
 
 def tube_nodes(a: Assumptions) -> np.ndarray:
-    """Front-view polyline of a cross tube: skid, leg, straight top, leg, skid [m]."""
+    """Front-view polyline of a cross tube: skid, leg, straight top, leg, skid [m].
+
+    Parameters
+    ----------
+    a : Assumptions  the geometry
+    """
     corner = (a.top_half_width, a.top_height)
     skid = (a.half_track, 0.0)
     leg = math.hypot(skid[0] - corner[0], skid[1] - corner[1])
@@ -248,6 +268,16 @@ def gear(a: Assumptions = Assumptions(), q: QuotedValues | None = None, mu: floa
     :func:`probe_moment` picks the paper's locations from them. ``numerics``
     (``dt`` [s], ``inertia_scale`` [-], ``stop_after_rebound`` [s]) go to
     :class:`SkidGear` (its defaults otherwise).
+
+    Parameters
+    ----------
+    a : Assumptions; q : QuotedValues, optional
+    mu : float [-]  friction (default: the towing test's 0.40)
+    mass : float [kg]  landing mass (default ``design_mass``)
+    sink_speed : float [m/s]  (default: the drop tests' 2 m/s)
+    roll : float [rad]; lateral_speed : float [m/s]
+    travel : float [m]  c.g. travel of the equivalent-mass formula
+    duration : float [s]
     """
     q = q or quoted()
     mu = q.si("text_values/friction_towing") if mu is None else mu
@@ -321,6 +351,11 @@ def calibrate(a: Assumptions, tolerance: float = 2e-3, start: float = 0.86,
               max_iter: int = 8) -> tuple[float, SkidResult]:
     """Wall scale giving Table 2's friction-0.40 c.g. travel, and the drop at that scale.
 
+    Parameters
+    ----------
+    a : Assumptions; tolerance : float [-]; start : float [-]  first wall scale
+    max_iter : int  most drops
+
     The 0.40 column is simulated at ``0.40 friction_reduction``. Secant iterations on
     ``ln d`` against ``ln s`` from ``start`` (a start only: to the tolerance, the root
     does not depend on it), the first step from ``d ~ s^-0.8`` (the local slope measured
@@ -359,7 +394,15 @@ def calibrate(a: Assumptions, tolerance: float = 2e-3, start: float = 0.86,
 @dataclass(frozen=True)
 class StudyRuns:
     """The drops of one assumption set: the calibrated scale, the Table 2 frictions,
-    condition C and the light-weight drop (Figs. 22-24)."""
+    condition C and the light-weight drop (Figs. 22-24).
+
+    Parameters
+    ----------
+    assumptions : Assumptions  with the calibrated ``wall_scale``
+    frictions : dict  Table 2 column key -> simulated friction [-]
+    level : dict  Table 2 column key -> level drop (SkidResult)
+    cond_c : SkidResult  condition C; light : SkidResult  the lighter landing weight
+    """
 
     assumptions: Assumptions        # with the calibrated wall_scale
     frictions: dict                 # Table 2 column label -> simulated friction [-]
@@ -376,7 +419,16 @@ def _friction_labels() -> dict:
 
 
 def study_runs(a: Assumptions) -> StudyRuns:
-    """Every drop :func:`build_record` needs at ``a``, calibration included (memoised)."""
+    """Every drop :func:`build_record` needs at ``a``, calibration included (memoised).
+
+    Parameters
+    ----------
+    a : Assumptions
+
+    Raises
+    ------
+    ValueError  if the calibration fails or a drop's energy audit does not close
+    """
     q = quoted()
     scale, level40 = calibrate(_drop_key(a))
     cal = dataclasses.replace(a, wall_scale=scale)
@@ -426,7 +478,13 @@ def probe_moment(r: SkidResult, a: Assumptions, location: str,
     """Peak |moment| [N m] at a Table 2 / Figs. 19-20 location (``A``-``D``) of drop ``r``.
 
     The location's hinge comes from the ``probe_*`` assumption; the larger of the two
-    symmetric hinges counts. ``until`` [s] limits the window.
+    symmetric hinges counts.
+
+    Parameters
+    ----------
+    r : SkidResult; a : Assumptions  (with the calibrated scale)
+    location : str  ``"A"``, ``"B"``, ``"C"`` or ``"D"``
+    until : float [s], optional  end of the window (default: the whole run)
 
     Raises
     ------
@@ -446,7 +504,12 @@ def probe_moment(r: SkidResult, a: Assumptions, location: str,
 
 
 def compression_phase(r: SkidResult) -> float:
-    """Time of the onset of rebound [s]: the first sample where the fuselage moves up."""
+    """Time of the onset of rebound [s]: the first sample where the fuselage moves up.
+
+    Parameters
+    ----------
+    r : SkidResult
+    """
     up = np.nonzero(r.cg_vy[1:] > 0.0)[0]
     return float(r.time[up[0] + 1]) if up.size else float(r.time[-1])
 
@@ -458,6 +521,10 @@ def load_factor(r: SkidResult, landing_mass: float) -> float:
     ground reaction: the latter jumps at touchdown with the soil damper's ``c v`` on
     the skids (refined between samples it reads 3.16 at 0.7 ms against 2.97 later at
     the nominal), a transient the fuselage does not feel.
+
+    Parameters
+    ----------
+    r : SkidResult; landing_mass : float [kg]
     """
     m_drop = r.gear.fuselage_mass + r.gear.gear_mass
     return float(m_drop * (r.gear.gravity + np.max(r.cg_acceleration))
@@ -478,6 +545,10 @@ def build_record(a: Assumptions = Assumptions()) -> ReproductionRecord:
     0.1-0.25 s simulated (the calibration's 1-4, two more frictions, cond. C, the
     light drop) at about 0.25-0.4 s CPU each, 1.3-3 s CPU in all; a call whose drops
     are memoised (a probe-location scenario), a few milliseconds.
+
+    Parameters
+    ----------
+    a : Assumptions  the scenario (its ``wall_scale`` is re-calibrated)
     """
     q = quoted()
     C = CRITERIA
@@ -627,6 +698,11 @@ def static_curve(a: Assumptions, which: str, loads) -> np.ndarray:
     the skid (horizontal arm), each rotating by the loading branch of the
     bilinear law; the skid deflection is ``Σ θ_i x_i`` (small rotations, no
     friction: the classic approach, paper 001 sec. 1).
+
+    Parameters
+    ----------
+    a : Assumptions; which : str  ``"forward"`` or ``"rear"``
+    loads : float or array [N]  vertical skid loads
     """
     fwd, rear = a.tubes()
     tube = fwd if which == "forward" else rear
@@ -650,6 +726,10 @@ def static_curve(a: Assumptions, which: str, loads) -> np.ndarray:
 
 def plot_bending_laws(a: Assumptions):
     """Moment-curvature of both tubes: the section integral and the paper's bilinear law (Fig. 4).
+
+    Parameters
+    ----------
+    a : Assumptions  (with the calibrated scale)
 
     Returns
     -------
@@ -677,7 +757,12 @@ def plot_bending_laws(a: Assumptions):
 
 
 def section_table(a: Assumptions) -> "pd.DataFrame":  # noqa: F821
-    """Tube sections and bending-law numbers per tube [SI]: yield and plastic moments."""
+    """Tube sections and bending-law numbers per tube [SI]: yield and plastic moments.
+
+    Parameters
+    ----------
+    a : Assumptions  (with the calibrated scale)
+    """
     import pandas as pd
 
     rows = []
@@ -695,6 +780,10 @@ def plot_condition_c(runs: StudyRuns, q: QuotedValues | None = None):
     """Figs. 7, 17, 18 analogue: forward clamp loads, level drop and cond. C, with the paper's
     'up to 100 % higher' and 'one order of magnitude lesser' marked; and the skid penetration
     with Sec. 3's 2 mm.
+
+    Parameters
+    ----------
+    runs : StudyRuns; q : QuotedValues, optional
 
     Returns
     -------
@@ -733,6 +822,10 @@ def plot_condition_c(runs: StudyRuns, q: QuotedValues | None = None):
 def plot_friction(runs: StudyRuns, q: QuotedValues | None = None):
     """Fig. 21 analogue and Table 2's c.g. travel: the three frictions, paper values marked.
 
+    Parameters
+    ----------
+    runs : StudyRuns; q : QuotedValues, optional
+
     Returns
     -------
     matplotlib.figure.Figure
@@ -761,6 +854,10 @@ def plot_friction(runs: StudyRuns, q: QuotedValues | None = None):
 
 def plot_moments(runs: StudyRuns, q: QuotedValues | None = None):
     """Table 2 rows 2-4: our peak moments at A, C, D per friction beside the paper's.
+
+    Parameters
+    ----------
+    runs : StudyRuns; q : QuotedValues, optional
 
     Returns
     -------
@@ -791,6 +888,10 @@ def plot_moments(runs: StudyRuns, q: QuotedValues | None = None):
 
 def plot_weight(runs: StudyRuns):
     """Figs. 23-24 analogue: load factor and right forward-clamp load at two landing weights.
+
+    Parameters
+    ----------
+    runs : StudyRuns
 
     Returns
     -------

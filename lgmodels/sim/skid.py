@@ -386,6 +386,17 @@ class SkidResult:
     fuselage pin (forward-tube clamps and the rear-tube pin); ``plastic``
     [rad] accumulated plastic rotation of each tube's hinges; ``penetration`` [m]
     depth of each skid (left, right) below the soil surface (negative: above it).
+
+    Parameters
+    ----------
+    gear : SkidGear  the drop that ran
+    time : array [s]; cg_x, cg_y : array [m]; cg_vy : array [m/s]  fuselage c.g.
+    normal, friction : array [N]  per skid (left, right)
+    damper_force : array [N]  per damper
+    moments : dict of str to array [N m]  per probed hinge
+    clamp_force : array [N]  per fuselage pin
+    plastic : dict of str to array [rad]  per tube
+    penetration : array [m]  per skid
     """
 
     gear: SkidGear
@@ -433,7 +444,12 @@ class SkidResult:
                             "friction": e_fric})
 
     def max_moment(self, probe: str) -> float:
-        """Largest |moment| at a probed hinge on the output grid [N m]."""
+        """Largest |moment| at a probed hinge on the output grid [N m].
+
+        Parameters
+        ----------
+        probe : str  the probe's name (a key of :attr:`moments`)
+        """
         return float(np.max(np.abs(self.moments[probe])))
 
     @property
