@@ -8,11 +8,16 @@ import numpy as np
 from scipy.optimize import brentq
 
 __all__ = ["tube_section", "plastic_moment", "ramberg_osgood_strain", "ramberg_osgood_stress",
-           "moment_curvature", "bilinear_fit", "hinge_return_map"]
+           "ramberg_osgood_stresses", "moment_curvature", "bilinear_fit", "hinge_return_map"]
 
 
 def tube_section(outer_diameter, inner_diameter):
-    """Area [m^2], second moment [m^4] and elastic section modulus [m^3] of a tube."""
+    """Area [m^2], second moment [m^4] and elastic section modulus [m^3] of a tube.
+
+    Parameters
+    ----------
+    outer_diameter, inner_diameter : float [m]
+    """
     do, di = outer_diameter, inner_diameter
     area = math.pi / 4 * (do**2 - di**2)
     inertia = math.pi / 64 * (do**4 - di**4)
@@ -20,17 +25,36 @@ def tube_section(outer_diameter, inner_diameter):
 
 
 def plastic_moment(outer_diameter, inner_diameter, yield_stress):
-    """Fully plastic moment of a tube, ``Mp = σy (D^3 - d^3) / 6`` [N m]."""
+    """Fully plastic moment of a tube, ``Mp = σy (D^3 - d^3) / 6`` [N m].
+
+    Parameters
+    ----------
+    outer_diameter, inner_diameter : float [m]
+    yield_stress : float [Pa]
+    """
     return yield_stress * (outer_diameter**3 - inner_diameter**3) / 6.0
 
 
 def ramberg_osgood_strain(stress, modulus, sigma_02, exponent):
-    """Strain of ``ε = σ/E + 0.002 (σ/σ0.2)^n`` (Ramberg-Osgood, 0.2 % offset) [-]."""
+    """Strain of ``ε = σ/E + 0.002 (σ/σ0.2)^n`` (Ramberg-Osgood, 0.2 % offset) [-].
+
+    Parameters
+    ----------
+    stress : float or array [Pa]
+    modulus : float [Pa]; sigma_02 : float [Pa]  0.2 % proof stress; exponent : float [-]
+    """
     return stress / modulus + 0.002 * np.sign(stress) * np.abs(stress / sigma_02) ** exponent
 
 
 def ramberg_osgood_stress(strain, modulus, sigma_02, exponent, ultimate):
-    """Inverse of :func:`ramberg_osgood_strain`, capped at the ultimate stress [Pa]."""
+    """Inverse of :func:`ramberg_osgood_strain`, capped at the ultimate stress [Pa].
+
+    Parameters
+    ----------
+    strain : float [-]
+    modulus : float [Pa]; sigma_02 : float [Pa]  0.2 % proof stress; exponent : float [-]
+    ultimate : float [Pa]
+    """
     strain = float(strain)
     if strain == 0.0:
         return 0.0
@@ -42,6 +66,39 @@ def ramberg_osgood_stress(strain, modulus, sigma_02, exponent, ultimate):
                       0.0, ultimate, xtol=1e-3)
 
 
+def ramberg_osgood_stresses(strain, modulus, sigma_02, exponent, ultimate):
+    """:func:`ramberg_osgood_stress` on an array of strains at once [Pa].
+
+    The same root of :func:`ramberg_osgood_strain` (capped at the ultimate
+    stress), found by Newton's method from ``σ = E |ε|``: the strain is convex
+    and increasing in the stress for ``σ > 0``, so the iterates fall
+    monotonically onto the root from above and never leave ``[0, σu]``.
+
+    Parameters
+    ----------
+    strain : array [-]; modulus : float [Pa]; sigma_02 : float [Pa]; exponent : float [-]
+    ultimate : float [Pa]
+
+    Returns
+    -------
+    array [Pa]  same shape as ``strain``
+    """
+    strain = np.asarray(strain, dtype=float)
+    e = np.abs(strain)
+    capped = ramberg_osgood_strain(ultimate, modulus, sigma_02, exponent) <= e
+    sig = np.minimum(modulus * e, ultimate)
+    for _ in range(60):
+        ratio = (sig / sigma_02) ** exponent
+        gap = sig / modulus + 0.002 * ratio - e
+        slope = 1.0 / modulus + 0.002 * exponent * ratio / np.maximum(sig, 1e-300)
+        step = gap / slope
+        sig = sig - step
+        if np.all(np.abs(step) <= 1e-9 * sigma_02):
+            break
+    sig = np.where(capped, ultimate, np.maximum(sig, 0.0))
+    return np.copysign(sig, strain) * (strain != 0.0)
+
+
 def moment_curvature(curvature, outer_diameter, inner_diameter, modulus, sigma_02, exponent,
                      ultimate, rings: int = 24, points: int = 48):
     """Bending moment [N m] of a tube at ``curvature`` [1/m] by integrating the stress-strain curve.
@@ -50,19 +107,29 @@ def moment_curvature(curvature, outer_diameter, inner_diameter, modulus, sigma_0
     curve is integrated over the annulus (``rings`` radial x ``points``
     circumferential Gauss-Legendre / midpoint cells). This is the moment that
     Cozzone's method approximates from the same curve (paper 001, ref. 8).
+    ``curvature`` may be an array: one moment per curvature (every cell of
+    every curvature is solved in one vectorised call).
+
+    Parameters
+    ----------
+    curvature : float or array [1/m]
+    outer_diameter, inner_diameter : float [m]
+    modulus : float [Pa]; sigma_02 : float [Pa]  0.2 % proof stress; exponent : float [-]
+    ultimate : float [Pa]
+    rings, points : int [-]  integration cells across and around the wall
     """
     ro, ri = outer_diameter / 2, inner_diameter / 2
     r_nodes, r_w = np.polynomial.legendre.leggauss(rings)
     r = 0.5 * (ro - ri) * r_nodes + 0.5 * (ro + ri)
     wr = 0.5 * (ro - ri) * r_w
     phi = (np.arange(points) + 0.5) * 2 * math.pi / points
-    m = 0.0
-    for rk, wk in zip(r, wr):
-        y = rk * np.sin(phi)
-        sig = np.array([ramberg_osgood_stress(curvature * yy, modulus, sigma_02, exponent,
-                                              ultimate) for yy in y])
-        m += float(np.sum(sig * y)) * rk * wk * (2 * math.pi / points)
-    return m
+    y = r[:, None] * np.sin(phi)[None, :]                     # (rings, points)
+    kap = np.atleast_1d(np.asarray(curvature, dtype=float))
+    sig = ramberg_osgood_stresses(kap[:, None, None] * y[None], modulus, sigma_02, exponent,
+                                  ultimate)
+    # ring by ring, as the cell weights r_k w_k (2 pi / points) say
+    m = np.sum(np.sum(sig * y[None], axis=2) * (r * wr)[None, :], axis=1) * (2 * math.pi / points)
+    return float(m[0]) if np.ndim(curvature) == 0 else m
 
 
 def bilinear_fit(outer_diameter, inner_diameter, modulus, sigma_02, exponent, ultimate,
@@ -73,6 +140,14 @@ def bilinear_fit(outer_diameter, inner_diameter, modulus, sigma_02, exponent, ul
     above the 0.2 % yield strength; the plastic branch is the least-squares line
     through it fitted to :func:`moment_curvature` up to an outer-fibre strain of
     ``strain_range``.
+
+    Parameters
+    ----------
+    outer_diameter, inner_diameter : float [m]
+    modulus : float [Pa]; sigma_02 : float [Pa]  0.2 % proof stress; exponent : float [-]
+    ultimate : float [Pa]
+    yield_factor : float [-]  outer-fibre stress at the yield point over ``sigma_02``
+    strain_range : float [-]  outer-fibre strain up to which the plastic branch is fitted
 
     Returns
     -------
@@ -87,8 +162,8 @@ def bilinear_fit(outer_diameter, inner_diameter, modulus, sigma_02, exponent, ul
     m_y = moment_curvature(kappa_y, outer_diameter, inner_diameter, modulus, sigma_02,
                            exponent, ultimate)
     kappas = np.linspace(kappa_y, strain_range / c, 12)[1:]
-    moms = np.array([moment_curvature(k, outer_diameter, inner_diameter, modulus, sigma_02,
-                                      exponent, ultimate) for k in kappas])
+    moms = moment_curvature(kappas, outer_diameter, inner_diameter, modulus, sigma_02,
+                            exponent, ultimate)
     dk = kappas - kappa_y
     slope = float(np.sum(dk * (moms - m_y)) / np.sum(dk * dk))
     return {"EI": ei, "yield_moment": m_y, "yield_curvature": kappa_y,
