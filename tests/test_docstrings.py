@@ -51,13 +51,13 @@ PENDING = {
     "lgmodels.components.crash_gear", "lgmodels.components.soil",
     "lgmodels.components.trailing_arm", "lgmodels.components.tube",
     "lgmodels.components.tube_chain",
-    "lgmodels.laws.beam", "lgmodels.laws.crush",
+    "lgmodels.laws.crush",
     # laws.strut documents every parameter and has a complete __all__; it stays here only
     # because lgmodels.laws withholds its ``end_stop_force`` (laws.crush defines another)
     "lgmodels.laws.strut",
-    "lgmodels.papers", "lgmodels.papers.p000_acap", "lgmodels.papers.p001_skid",
+    "lgmodels.papers", "lgmodels.papers.p000_acap",
     "lgmodels.papers.p003_uav", "lgmodels.papers.p004_parsifal",
-    "lgmodels.sim.crash", "lgmodels.sim.landing", "lgmodels.sim.skid",
+    "lgmodels.sim.crash", "lgmodels.sim.landing",
     "lgmodels.sim.trailing_arm",
 }
 
