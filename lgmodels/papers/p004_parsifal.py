@@ -1,13 +1,21 @@
 """Paper 004: fuselage-mounted two-stage oleo main gear of the PARSIFAL PrandtlPlane.
 
-Inputs are read from ``data/004/`` (the paper's tables and text values);
-everything the paper does not give is a field of :class:`Assumptions`, each
-with its reason. The model is one main gear: two masses, the two-stage strut
-of section 6.4 and four tyres in parallel (dual tandem bogie, no pitch).
+*Design of a Fuselage-Mounted Main Landing Gear of a Medium-Size Civil
+Transport Aircraft.* Inputs are read from ``data/004/`` (the paper's tables and
+text values); everything the paper does not give is a field of
+:class:`Assumptions`, each with its reason and its plausible range. The model
+is one main gear: two masses, the two-stage strut of section 6.4 and four tyres
+in parallel (dual tandem bogie, no pitch).
+
+:func:`build_record` computes every row of the reproduction record at one
+assumption set (the orifice calibration included, so each scenario of the
+sensitivity study re-calibrates); :data:`CRITERIA` fixes every tolerance once,
+before any comparison.
 """
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -20,23 +28,31 @@ from lgmodels.laws.energy import (equivalent_drop_mass, free_drop_height,
                                   reaction_factor_from_stroke)
 from lgmodels.laws.systems import (brake_energy, heat_pack_mass, motor_corner_power,
                                    screw_motor_speed, screw_motor_torque)
-from lgmodels.papers.assumptions import AssumptionSet
+from lgmodels.papers.assumptions import AssumptionSet, Range
 from lgmodels.papers.quoted import QuotedValues
+from lgmodels.record import Criterion, ReproductionRecord
 from lgmodels.sim.drop import DropResult, DropTest, Lift, SpinUp
 from lgmodels.validation import require_in_range, require_positive
 
 SEED = "004"
 G = u.g0
+#: main-orifice areas the calibration scans [m^2] (a numerical setting, not an input)
+ORIFICE_BOUNDS = (3e-4, 6e-3)
+#: relative tolerance on the calibrated orifice area [-]: N is flat at its minimum, so
+#: 0.2 % on the area moves N by far less than any tolerance of the record
+ORIFICE_XTOL = 2e-3
+#: tolerance on the self-consistent travel of the equivalent-mass drop [m]
+TRAVEL_TOL = 1e-4
 
 
 @dataclass(frozen=True)
 class Assumptions(AssumptionSet):
-    """Inputs paper 004 does not give, each with the reason for its value.
+    """Inputs paper 004 does not give, each with the reason for its value and its range.
 
     Parameters
     ----------
     main_gear_share : [-]    share of the aircraft weight on the two main gears
-    main_gears : [-]         number of main gears
+    main_gears : [-]         number of main gears (given by the paper, Table 2)
     n_static : [-]           exponent of the static curve Table 3 describes
     recoil_area_ratio : [-]  ``A_E / A_p``
     oil_density : [kg/m^3]; discharge_coefficient : [-]
@@ -48,9 +64,10 @@ class Assumptions(AssumptionSet):
     unsprung_strut_share : [-]   share of the shock-absorber mass below the strut
     v_ref : [m/s]                reference landing speed (brakes; spin-up ground speed)
     wheel_gyration : [m]         radius of gyration of tyre+rim+rotors
-    lift_dump_ratio, lift_dump_delay [s], lift_dump_time [s]: lift dumping
+    rotor_share : [-]            share of the brake heat pack that rotates with the wheel
+    tyre_mu_peak, tyre_friction_shape, tyre_slip_stiffness : [-]  Magic-Formula D, C, B
+    lift_dump_ratio [-], lift_dump_delay [s], lift_dump_time [s]: lift dumping
     strut_efficiency, tyre_efficiency : [-]  energy-method efficiencies
-    orifice_bounds : (float, float) [m^2]   calibration range of the main orifice
     """
 
     main_gear_share: float = 0.92
@@ -67,28 +84,34 @@ class Assumptions(AssumptionSet):
     unsprung_strut_share: float = 1.0 / 3.0
     v_ref: float = 140 * u.knot
     wheel_gyration: float = 0.36
+    rotor_share: float = 0.5
+    tyre_mu_peak: float = 0.8
+    tyre_friction_shape: float = 1.9
+    tyre_slip_stiffness: float = 10.0
     lift_dump_ratio: float = 0.3
     lift_dump_delay: float = 0.2
     lift_dump_time: float = 1.0
     strut_efficiency: float = 0.85
     tyre_efficiency: float = 0.47
-    orifice_bounds: tuple = (3e-4, 6e-3)
 
     def __post_init__(self):
         require_in_range("main_gear_share", self.main_gear_share, "-", 0.0, 1.0, low_open=True)
         if int(self.main_gears) != self.main_gears or self.main_gears < 1:
             raise ValueError(f"main_gears = {self.main_gears!r} [-] must be a whole number >= 1")
         for name, unit in (("recoil_orifice_area", "m^2"), ("v_ref", "m/s"),
-                           ("wheel_gyration", "m"), ("lift_dump_time", "s")):
+                           ("wheel_gyration", "m"), ("lift_dump_time", "s"),
+                           ("tyre_friction_shape", "-"), ("tyre_slip_stiffness", "-")):
             require_positive(name, getattr(self, name), unit)
         for name in ("strut_efficiency", "tyre_efficiency", "discharge_coefficient",
-                     "tyre_rated_deflection", "tyre_bottoming", "unsprung_strut_share"):
+                     "tyre_rated_deflection", "tyre_bottoming", "unsprung_strut_share",
+                     "rotor_share", "tyre_mu_peak"):
             require_in_range(name, getattr(self, name), "-", 0.0, 1.0, low_open=True)
 
     #: why each value was chosen (shown in the notebook's assumption table)
     REASONS = {
         "main_gear_share": "nose gear takes 8 % of the weight, inside the 6-20 % band of sec. 3.1",
-        "main_gears": "two main gears of four wheels each (Table 2: 8 = 4 x 2 tyres)",
+        "main_gears": "given by the paper: two main gears of four wheels each (Table 2: 8 = 4 x 2 "
+                      "tyres; sec. 3.2)",
         "n_static": "Table 3's static pressures read as the isothermal (slow) curve",
         "recoil_area_ratio": "recoil annulus about 15 % of the pneumatic area (typical strut "
                              "proportions; paper gives no section)",
@@ -106,14 +129,129 @@ class Assumptions(AssumptionSet):
         "unsprung_strut_share": "sliding tube and piston: a third of the shock-absorber mass",
         "v_ref": "140 kt, a typical reference speed of a 300-seat transport (paper gives none)",
         "wheel_gyration": "radius of gyration of tyre, rim and rotor disks about the axle",
+        "rotor_share": "half of the 9-disk heat pack (sec. 4.2) rotates with the wheel",
+        "tyre_mu_peak": "peak tyre-runway friction on a dry runway, 0.8",
+        "tyre_friction_shape": "Magic-Formula shape factor C = 1.9 (the model's default)",
+        "tyre_slip_stiffness": "Magic-Formula stiffness factor B = 10: friction peaks near 11 % "
+                               "slip",
         "lift_dump_ratio": "ground spoilers leave 30 % of the lift (sec. 6.5 gives no value)",
         "lift_dump_delay": "spoilers deploy 0.2 s after touchdown",
         "lift_dump_time": "spoilers take 1 s to act fully",
         "strut_efficiency": "oleo with metering pin, 0.8-0.9 (Currey ch. 2)",
         "tyre_efficiency": "tyre efficiency 0.47 (Currey ch. 2)",
-        "orifice_bounds": "main orifice area range of the calibration scan",
     }
 
+    #: plausible range of each assumption the paper does not give, and where it comes from
+    #: (fixed from physics and sources before the sensitivity study ran)
+    RANGES = {
+        "main_gear_share": Range(0.80, 0.94, "the paper's own band for the nose-gear static "
+                                 "load, 6-20 % of the weight (sec. 3.1)", unit="-"),
+        "n_static": Range(1.0, 1.3, "a reading of Table 3: its static pressures as the "
+                          "isothermal curve (n = 1) or as the polytropic curve of sec. 6.4 "
+                          "(n = 1.3); the paper does not say", levels=(1.0, 1.3), unit="-"),
+        "recoil_area_ratio": Range(0.10, 0.25, "recoil annulus of telescopic oleo struts, 10-25 % "
+                                   "of the pneumatic area (piston-tube wall and rod proportions)",
+                                   unit="-"),
+        "oil_density": Range(830.0, 880.0, "MIL-PRF-5606 between 40 and -10 degC",
+                             unit="kg/m^3"),
+        "discharge_coefficient": Range(0.6, 0.9, "sharp-edged to rounded orifices "
+                                       "(Currey ch. 5)", unit="-"),
+        "recoil_check_ratio": Range(0.02, 0.10, "an open check valve passes a few per cent to a "
+                                    "tenth of the annulus area", unit="-"),
+        "recoil_orifice_area": Range(0.75e-5, 3e-5, "half to twice the tuned area: the 'limit the "
+                                     "rebound' requirement (sec. 4.1) fixes only its order",
+                                     unit="m^2"),
+        "tyre_rated_deflection": Range(0.28, 0.35, "aircraft tyres at rated load deflect 28-35 % "
+                                       "of the section height (Currey ch. 6)", unit="-"),
+        "tyre_exponent": Range(1.0, 1.4, "linear to stiffening load-deflection curves of "
+                               "aircraft tyres (Currey ch. 6)", unit="-"),
+        "tyre_bottoming": Range(0.85, 0.95, "rim contact at 85-95 % of the section height",
+                                unit="-"),
+        "unsprung_strut_share": Range(0.2, 0.5, "sliding tube, piston and axle fittings: a fifth "
+                                      "to a half of the strut mass", unit="-"),
+        "v_ref": Range(125 * u.knot, 155 * u.knot, "reference speeds of 250-350-seat twin "
+                       "transports (A330-300, B767-300, A350-900, B787-9): about 125-155 kt",
+                       unit="m/s"),
+        "wheel_gyration": Range(0.30, 0.40, "between the rim radius (0.24 m) and the tyre's outer "
+                                "radius (0.51 m), tread-heavy: 0.30-0.40 m", unit="m"),
+        "rotor_share": Range(0.44, 0.56, "4 or 5 rotors in the 9-disk stack of sec. 4.2",
+                             unit="-"),
+        "tyre_mu_peak": Range(0.6, 0.9, "peak friction of aircraft tyres on dry runways",
+                              unit="-"),
+        "tyre_friction_shape": Range(1.65, 1.9, "Pacejka's typical longitudinal C = 1.65 to the "
+                                     "default 1.9 (Tire and Vehicle Dynamics, ch. 4)", unit="-"),
+        "tyre_slip_stiffness": Range(7.0, 15.0, "friction peaking between about 7 % and 15 % "
+                                     "slip (aircraft tyres)", unit="-"),
+        "lift_dump_ratio": Range(0.1, 0.5, "ground spoilers dump half to nine tenths of the lift",
+                                 unit="-"),
+        "lift_dump_delay": Range(0.0, 0.5, "automatic spoilers triggered by wheel spin-up or "
+                                 "weight on wheels: from the first contact to 0.5 s", unit="s"),
+        "lift_dump_time": Range(0.5, 2.0, "spoiler extension and the lift's response, 0.5-2 s",
+                                unit="s"),
+        "strut_efficiency": Range(0.80, 0.90, "oleo with metering pin, 0.8-0.9 (Currey ch. 2)",
+                                  unit="-"),
+        "tyre_efficiency": Range(0.45, 0.50, "aircraft tyres, about 0.47 (Currey ch. 2; Raymer)",
+                                 unit="-"),
+    }
+
+
+@dataclass(frozen=True)
+class Exceeds(Criterion):
+    """A claim that a change is *large*: passes when ``model >= paper + tolerance``.
+
+    ``paper`` is the reference of the claim (no change, 0) and ``tolerance`` the
+    study's reading of how large the paper's word is (absolute, in the row's
+    unit). :class:`~lgmodels.record.Criterion`'s ``at least`` allows only
+    ``model >= paper - tolerance``; this subclass moves the limit to the other
+    side of the reference (the tornado chart still draws the ``at least`` band).
+    """
+
+    check: str = "at least"
+    absolute: bool = True
+
+    def passes(self, paper: float, model: float) -> bool:
+        """Whether ``model`` is at least ``tolerance`` above ``paper``."""
+        return self.margin(paper, model) >= 0.0
+
+    def margin(self, paper: float, model: float) -> float:
+        """``model - (paper + tolerance)`` [unit of the row]."""
+        allowed = self.tolerance if self.absolute else self.tolerance * abs(paper)
+        return model - (paper + allowed)
+
+
+#: every tolerance of the record, fixed before any comparison, each with where it comes from.
+#: Paper 004 compares no simulation with a test, so no row has a simulation-test gap to respect.
+CRITERIA = {
+    "closure": Criterion(1e-6, "the geometry is solved from this value: a check that the "
+                         "solve closes"),
+    "sum": Criterion(0.01, "a sum or ratio of the paper's own values, printed to 2-3 digits: 1 %"),
+    "rounded": Criterion(0.02, "derived from the paper's inputs and printed to 2 significant "
+                         "digits: 2 %"),
+    "digits_2dp": Criterion(0.005, "a unit conversion printed to 2 decimals: within half a unit "
+                            "of the last printed digit", absolute=True),
+    "digits_1dp": Criterion(0.05, "a unit conversion printed to 1 decimal: within half a unit "
+                            "of the last printed digit", absolute=True),
+    "digits_0dp": Criterion(0.5, "a unit conversion printed to whole units: within half a unit "
+                            "of the last printed digit", absolute=True),
+    "energy": Criterion(0.10, "energy method with assumed efficiencies (Currey ch. 2: strut "
+                        "0.8-0.9) and tyre: 10 %"),
+    "n_printed": Criterion(0.05, "N = 0.9 is printed to one decimal: within half a unit of it",
+                           absolute=True),
+    "n_bound": Criterion(0.05, "N = 0.9 (printed to one decimal, so up to 0.95) is reachable "
+                         "only if the damping-independent bound does not exceed it",
+                         check="at most", absolute=True),
+    "at most": Criterion(0.0, "a bound stated in the paper's text", check="at most"),
+    "about_10": Criterion(0.05, "'about 10 %': the study reads 'about' as within 5 percentage "
+                          "points", absolute=True),
+    "small": Criterion(0.05, "'small influence': the study reads 'small' as at most 5 % of the "
+                       "peak", absolute=True),
+    "pronounced": Exceeds(0.10, "'pronounced effect': the study reads 'pronounced' as at least "
+                          "10 % of the maximum stroke"),
+    "similar": Criterion(0.20, "'similar': the study reads it as within 20 % of each other"),
+    "brake": Criterion(0.10, "brake sizing by the paper's method with an assumed reference "
+                       "speed: 10 %"),
+    "none": Criterion(0.0, "no model value: the paper does not give the data (see the note)"),
+}
 
 
 @dataclass(frozen=True)
@@ -143,10 +281,9 @@ class Gear:
             n=q.si("text_values/polytropic_n"), n_static=a.n_static)
         section = 0.5 * (q.si("table2_tyres/main_tyre_diameter")
                          - q.si("table2_tyres/main_tyre_rim"))
-        per_gear = int(q.si("table2_tyres/main_tyre_count")) // a.main_gears
         tyre = Tyre(rated_load=q.si("table2_tyres/main_tyre_max_static") * G,
                     rated_deflection=a.tyre_rated_deflection * section,
-                    exponent=a.tyre_exponent, count=per_gear,
+                    exponent=a.tyre_exponent, count=tyres_per_gear(q, a),
                     max_deflection=a.tyre_bottoming * section)
         return cls(q, a, gas, tyre, unsprung_mass(q, a))
 
@@ -154,6 +291,11 @@ class Gear:
     def stroke_max(self) -> float:
         """Maximum stroke [m] (Table 3)."""
         return self.quoted.si("table3_shock_absorber/stroke_max")
+
+    @property
+    def static_gas(self) -> TwoStageGasSpring:
+        """The gas spring on the static curve Table 3 describes (exponent ``n_static``)."""
+        return dataclasses.replace(self.gas, n=self.assumptions.n_static)
 
     def strut(self, orifice_area: float) -> OleoStrut:
         """The strut with a main orifice of ``orifice_area`` [m^2]."""
@@ -173,19 +315,34 @@ class Gear:
     def spin_up(self) -> SpinUp:
         """Spin-up of the four wheels at the assumed touchdown ground speed."""
         q, a = self.quoted, self.assumptions
-        wheel_mass = (q.frame.set_index("key").loc[["tyre", "rim"], "si_value"].sum()
-                      + 0.5 * q.si("text_values/heat_pack_mass"))
+        t6 = q.frame[q.frame["table"] == "table6_weights"].set_index("key")["si_value"]
+        wheel_mass = (t6["tyre"] + t6["rim"]
+                      + a.rotor_share * q.si("text_values/heat_pack_mass"))
         inertia = self.tyre.count * wheel_mass * a.wheel_gyration**2
         radius = 0.5 * q.si("table2_tyres/main_tyre_diameter") - self.tyre.rated_deflection
-        return SpinUp(inertia=inertia, radius=radius, forward_speed=a.v_ref)
+        return SpinUp(inertia=inertia, radius=radius, forward_speed=a.v_ref,
+                      mu_peak=a.tyre_mu_peak, shape=a.tyre_friction_shape,
+                      stiffness=a.tyre_slip_stiffness)
+
+    def drop(self, orifice_area: float, weight: str, sink_speed: float,
+             spin_up: bool = False) -> DropResult:
+        """Drop test with the equivalent reduced mass (sec. 6.6.1, ``L/W = 1``), run.
+
+        Parameters
+        ----------
+        orifice_area : float [m^2]; weight : ``"mtow"`` or ``"mlw"``; sink_speed : float [m/s]
+        spin_up : bool  spin the wheels up at touchdown
+        """
+        return DropTest.with_equivalent_mass(
+            self.strut(orifice_area), self.tyre, self.aircraft_mass(weight),
+            self.mass_unsprung, sink_speed, lift_ratio=1.0, tol=TRAVEL_TOL,
+            spin_up=self.spin_up() if spin_up else None)[1]
 
     def drop_test(self, orifice_area: float, weight: str, sink_speed: float,
                   spin_up: bool = False) -> tuple[DropTest, DropResult]:
-        """Drop test with the equivalent reduced mass (sec. 6.6.1, ``L/W = 1``)."""
-        return DropTest.with_equivalent_mass(
-            self.strut(orifice_area), self.tyre, self.aircraft_mass(weight),
-            self.mass_unsprung, sink_speed, lift_ratio=1.0,
-            spin_up=self.spin_up() if spin_up else None)
+        """``(result.test, result)`` of :meth:`drop`."""
+        res = self.drop(orifice_area, weight, sink_speed, spin_up)
+        return res.test, res
 
     def landing(self, orifice_area: float, weight: str, sink_speed: float,
                 lift_dumping: bool, duration: float = 3.0) -> DropResult:
@@ -205,15 +362,31 @@ class Gear:
         the returned calibration is the closest approach, flagged unreachable.
         """
         def response(area):
-            return self.drop_test(area, "mlw", sink_speed)[1].reaction_factor
+            return self.drop(area, "mlw", sink_speed).reaction_factor
 
-        return calibrate_scalar(response, target_n, self.assumptions.orifice_bounds,
-                                "main orifice area", "m^2", points=7)
+        return calibrate_scalar(response, target_n, ORIFICE_BOUNDS, "main orifice area", "m^2",
+                                points=7, xtol=ORIFICE_XTOL)
+
+
+def tyres_per_gear(q: QuotedValues, a: Assumptions) -> int:
+    """Main-gear tyres on one gear (Table 2's count over the number of main gears) [-]."""
+    return int(q.si("table2_tyres/main_tyre_count")) // a.main_gears
 
 
 def static_load(q: QuotedValues, a: Assumptions, weight: str) -> float:
     """Static load on one main gear at ``"mtow"`` or ``"mlw"`` [N]."""
     return q.si(f"table1_aircraft/{weight}") * G * a.main_gear_share / a.main_gears
+
+
+def main_tyre_static_mass(q: QuotedValues, a: Assumptions) -> float:
+    """Static load of one main tyre at MTOW, as a mass [kg] (Table 2's rating is a mass)."""
+    return static_load(q, a, "mtow") / tyres_per_gear(q, a) / G
+
+
+def nose_tyre_static_mass(q: QuotedValues, a: Assumptions) -> float:
+    """Static load of one nose tyre at MTOW, as a mass [kg]: ``(1 - share) MTOW / n_nose``."""
+    return (1.0 - a.main_gear_share) * q.si("table1_aircraft/mtow") \
+        / q.si("table2_tyres/nose_tyre_count")
 
 
 def unsprung_mass(q: QuotedValues, a: Assumptions) -> float:
@@ -242,7 +415,10 @@ def actuator(q: QuotedValues) -> dict:
 
 
 def brake(q: QuotedValues, a: Assumptions, v_ref: float | None = None) -> dict:
-    """Brake energy [J] and heat-pack mass [kg] for the design landing stop at MLW."""
+    """Brake energy [J] and heat-pack mass [kg] for the design landing stop at MLW.
+
+    Sec. 4.2: ``E = γ W V^2 / (2 g N_w)`` at ``V = V_ref / 1.3``, heat pack ``E / (c ΔT)``.
+    """
     v = (a.v_ref if v_ref is None else v_ref) / 1.3
     n_w = q.si("table2_tyres/main_tyre_count")
     e = brake_energy(q.si("table1_aircraft/mlw"), v, n_w, q.si("text_values/gamma"))
@@ -251,27 +427,43 @@ def brake(q: QuotedValues, a: Assumptions, v_ref: float | None = None) -> dict:
     return {"energy": e, "heat_pack_mass": m, "speed": v}
 
 
+def heat_pack_curve(q: QuotedValues, a: Assumptions, v_refs) -> np.ndarray:
+    """Heat-pack mass [kg] at each reference speed of ``v_refs`` [m/s] (it grows as ``V_ref^2``)."""
+    return np.array([brake(q, a, float(v))["heat_pack_mass"] for v in np.atleast_1d(v_refs)])
+
+
 def implied_v_ref(q: QuotedValues, a: Assumptions) -> float:
     """Reference speed [m/s] at which the brake sizing gives the paper's 35 kg heat pack."""
     target = q.si("text_values/heat_pack_mass")
     return brentq(lambda v: brake(q, a, v)["heat_pack_mass"] - target, 10.0, 300.0)
 
 
-def energy_method_reaction_factor(gear: Gear, sink_speed: float) -> float:
+def energy_method_reaction_factor(gear: Gear, sink_speed: float, weight: str = "mlw") -> float:
     """``N`` implied by the 550 mm stroke (work-energy theorem, sec. 4.1).
 
     The tyre deflection is the one at ``N W`` on the four tyres, solved together with ``N``.
     """
     a = gear.assumptions
-    w = gear.aircraft_mass("mlw") * G
+    w = gear.aircraft_mass(weight) * G
 
     def gap(n):
-        d_t = gear.tyre.rated_deflection * (n * w / gear.tyre.force(gear.tyre.rated_deflection)) \
-            ** (1.0 / gear.tyre.exponent)
         return reaction_factor_from_stroke(sink_speed, gear.stroke_max, a.strut_efficiency,
-                                           a.tyre_efficiency, d_t, G) - n
+                                           a.tyre_efficiency, tyre_deflection(gear.tyre, n * w),
+                                           G) - n
 
-    return brentq(gap, 0.1, 10.0)
+    return brentq(gap, 0.05, 10.0)
+
+
+def ideal_reaction_factor(sink_speed: float, stroke: float) -> float:
+    """The naive energy estimate ``N = V^2 / (2 g S)``: all energy at the peak over the stroke,
+    efficiency 1, tyre ignored [-]."""
+    return reaction_factor_from_stroke(sink_speed, stroke, 1.0, 1.0, 0.0, G)
+
+
+def tyre_deflection(tyre: Tyre, force: float) -> float:
+    """Deflection [m] of ``tyre`` under ``force`` [N] (inverse of the power-law curve)."""
+    return tyre.rated_deflection * (force / tyre.force(tyre.rated_deflection)) \
+        ** (1.0 / tyre.exponent)
 
 
 def drop_height_and_mass(gear: Gear, weight: str, sink_speed: float, travel: float) -> dict:
@@ -285,32 +477,328 @@ def final_stroke(result: DropResult, window: float = 0.3) -> float:
     return float(np.mean(result.stroke[result.time >= result.time[-1] - window]))
 
 
-def reaction_factor_bound(gear: Gear, weight: str, sink_speed: float) -> float:
-    """Smallest reaction factor any orifice could give with this gas spring and tyre.
+def settled_strut_load(result: DropResult, window: float = 0.1) -> float:
+    """Mean strut force over the last ``window`` [s] of a run [N]."""
+    return float(np.mean(result.strut_force[result.time >= result.time[-1] - window]))
+
+
+def gas_stroke(gas, force: float, stroke_max: float) -> float:
+    """Stroke [m] at which ``gas`` pushes ``force`` [N], clipped to ``[0, stroke_max]``."""
+    if force <= float(gas.force(0.0)):
+        return 0.0
+    if force >= float(gas.force(stroke_max)):
+        return stroke_max
+    return brentq(lambda s: float(gas.force(s)) - force, 0.0, stroke_max, xtol=1e-12)
+
+
+def peak_load_bound(gear: Gear, weight: str, sink_speed: float, gas=None) -> float:
+    """Smallest peak ground load any orifice could give with this gas spring and tyre [N].
 
     While the strut compresses its force is at least the (polytropic) gas
     force, so a peak force ``F`` limits the stroke to ``s(F) = F_gas^-1(F)``
     and the strut's work to ``F s(F)``; the tyre stores at most its energy at
     ``F``. The drop's energy ``W h`` (equal for the landing with ``L = W`` and
     for the equivalent-mass drop) must fit: the smallest ``F`` with
-    ``F s(F) + E_tyre(F) >= W g h`` bounds the peak from below [-].
+    ``F s(F) + E_tyre(F) >= W h`` bounds the peak from below.
+
+    Parameters
+    ----------
+    gear : Gear; weight : ``"mtow"`` or ``"mlw"`` (the drop's weight); sink_speed : [m/s]
+    gas : gas spring, optional  (default the gear's dynamic spring; ``n = 1`` for isothermal)
     """
+    gas = gear.gas if gas is None else gas
     w = gear.aircraft_mass(weight) * G
     energy = w * free_drop_height(sink_speed, G)
     tyre = gear.tyre
 
-    def deflection(force):
-        return tyre.rated_deflection * (force / tyre.force(tyre.rated_deflection)) \
-            ** (1.0 / tyre.exponent)
-
-    def stroke(force):
-        if force <= float(gear.gas.force(0.0)):
-            return 0.0
-        if force >= float(gear.gas.force(gear.stroke_max)):
-            return gear.stroke_max
-        return brentq(lambda s: float(gear.gas.force(s)) - force, 0.0, gear.stroke_max)
-
     def surplus(force):
-        return force * stroke(force) + float(tyre.energy(deflection(force))) - energy
+        return force * gas_stroke(gas, force, gear.stroke_max) \
+            + float(tyre.energy(tyre_deflection(tyre, force))) - energy
 
-    return brentq(surplus, 1e-3 * w, 20.0 * w) / w
+    return brentq(surplus, 1e-3 * w, 20.0 * w)
+
+
+def reaction_factor_bound(gear: Gear, weight: str, sink_speed: float,
+                          reference: str | None = None, gas=None) -> float:
+    """:func:`peak_load_bound` over the weight of ``reference`` (default: ``weight``) [-]."""
+    return peak_load_bound(gear, weight, sink_speed, gas) \
+        / (gear.aircraft_mass(reference or weight) * G)
+
+
+# -- the study at one assumption set ---------------------------------------------------------
+@dataclass(frozen=True)
+class Study:
+    """Everything paper 004's record needs, computed at one assumption set.
+
+    ``drops`` are the equivalent-mass drop tests of sec. 6.6.1 (keys ``"mtow"``,
+    ``"mlw"``, ``"reserve"``, ``"mlw_spin"``), ``landings`` the vertical
+    landings of sec. 6.7 (keys ``"no_dump"``, ``"dump"``), ``bounds`` the
+    damping-independent lower bounds of ``N`` (keys ``"mlw"``, ``"mtow"``,
+    ``"mlw_isothermal"``).
+    """
+
+    gear: Gear
+    calibration: Calibration
+    drops: dict
+    landings: dict
+    bounds: dict
+    n_energy: float
+
+    @property
+    def assumptions(self) -> Assumptions:
+        return self.gear.assumptions
+
+    @property
+    def quoted(self) -> QuotedValues:
+        return self.gear.quoted
+
+    @property
+    def orifice_area(self) -> float:
+        """The calibrated main orifice area [m^2] (frozen for every other run)."""
+        return self.calibration.value
+
+    def audits(self) -> dict:
+        """Relative energy-audit error of every simulation run [-], by run name."""
+        runs = {**{f"drop {k}": r for k, r in self.drops.items()},
+                **{f"landing {k}": r for k, r in self.landings.items()}}
+        return {k: float(r.audit.rel_error) for k, r in runs.items()}
+
+
+def run_study(assumptions: Assumptions = Assumptions(),
+              quoted: QuotedValues | None = None) -> Study:
+    """Calibrate the orifice and run every drop and landing of the record at ``assumptions``."""
+    q = quoted or QuotedValues.load(SEED)
+    gear = Gear.build(assumptions, q)
+    v_lim = q.si("text_values/limit_sink_speed")
+    cal = gear.calibrate_orifice(q.si("text_values/reaction_factor"), v_lim)
+    area = cal.value
+    drops = {"mtow": gear.drop(area, "mtow", q.si("text_values/mtow_sink_speed")),
+             "mlw": gear.drop(area, "mlw", v_lim),
+             "reserve": gear.drop(area, "mlw", q.si("text_values/reserve_sink_speed")),
+             "mlw_spin": gear.drop(area, "mlw", v_lim, spin_up=True)}
+    landings = {"no_dump": gear.landing(area, "mlw", v_lim, lift_dumping=False),
+                "dump": gear.landing(area, "mlw", v_lim, lift_dumping=True)}
+    bounds = {"mlw": reaction_factor_bound(gear, "mlw", v_lim),
+              "mtow": reaction_factor_bound(gear, "mlw", v_lim, reference="mtow"),
+              "mlw_isothermal": reaction_factor_bound(gear, "mlw", v_lim,
+                                                      gas=dataclasses.replace(gear.gas, n=1.0))}
+    return Study(gear, cal, drops, landings, bounds, energy_method_reaction_factor(gear, v_lim))
+
+
+def build_record(assumptions: Assumptions = Assumptions()) -> ReproductionRecord:
+    """Paper 004's reproduction record at ``assumptions`` (every row, calibration included)."""
+    return record(run_study(assumptions))
+
+
+def record(study: Study) -> ReproductionRecord:
+    """The reproduction record of ``study``: one row per number of the paper it addresses."""
+    rec = ReproductionRecord(SEED)
+    for section in (_rows_table3, _rows_energy_and_conversions, _rows_drop, _rows_landing,
+                    _rows_systems, _rows_not_reproducible):
+        section(rec, study)
+    return rec
+
+
+def _rows_table3(rec: ReproductionRecord, st: Study) -> None:
+    """Table 3: the three static points the chamber geometry is solved from (closure)."""
+    q, a, gear = st.quoted, st.assumptions, st.gear
+    static = gear.static_gas
+    s_static = gas_stroke(static, static_load(q, a, "mtow"), gear.stroke_max)
+    note = "geometry solved from Table 3 (static curve with the assumed n_static)"
+    k = "table3_shock_absorber"
+    rec.add(q.item(f"{k}/static_stroke_ratio"), "static stroke at MTOW / maximum stroke", "1",
+            q.si(f"{k}/static_stroke_ratio"), s_static / gear.stroke_max, CRITERIA["closure"],
+            "calibrated", note, row_id="t3_static_stroke")
+    rec.add(q.item(f"{k}/p_static"), "static gas pressure at MTOW", "Pa", q.si(f"{k}/p_static"),
+            static.pressure(s_static), CRITERIA["closure"], "calibrated", note,
+            row_id="t3_p_static")
+    rec.add(q.item(f"{k}/p_max"), "end-stroke gas pressure (static)", "Pa", q.si(f"{k}/p_max"),
+            static.pressure(gear.stroke_max), CRITERIA["closure"], "calibrated", note,
+            row_id="t3_p_max")
+
+
+def _rows_energy_and_conversions(rec: ReproductionRecord, st: Study) -> None:
+    """Sec. 4.1 energy method, the unit conversions the paper prints, the tyre ratings."""
+    q, a, gear = st.quoted, st.assumptions, st.gear
+    t = "text_values"
+    v_lim = q.si(f"{t}/limit_sink_speed")
+    rec.add(q.item(f"{t}/reaction_factor"), "reaction factor N at 3.05 m/s, energy method", "1",
+            q.si(f"{t}/reaction_factor"), st.n_energy, CRITERIA["energy"], "predicted",
+            "assumed strut and tyre efficiencies; tyre deflection at N W", row_id="s41_n_energy",
+            null_model=ideal_reaction_factor(v_lim, gear.stroke_max),
+            null_note="V^2/(2 g S): efficiency 1, tyre ignored")
+    conversions = [
+        ("limit_sink_speed", "limit_sink_speed_fps", "limit sink speed from 10 ft/s", "m/s",
+         "digits_2dp", "s41_v_limit"),
+        ("mtow_sink_speed", "mtow_sink_speed_fps", "MTOW sink speed from 6 ft/s", "m/s",
+         "digits_2dp", "s66_v_mtow"),
+        ("normal_sink_speed", "normal_sink_speed_fps", "normal sink speed from 3 ft/s", "m/s",
+         "digits_1dp", "s5_v_normal"),
+        ("braking_deceleration", "braking_deceleration_fps2",
+         "reference braking deceleration from 6 ft/s^2", "m/s^2", "digits_1dp", "s5_braking"),
+        ("retraction_airspeed", "retraction_airspeed_kt", "retraction airspeed from 220 kt",
+         "m/s", "digits_0dp", "s432_airspeed"),
+    ]
+    for printed, source, quantity, unit, crit, row_id in conversions:
+        rec.add(q.item(f"{t}/{printed}"), quantity, unit, q.si(f"{t}/{printed}"),
+                q.si(f"{t}/{source}"), CRITERIA[crit], "derived",
+                f"the paper's {q.si(f'{t}/{source}'):.4g} {unit} printed as "
+                f"{q.si(f'{t}/{printed}'):g}", row_id=row_id)
+    rec.add(q.item("table2_tyres/main_tyre_max_static"),
+            "static load per main tyre at MTOW (within its rating)", "kg",
+            q.si("table2_tyres/main_tyre_max_static"), main_tyre_static_mass(q, a),
+            CRITERIA["at most"], "derived", "with the assumed main-gear share",
+            row_id="t2_main_tyre_load")
+    rec.add(q.item("table2_tyres/nose_tyre_max_static"),
+            "static load per nose tyre at MTOW (within its rating)", "kg",
+            q.si("table2_tyres/nose_tyre_max_static"), nose_tyre_static_mass(q, a),
+            CRITERIA["at most"], "derived",
+            "with the assumed nose-gear share 1 - main_gear_share (static, no braking "
+            "load transfer)", row_id="t2_nose_tyre_load")
+
+
+def _rows_drop(rec: ReproductionRecord, st: Study) -> None:
+    """Sec. 4.1 and 6.6.1: the orifice calibration, the bounds, the drop tests."""
+    q, a, gear = st.quoted, st.assumptions, st.gear
+    t = "text_values"
+    n_paper = q.si(f"{t}/reaction_factor")
+    item = q.item(f"{t}/reaction_factor")
+    w = {k: gear.aircraft_mass(k) * G for k in ("mlw", "mtow")}
+    rec.add(item, "lower bound of N from the gas curve and tyre (any orifice), W = MLW share",
+            "1", n_paper, st.bounds["mlw"], CRITERIA["n_bound"], "predicted",
+            "damping-independent: the paper's N = 0.9 needs this bound below it",
+            row_id="s41_n_bound_mlw")
+    rec.add(item, "lower bound of N from the gas curve and tyre, N referred to the MTOW weight",
+            "1", n_paper, st.bounds["mtow"], CRITERIA["n_bound"], "predicted",
+            "the other reading of the paper's W: the MLW drop's bound over the MTOW share; "
+            "only an ideally metered orifice could reach it", row_id="s41_n_bound_mtow")
+    rec.add(item, "lower bound of N, W = MLW share, isothermal gas (n = 1)", "1", n_paper,
+            st.bounds["mlw_isothermal"], CRITERIA["n_bound"], "predicted",
+            "the softest gas law: the MLW reading fails even so", row_id="s41_n_bound_mlw_iso")
+    cal = st.calibration
+    reach = "reached" if cal.reachable else "unreachable: closest approach"
+    drop_mlw = st.drops["mlw"]
+    rec.add(item, "reaction factor N at 3.05 m/s, drop simulation (W = MLW share)", "1", n_paper,
+            drop_mlw.reaction_factor, CRITERIA["n_printed"], "calibrated",
+            f"main orifice area fitted to this row ({reach}, {cal.value * 1e6:.0f} mm^2)",
+            row_id="s41_n_drop_mlw")
+    rec.add(item, "same drop, N referred to the MTOW weight (the other reading)", "1", n_paper,
+            drop_mlw.peak_ground_load / w["mtow"], CRITERIA["n_printed"], "calibrated",
+            "the orifice that minimises the peak; under this reading too 0.9 is out of reach "
+            "with one orifice", row_id="s41_n_drop_mtow", duplicate_of="s41_n_drop_mlw")
+    one = q.si(f"{t}/impact_reaction_factor_one")
+    item67 = q.item(f"{t}/impact_reaction_factor_one")
+    v_mtow = q.si(f"{t}/mtow_sink_speed")
+    rec.add(item67, "N during impact below one: MTOW drop at 1.83 m/s", "1", one,
+            st.drops["mtow"].reaction_factor, CRITERIA["at most"], "predicted",
+            "'N is often less than one during impact'", row_id="s67_n_below_one_mtow",
+            null_model=energy_method_reaction_factor(gear, v_mtow, "mtow"),
+            null_note="energy method at 1.83 m/s, MTOW")
+    rec.add(item67, "N during impact below one: MLW drop at 3.05 m/s", "1", one,
+            drop_mlw.reaction_factor, CRITERIA["at most"], "predicted",
+            "the limit MLW drop exceeds one with Table 3's gas curve",
+            row_id="s67_n_below_one_mlw", duplicate_of="s41_n_drop_mlw")
+    rec.add(item67, "N during impact below one: energy method at 3.05 m/s", "1", one,
+            st.n_energy, CRITERIA["at most"], "predicted", "sec. 4.1's own estimate",
+            row_id="s67_n_below_one_energy", duplicate_of="s41_n_energy")
+    reserve = st.drops["reserve"]
+    rec.add(q.item(f"{t}/reserve_sink_speed"),
+            "reserve-energy drop (3.7 m/s): maximum stroke within the 550 mm (must not fail)",
+            "m", q.si("table3_shock_absorber/stroke_max"), reserve.max_stroke, CRITERIA["at most"],
+            "predicted", "'the shock absorber must not fail' read as: no bottoming",
+            row_id="s661_reserve_stroke")
+    settled = settled_strut_load(drop_mlw)
+    supported = (settled / G + gear.mass_unsprung) * a.main_gears / a.main_gear_share
+    rec.add("Fig. 14, text", "aircraft mass the steady drop-test strut load carries (below the "
+            "real static load: reduced mass)", "kg", q.si("table1_aircraft/mlw"), supported,
+            CRITERIA["at most"], "derived", "cannot fail: the reduced mass W_e is below W",
+            row_id="f14_steady_below_static")
+
+
+def _rows_landing(rec: ReproductionRecord, st: Study) -> None:
+    """Sec. 6.7, Fig. 16: lift dumping, landing against drop, spin-up."""
+    q, gear = st.quoted, st.gear
+    t = "text_values"
+    land, drop_mlw = st.landings, st.drops["mlw"]
+    peak = {k: r.peak_ground_load for k, r in land.items()}
+    rec.add(q.item(f"{t}/lift_dump_peak_change"),
+            "relative change of the peak ground load by lift dumping ('small')", "1",
+            q.si(f"{t}/lift_dump_peak_change"), (peak["dump"] - peak["no_dump"]) / peak["no_dump"],
+            CRITERIA["small"], "predicted",
+            "one gear, lift L = W at touchdown, dumped after the assumed spoiler delay",
+            row_id="s67_lift_dump_peak", null_model=0.0,
+            null_note="no effect: the spoilers act after the first compression")
+    change = (final_stroke(land["dump"]) - final_stroke(land["no_dump"])) / gear.stroke_max
+    rec.add(q.item(f"{t}/lift_dump_final_stroke_change"),
+            "change of the final stroke by lift dumping / maximum stroke ('pronounced')", "1",
+            q.si(f"{t}/lift_dump_final_stroke_change"), change, CRITERIA["pronounced"],
+            "derived", "cannot fail as modelled: without dumping the lift stays equal to the "
+            "weight and the gear unloads to zero stroke", row_id="s67_lift_dump_final_stroke")
+    rec.add(q.item(f"{t}/landing_below_drop"), "landing peak load below the drop-test peak", "1",
+            q.si(f"{t}/landing_below_drop"), 1.0 - peak["no_dump"] / drop_mlw.peak_ground_load,
+            CRITERIA["about_10"], "predicted",
+            "one-gear landing without lift dumping vs equivalent-mass drop, MLW 3.05 m/s",
+            row_id="s67_landing_below_drop", null_model=0.0,
+            null_note="0: the equivalent mass is built to do the same work as the landing")
+    spin = land["no_dump"].report().drag_ratio
+    rec.add(q.item(f"{t}/spin_up_ratio"), "peak spin-up drag / peak vertical load (landing)",
+            "1", q.si(f"{t}/spin_up_ratio"), spin, CRITERIA["at most"], "predicted",
+            "one gear rigid fore and aft; assumed wheel inertia and Magic-Formula friction",
+            row_id="s67_spin_up_ratio", null_model=gear.assumptions.tyre_mu_peak,
+            null_note="mu_peak: full friction at the vertical peak")
+    drop_spin = st.drops["mlw_spin"].report().drag_ratio
+    rec.add(q.item(f"{t}/spin_up_landing_vs_drop"),
+            "peak spin-up drag ratio, landing over spinning-wheels drop test", "1",
+            q.si(f"{t}/spin_up_landing_vs_drop"), spin / drop_spin, CRITERIA["similar"],
+            "predicted", "both one-gear runs at MLW, 3.05 m/s", row_id="s67_spin_up_similar")
+
+
+def _rows_systems(rec: ReproductionRecord, st: Study) -> None:
+    """Sec. 4.2, 4.3.2, 5.1 and Tables 5-6: brakes, actuator, weights."""
+    q, a = st.quoted, st.assumptions
+    b = brake(q, a)
+    rec.add(q.item("text_values/heat_pack_mass"), "brake heat-pack mass", "kg",
+            q.si("text_values/heat_pack_mass"), b["heat_pack_mass"], CRITERIA["brake"],
+            "predicted", f"grows as V_ref^2; the paper's 35 kg needs V_ref = "
+            f"{implied_v_ref(q, a) / u.knot:.0f} kt", row_id="s42_heat_pack")
+    act = actuator(q)
+    units = {"motor_torque": "N m", "motor_speed": "rad/s", "motor_power": "W"}
+    for key, value in (("motor_torque", act["torque"]), ("motor_speed", act["speed"]),
+                       ("motor_power", act["power"])):
+        rec.add(q.item(f"table5_actuator/{key}"), q.quantity(f"table5_actuator/{key}"),
+                units[key], q.si(f"table5_actuator/{key}"), value, CRITERIA["rounded"], "derived",
+                "from force, lead, efficiencies and gear ratio of Table 5", row_id=f"t5_{key}")
+    rec.add(q.item("table5_actuator/actuator_total_mass"), "actuator total weight (sum of parts)",
+            "kg", q.si("table5_actuator/actuator_total_mass"), act["mass"], CRITERIA["sum"],
+            "derived", row_id="t5_total_mass")
+    rec.add(q.item("text_values/retraction_time"), "retraction time at maximum speed", "s",
+            q.si("text_values/retraction_time"), act["retraction_time"], CRITERIA["at most"],
+            "derived", "470 mm at 70 mm/s", row_id="s432_retraction_time")
+    rec.add(q.item("table6_weights/total"), "main landing gear weight (sum of Table 6)", "kg",
+            q.si("table6_weights/total"), table6_total(q), CRITERIA["sum"], "derived",
+            row_id="t6_total")
+    rec.add(q.item("text_values/landing_gear_fraction"), "landing-gear system mass / MTOW", "1",
+            q.si("text_values/landing_gear_fraction"),
+            q.si("text_values/landing_gear_system_mass") / q.si("table1_aircraft/mtow"),
+            CRITERIA["rounded"], "derived", row_id="s51_mass_fraction")
+
+
+def _rows_not_reproducible(rec: ReproductionRecord, st: Study) -> None:
+    """Numbers and figures the paper gives without the data to rebuild them."""
+    q = st.quoted
+    t = "text_values"
+    missing = [
+        ("mtow_above_a320", "s32_mtow_vs_a320", "1",
+         "needs the A320 and B737-800 MTOWs, which the paper does not give"),
+        ("acn_flotation", "s32_acn_flotation", "1",
+         "an ACN needs the bogie's wheel spacing and the pavement data, which the paper does "
+         "not give"),
+        ("fig11_retraction_loads", "f11_retraction_loads", "N",
+         "needs the retraction geometry of Fig. 10 and the maximum drag F_max, not given"),
+        ("fig15_bogie_damping", "f15_bogie_damping", "N",
+         "needs the bogie pitch damper, its values and the positioning-mechanism geometry, "
+         "not given; the model has no bogie pitch"),
+    ]
+    for key, row_id, unit, why in missing:
+        rec.add(q.item(f"{t}/{key}"), q.quantity(f"{t}/{key}"), unit, q.si(f"{t}/{key}"), None,
+                CRITERIA["none"], "predicted", why, row_id=row_id)

@@ -1,5 +1,6 @@
 import dataclasses
 
+import numpy as np
 import pytest
 
 from lgmodels import units as u
@@ -66,3 +67,89 @@ def test_energy_method_reaction_factor(gear):
 def test_invalid_assumptions(kw, match):
     with pytest.raises(ValueError, match=match):
         p.Assumptions(**kw)
+
+
+# -- the robust record: assumptions with ranges, criteria, build_record ----------------------
+def test_every_assumption_the_paper_does_not_give_has_a_valid_range():
+    ranges = p.Assumptions.ranges()          # raises if a range names no field or misses its nominal
+    given = {"main_gears"}                   # Table 2 / sec. 3.2 give it
+    fields = {f.name for f in dataclasses.fields(p.Assumptions)}
+    assert set(ranges) == fields - given
+    for name, rng in ranges.items():
+        assert rng.low < rng.high and rng.source.strip(), name
+        assert name in p.Assumptions.REASONS
+    assert ranges["n_static"].levels == (1.0, 1.3)      # a reading of Table 3, two levels
+    # the paper's own band for the nose gear (sec. 3.1, 6-20 %) sets the main-gear share
+    assert ranges["main_gear_share"].low == pytest.approx(1 - 0.20)
+    table = p.Assumptions().table()
+    assert list(table.columns) == ["assumption", "value", "low", "high", "source", "reason"]
+
+
+def test_criteria_carry_their_reasons_and_the_exceeds_check():
+    assert all(c.reason.strip() for c in p.CRITERIA.values())
+    pronounced = p.CRITERIA["pronounced"]
+    assert pronounced.passes(0.0, 0.12) and not pronounced.passes(0.0, 0.08)
+    assert pronounced.margin(0.0, 0.12) == pytest.approx(0.02)
+    # 'small' allows 5 % either way around no change
+    assert p.CRITERIA["small"].passes(0.0, -0.049) and not p.CRITERIA["small"].passes(0.0, 0.051)
+
+
+def test_hand_values_of_the_new_rows():
+    q = QuotedValues.load("004")
+    a = p.Assumptions()
+    # nose tyres: 8 % of 121 t on two tyres; main tyres: 92 % on 2 x 4 tyres
+    assert p.nose_tyre_static_mass(q, a) == pytest.approx(0.08 * 121000 / 2)
+    assert p.main_tyre_static_mass(q, a) == pytest.approx(0.92 * 121000 / 8)
+    # naive energy estimate V^2 / (2 g S)
+    assert p.ideal_reaction_factor(3.05, 0.55) == pytest.approx(3.05**2 / (2 * 9.80665 * 0.55))
+    # heat pack 0.9 x 95 t x (V_ref/1.3)^2 / (2 x 8 brakes) / (1400 J/kg/K x 500 K): 20/27/35 kg
+    masses = p.heat_pack_curve(q, a, [130 * u.knot, 150 * u.knot, 171 * u.knot])
+    hand = [0.9 * 95000 * (v * u.knot / 1.3) ** 2 / 16 / (1400 * 500) for v in (130, 150, 171)]
+    assert masses == pytest.approx(hand)
+    assert masses.round() == pytest.approx([20.0, 27.0, 35.0])
+
+
+def test_gas_stroke_and_tyre_deflection_invert_their_curves(gear):
+    s = p.gas_stroke(gear.gas, float(gear.gas.force(0.3)), gear.stroke_max)
+    assert s == pytest.approx(0.3, rel=1e-9)
+    assert p.gas_stroke(gear.gas, 1.0, gear.stroke_max) == 0.0          # below the preload
+    assert p.gas_stroke(gear.gas, 1e9, gear.stroke_max) == gear.stroke_max
+    force = float(gear.tyre.force(0.05))
+    assert p.tyre_deflection(gear.tyre, force) == pytest.approx(0.05)
+
+
+def test_bound_referred_to_mtow_is_the_mlw_bound_rescaled(gear):
+    mlw = p.reaction_factor_bound(gear, "mlw", 3.05)
+    mtow = p.reaction_factor_bound(gear, "mlw", 3.05, reference="mtow")
+    assert mtow == pytest.approx(mlw * 95000 / 121000)
+    iso = p.reaction_factor_bound(gear, "mlw", 3.05, gas=dataclasses.replace(gear.gas, n=1.0))
+    assert iso < mlw            # the softer isothermal gas lets the stroke take more energy
+
+
+@pytest.fixture(scope="module")
+def nominal_record():
+    return p.build_record(p.Assumptions())
+
+
+@pytest.mark.slow
+def test_build_record_gives_finite_values_for_every_computed_row(nominal_record):
+    df = nominal_record.to_dataframe()
+    assert df["row_id"].is_unique
+    computed = df[df["status"] != "not reproducible"]
+    assert np.isfinite(computed["model"]).all()
+    assert set(df.loc[df["status"] == "not reproducible", "row_id"]) == {
+        "s32_mtow_vs_a320", "s32_acn_flotation", "f11_retraction_loads", "f15_bogie_damping"}
+    for row in df[df["duplicate_of"] != ""].itertuples():
+        assert row.duplicate_of in set(df["row_id"])
+    # the damping-independent bound holds the calibrated drop from below
+    assert nominal_record.row("s41_n_drop_mlw")["model"] >= nominal_record.row("s41_n_bound_mlw")["model"]
+
+
+@pytest.mark.slow
+def test_calibration_is_redone_in_each_scenario():
+    # the fitted quantity is the effective area Cd A: a lower Cd gives a proportionally larger area
+    low = p.run_study(dataclasses.replace(p.Assumptions(), discharge_coefficient=0.6))
+    high = p.run_study(dataclasses.replace(p.Assumptions(), discharge_coefficient=0.9))
+    assert low.orifice_area / high.orifice_area == pytest.approx(0.9 / 0.6, rel=0.03)
+    assert low.drops["mlw"].reaction_factor == pytest.approx(high.drops["mlw"].reaction_factor,
+                                                             rel=0.01)
