@@ -16,6 +16,7 @@ before any comparison.
 from __future__ import annotations
 
 import dataclasses
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -36,13 +37,21 @@ from lgmodels.validation import require_in_range, require_positive
 
 SEED = "004"
 G = u.g0
-#: main-orifice areas the calibration scans [m^2] (a numerical setting, not an input)
-ORIFICE_BOUNDS = (3e-4, 6e-3)
-#: relative tolerance on the calibrated orifice area [-]: N is flat at its minimum, so
-#: 0.2 % on the area moves N by far less than any tolerance of the record
-ORIFICE_XTOL = 2e-3
+#: main-orifice areas the calibration scans [m^2] and the scan's points (numerical settings,
+#: not inputs: the best orifice of every scenario lies well inside, near 0.6-1.4e-3 m^2)
+ORIFICE_BOUNDS = (4e-4, 4e-3)
+ORIFICE_POINTS = 6
+#: relative tolerance on the calibrated orifice area [-]: N(area) has a V-shaped minimum with
+#: slopes below 0.7 per unit of ln(area), so 1 % on the area moves N by less than 0.007
+ORIFICE_XTOL = 1e-2
 #: tolerance on the self-consistent travel of the equivalent-mass drop [m]
 TRAVEL_TOL = 1e-4
+#: simulated time of a drop whose rows need only the first compression [s]: the peak load and
+#: the maximum travel come at about 0.26 s in every drop of the study; a peak in the last
+#: tenth of the window raises (so a slower scenario is reported, not cut short)
+FIRST_COMPRESSION = 0.45
+#: simulated time of the drop whose curve must settle (Fig. 14's load-stroke loop) [s]
+SETTLED_DROP = 0.8
 
 
 @dataclass(frozen=True)
@@ -325,18 +334,18 @@ class Gear:
                       stiffness=a.tyre_slip_stiffness)
 
     def drop(self, orifice_area: float, weight: str, sink_speed: float,
-             spin_up: bool = False) -> DropResult:
+             spin_up: bool = False, duration: float = FIRST_COMPRESSION) -> DropResult:
         """Drop test with the equivalent reduced mass (sec. 6.6.1, ``L/W = 1``), run.
 
         Parameters
         ----------
         orifice_area : float [m^2]; weight : ``"mtow"`` or ``"mlw"``; sink_speed : float [m/s]
         spin_up : bool  spin the wheels up at touchdown
+        duration : float [s]  simulated time (default: the first compression)
         """
-        return DropTest.with_equivalent_mass(
-            self.strut(orifice_area), self.tyre, self.aircraft_mass(weight),
-            self.mass_unsprung, sink_speed, lift_ratio=1.0, tol=TRAVEL_TOL,
-            spin_up=self.spin_up() if spin_up else None)[1]
+        return equivalent_mass_drop(self.strut(orifice_area), self.tyre, self.aircraft_mass(weight),
+                                    self.mass_unsprung, sink_speed,
+                                    self.spin_up() if spin_up else None, duration)
 
     def drop_test(self, orifice_area: float, weight: str, sink_speed: float,
                   spin_up: bool = False) -> tuple[DropTest, DropResult]:
@@ -360,12 +369,73 @@ class Gear:
 
         When the target is out of reach (the Table 3 gas curve alone exceeds it),
         the returned calibration is the closest approach, flagged unreachable.
+        The calibration is memoised in-process on its full inputs (see
+        :func:`calibrate_main_orifice`).
         """
-        def response(area):
-            return self.drop(area, "mlw", sink_speed).reaction_factor
+        return calibrate_main_orifice(self.strut(ORIFICE_BOUNDS[0]), self.tyre,
+                                      self.aircraft_mass("mlw"), self.mass_unsprung,
+                                      float(sink_speed), float(target_n))
 
-        return calibrate_scalar(response, target_n, ORIFICE_BOUNDS, "main orifice area", "m^2",
-                                points=7, xtol=ORIFICE_XTOL)
+
+def equivalent_mass_drop(strut: OleoStrut, tyre: Tyre, aircraft_mass: float,
+                         mass_unsprung: float, sink_speed: float,
+                         spin_up: SpinUp | None = None,
+                         duration: float = FIRST_COMPRESSION) -> DropResult:
+    """The equivalent-reduced-mass drop of sec. 6.6.1 (``L/W = 1``), run.
+
+    Parameters
+    ----------
+    strut : OleoStrut; tyre : Tyre; aircraft_mass : float [kg] on the gear
+    mass_unsprung : float [kg]; sink_speed : float [m/s]; spin_up : SpinUp or None
+    duration : float [s]  simulated time
+
+    Raises
+    ------
+    ValueError  if the peak ground load or the maximum travel falls in the last tenth of
+                ``duration`` (the window would cut the first compression short)
+    """
+    res = DropTest.with_equivalent_mass(strut, tyre, aircraft_mass, mass_unsprung, sink_speed,
+                                        lift_ratio=1.0, tol=TRAVEL_TOL, spin_up=spin_up,
+                                        duration=duration)[1]
+    travel = res.stroke - res.stroke[0] + res.tyre_deflection
+    late = 0.9 * duration
+    if max(res.time[np.argmax(res.tyre_force)], res.time[np.argmax(travel)]) > late:
+        raise ValueError(f"duration = {duration!r} [s]: the first compression of the drop "
+                         f"(sink_speed = {sink_speed!r} [m/s]) is not over by {late:.3g} s")
+    return res
+
+
+def with_main_orifice(strut: OleoStrut, area: float) -> OleoStrut:
+    """``strut`` with its main orifice area set to ``area`` [m^2] (same law, same Cd)."""
+    return dataclasses.replace(strut, main_orifice=dataclasses.replace(
+        strut.main_orifice, area_compression=area))
+
+
+@functools.lru_cache(maxsize=64)
+def calibrate_main_orifice(strut: OleoStrut, tyre: Tyre, aircraft_mass: float,
+                           mass_unsprung: float, sink_speed: float,
+                           target_n: float) -> Calibration:
+    """Main orifice area of ``strut`` giving ``target_n`` in the equivalent-mass drop.
+
+    Memoised in-process (``functools.lru_cache``) on these arguments, which are
+    the calibration's full inputs (the strut's every other parameter, the tyre,
+    the masses, the sink speed, the target; the scan settings are module
+    constants): in the sensitivity study a scenario that changes none of them
+    (a spin-up, brake or lift assumption) re-uses the nominal calibration
+    instead of repeating the same ~100 drops.
+
+    Parameters
+    ----------
+    strut : OleoStrut (its main orifice area is the parameter); tyre : Tyre
+    aircraft_mass : float [kg]; mass_unsprung : float [kg]; sink_speed : float [m/s]
+    target_n : float [-]
+    """
+    def response(area):
+        return equivalent_mass_drop(with_main_orifice(strut, area), tyre, aircraft_mass,
+                                    mass_unsprung, sink_speed).reaction_factor
+
+    return calibrate_scalar(response, target_n, ORIFICE_BOUNDS, "main orifice area", "m^2",
+                            points=ORIFICE_POINTS, xtol=ORIFICE_XTOL)
 
 
 def tyres_per_gear(q: QuotedValues, a: Assumptions) -> int:
@@ -477,11 +547,6 @@ def final_stroke(result: DropResult, window: float = 0.3) -> float:
     return float(np.mean(result.stroke[result.time >= result.time[-1] - window]))
 
 
-def settled_strut_load(result: DropResult, window: float = 0.1) -> float:
-    """Mean strut force over the last ``window`` [s] of a run [N]."""
-    return float(np.mean(result.strut_force[result.time >= result.time[-1] - window]))
-
-
 def gas_stroke(gas, force: float, stroke_max: float) -> float:
     """Stroke [m] at which ``gas`` pushes ``force`` [N], clipped to ``[0, stroke_max]``."""
     if force <= float(gas.force(0.0)):
@@ -573,7 +638,7 @@ def run_study(assumptions: Assumptions = Assumptions(),
     cal = gear.calibrate_orifice(q.si("text_values/reaction_factor"), v_lim)
     area = cal.value
     drops = {"mtow": gear.drop(area, "mtow", q.si("text_values/mtow_sink_speed")),
-             "mlw": gear.drop(area, "mlw", v_lim),
+             "mlw": gear.drop(area, "mlw", v_lim, duration=SETTLED_DROP),
              "reserve": gear.drop(area, "mlw", q.si("text_values/reserve_sink_speed")),
              "mlw_spin": gear.drop(area, "mlw", v_lim, spin_up=True)}
     landings = {"no_dump": gear.landing(area, "mlw", v_lim, lift_dumping=False),
@@ -707,10 +772,11 @@ def _rows_drop(rec: ReproductionRecord, st: Study) -> None:
             "m", q.si("table3_shock_absorber/stroke_max"), reserve.max_stroke, CRITERIA["at most"],
             "predicted", "'the shock absorber must not fail' read as: no bottoming",
             row_id="s661_reserve_stroke")
-    settled = settled_strut_load(drop_mlw)
-    supported = (settled / G + gear.mass_unsprung) * a.main_gears / a.main_gear_share
-    rec.add("Fig. 14, text", "aircraft mass the steady drop-test strut load carries (below the "
-            "real static load: reduced mass)", "kg", q.si("table1_aircraft/mlw"), supported,
+    # at rest the drop-test strut carries the reduced mass: referred to the aircraft it is
+    # W_e x gears / share (Fig. 14's loop ends there)
+    supported = drop_mlw.test.total_mass * a.main_gears / a.main_gear_share
+    rec.add("Fig. 14, text", "aircraft mass the steady drop-test load carries (below the real "
+            "static load: reduced mass)", "kg", q.si("table1_aircraft/mlw"), supported,
             CRITERIA["at most"], "derived", "cannot fail: the reduced mass W_e is below W",
             row_id="f14_steady_below_static")
 
