@@ -41,6 +41,9 @@ G = u.g0
 #: not inputs: the best orifice of every scenario lies well inside, near 0.6-1.4e-3 m^2)
 ORIFICE_BOUNDS = (4e-4, 4e-3)
 ORIFICE_POINTS = 6
+#: start of the calibration's first pass [m^2] (near the nominal best area; the second pass,
+#: around the first pass's result, removes its influence)
+ORIFICE_START = 1e-3
 #: relative tolerance on the calibrated orifice area [-]: N(area) has a V-shaped minimum with
 #: slopes below 0.7 per unit of ln(area), so 1 % on the area moves N by less than 0.007
 ORIFICE_XTOL = 1e-2
@@ -377,11 +380,16 @@ class Gear:
                                       float(sink_speed), float(target_n))
 
 
+@functools.lru_cache(maxsize=32)
 def equivalent_mass_drop(strut: OleoStrut, tyre: Tyre, aircraft_mass: float,
                          mass_unsprung: float, sink_speed: float,
                          spin_up: SpinUp | None = None,
                          duration: float = FIRST_COMPRESSION) -> DropResult:
     """The equivalent-reduced-mass drop of sec. 6.6.1 (``L/W = 1``), run.
+
+    Memoised in-process on these arguments, its full inputs (frozen dataclasses
+    and floats): a scenario of the sensitivity study that changes no input of a
+    drop re-uses it instead of solving the same ~8 drops again.
 
     Parameters
     ----------
@@ -417,12 +425,19 @@ def calibrate_main_orifice(strut: OleoStrut, tyre: Tyre, aircraft_mass: float,
                            target_n: float) -> Calibration:
     """Main orifice area of ``strut`` giving ``target_n`` in the equivalent-mass drop.
 
+    Two passes keep it to about 25 single drops instead of about 150: each scans
+    the area with the reduced mass ``W_e(d)`` frozen at the travel ``d`` of an
+    equivalent-mass drop (self-consistent, sec. 6.6.1) at the pass's start
+    area: the first over :data:`ORIFICE_BOUNDS` from :data:`ORIFICE_START`, the
+    second over ``±20 %`` around the first pass's area with ``d`` re-solved
+    there, to :data:`ORIFICE_XTOL`. The record's drop at the chosen area is then
+    solved self-consistently again. The returned scan holds both passes.
+
     Memoised in-process (``functools.lru_cache``) on these arguments, which are
     the calibration's full inputs (the strut's every other parameter, the tyre,
     the masses, the sink speed, the target; the scan settings are module
     constants): in the sensitivity study a scenario that changes none of them
-    (a spin-up, brake or lift assumption) re-uses the nominal calibration
-    instead of repeating the same ~100 drops.
+    (a spin-up, brake or lift assumption) re-uses the nominal calibration.
 
     Parameters
     ----------
@@ -430,12 +445,31 @@ def calibrate_main_orifice(strut: OleoStrut, tyre: Tyre, aircraft_mass: float,
     aircraft_mass : float [kg]; mass_unsprung : float [kg]; sink_speed : float [m/s]
     target_n : float [-]
     """
-    def response(area):
-        return equivalent_mass_drop(with_main_orifice(strut, area), tyre, aircraft_mass,
-                                    mass_unsprung, sink_speed).reaction_factor
+    height = free_drop_height(sink_speed, G)
 
-    return calibrate_scalar(response, target_n, ORIFICE_BOUNDS, "main orifice area", "m^2",
-                            points=ORIFICE_POINTS, xtol=ORIFICE_XTOL)
+    def scan(start, bounds, points, xtol):
+        travel = equivalent_mass_drop(with_main_orifice(strut, start), tyre, aircraft_mass,
+                                      mass_unsprung, sink_speed).max_travel
+        mass_e = equivalent_drop_mass(aircraft_mass, height, travel, 1.0)
+
+        def response(area):
+            return DropTest(with_main_orifice(strut, area), tyre, mass_e - mass_unsprung,
+                            mass_unsprung, sink_speed, reference_weight=aircraft_mass * G,
+                            duration=FIRST_COMPRESSION).run().reaction_factor
+
+        return calibrate_scalar(response, target_n, bounds, "main orifice area", "m^2",
+                                points=points, xtol=xtol)
+
+    coarse = scan(ORIFICE_START, ORIFICE_BOUNDS, ORIFICE_POINTS, 3 * ORIFICE_XTOL)
+    fine = scan(coarse.value, (coarse.value / 1.2, coarse.value * 1.2), 3, ORIFICE_XTOL)
+    lo, hi = ORIFICE_BOUNDS
+    how = (f"reaches the target {target_n:.5g}" if fine.reachable else
+           f"cannot reach the target {target_n:.5g} with any area in [{lo:.4g}, {hi:.4g}] m^2: "
+           f"closest {fine.achieved:.5g}")
+    return dataclasses.replace(
+        fine, scan=coarse.scan + fine.scan,
+        message=f"main orifice area = {fine.value:.5g} m^2 {how} (two passes at the reduced "
+                "mass of the travel there)")
 
 
 def tyres_per_gear(q: QuotedValues, a: Assumptions) -> int:
@@ -639,8 +673,11 @@ def run_study(assumptions: Assumptions = Assumptions(),
     area = cal.value
     drops = {"mtow": gear.drop(area, "mtow", q.si("text_values/mtow_sink_speed")),
              "mlw": gear.drop(area, "mlw", v_lim, duration=SETTLED_DROP),
-             "reserve": gear.drop(area, "mlw", q.si("text_values/reserve_sink_speed")),
-             "mlw_spin": gear.drop(area, "mlw", v_lim, spin_up=True)}
+             "reserve": gear.drop(area, "mlw", q.si("text_values/reserve_sink_speed"))}
+    # the spin-up drag does not feed back into the vertical motion (sim.drop), so the
+    # spinning-wheel drop has the same reduced mass as the MLW drop: one run, not a new solve
+    drops["mlw_spin"] = dataclasses.replace(drops["mlw"].test, spin_up=gear.spin_up(),
+                                            duration=FIRST_COMPRESSION).run()
     landings = {"no_dump": gear.landing(area, "mlw", v_lim, lift_dumping=False),
                 "dump": gear.landing(area, "mlw", v_lim, lift_dumping=True)}
     bounds = {"mlw": reaction_factor_bound(gear, "mlw", v_lim),

@@ -153,3 +153,18 @@ def test_calibration_is_redone_in_each_scenario():
     assert low.orifice_area / high.orifice_area == pytest.approx(0.9 / 0.6, rel=0.03)
     assert low.drops["mlw"].reaction_factor == pytest.approx(high.drops["mlw"].reaction_factor,
                                                              rel=0.01)
+
+
+@pytest.mark.slow
+def test_spinning_wheel_drop_shares_the_mlw_drop_and_the_fast_calibration_matches_a_full_one():
+    study = p.run_study(p.Assumptions())
+    spin, mlw = study.drops["mlw_spin"], study.drops["mlw"]
+    # spin-up drag does not feed back into the vertical motion: same peak, same reduced mass
+    assert spin.reaction_factor == pytest.approx(mlw.reaction_factor, rel=1e-6)
+    assert spin.report().drag_ratio > 0
+    # the two-pass calibration (scans at a frozen reduced mass) against a scan of
+    # self-consistent equivalent-mass drops around its answer
+    gear = study.gear
+    nearby = [gear.drop(study.orifice_area * f, "mlw", 3.05).reaction_factor
+              for f in (0.95, 1.0, 1.05)]
+    assert min(nearby) == pytest.approx(mlw.reaction_factor, rel=2e-3)
