@@ -24,7 +24,7 @@ from scipy.optimize import brentq
 
 from lgmodels import units as u
 from lgmodels.calibrate import Calibration, calibrate_scalar
-from lgmodels.components import OleoStrut, Orifice, Tyre, TwoStageGasSpring
+from lgmodels.components import Lift, OleoStrut, Orifice, SpinUp, Tyre, TwoStageGasSpring
 from lgmodels.laws.energy import (equivalent_drop_mass, free_drop_height,
                                   reaction_factor_from_stroke)
 from lgmodels.laws.systems import (brake_energy, heat_pack_mass, motor_corner_power,
@@ -32,7 +32,7 @@ from lgmodels.laws.systems import (brake_energy, heat_pack_mass, motor_corner_po
 from lgmodels.papers.assumptions import AssumptionSet, Range
 from lgmodels.papers.quoted import QuotedValues
 from lgmodels.record import Criterion, ReproductionRecord
-from lgmodels.sim.drop import DropResult, DropTest, Lift, SpinUp
+from lgmodels.sim.drop import DropResult, DropTest
 from lgmodels.validation import require_in_range, require_positive
 
 SEED = "004"
@@ -404,7 +404,7 @@ def equivalent_mass_drop(strut: OleoStrut, tyre: Tyre, aircraft_mass: float,
     """
     res = DropTest.with_equivalent_mass(strut, tyre, aircraft_mass, mass_unsprung, sink_speed,
                                         lift_ratio=1.0, tol=TRAVEL_TOL, spin_up=spin_up,
-                                        duration=duration)[1]
+                                        duration=duration)
     travel = res.stroke - res.stroke[0] + res.tyre_deflection
     late = 0.9 * duration
     if max(res.time[np.argmax(res.tyre_force)], res.time[np.argmax(travel)]) > late:

@@ -8,101 +8,127 @@ the tyre deflection is ``δ = -z2`` (the tyre touches the ground at ``t = 0``)::
     m1 z1'' = F_strut(s, ṡ) - m1 g + L(t)
     m2 z2'' = F_tyre(δ) - F_strut(s, ṡ) - m2 g
 
-Lift ``L(t)`` acts on the sprung mass: a constant fraction of the weight, or a
-fraction that drops after touchdown (lift dumping by ground spoilers, paper
-004 section 6.5). An optional wheel spin-up adds the drag ``μ(κ) F_tyre``
-from the slip ratio ``κ``; it does not feed back into the vertical motion
-(the strut is vertical and rigid fore and aft: an assumption of this model).
+Lift ``L(t)`` acts on the sprung mass (:class:`~lgmodels.components.lift.Lift`:
+constant, or dumped after touchdown, paper 004 section 6.5). An optional wheel
+spin-up (:class:`~lgmodels.components.wheel.SpinUp`) adds the drag
+``μ(κ) F_tyre``; it does not feed back into the vertical motion (the strut is
+vertical and rigid fore and aft: an assumption of this model).
+
+Read top to bottom: the equations of motion on floats (:func:`drop_rhs`,
+:func:`drop_series`: plain float code on the components' float kernels),
+build (:class:`DropTest`, its initial stroke), integrate (the compiled DOPRI5
+of :mod:`lgmodels.sim.integrate` on those very functions, or LSODA without
+numba), record (:class:`DropResult`, from the dense output, vectorised over
+the samples).
 """
 
 from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass, field
+from functools import cached_property
+from typing import NamedTuple
 
 import numpy as np
 from scipy.integrate import odeint
 from scipy.optimize import brentq
 
-from lgmodels.components.tyre import Tyre
-from lgmodels.laws import _xp as xp
-from lgmodels.laws.tyre import magic_formula_friction
+from lgmodels import units as u
+from lgmodels.components.lift import Lift, lift_fraction_scalar
+from lgmodels.components.strut import (Strut, strut_energy_at, strut_energy_scalar,
+                                       strut_forces_scalar)
+from lgmodels.components.tyre import Tyre, tyre_energy_at, tyre_force_scalar
+from lgmodels.components.wheel import SpinUp
 from lgmodels.laws.energy import (equivalent_drop_mass, free_drop_height, reaction_factor,
                                   shock_absorber_efficiency)
-from lgmodels.sim.result import EnergyAudit, Event
+from lgmodels.laws.tyre import magic_formula_friction, slip_ratio
+from lgmodels.sim.result import (EnergyAudit, Event, Peak, TouchdownReport, first_crossing,
+                                 refined_peak)
 from lgmodels.validation import require_in_range, require_non_negative, require_positive
 
+__all__ = ["DropTest", "DropResult", "TouchdownReport", "Lift", "SpinUp", "drop_rhs",
+           "drop_motion", "drop_series"]
 
-@dataclass(frozen=True)
-class Lift:
-    """Lift on the sprung mass as a fraction of a supported weight.
-
-    ``ratio`` holds until ``dump_delay`` [s] after touchdown, then falls
-    linearly to ``dump_ratio`` over ``dump_time`` [s] (``dump_ratio = None``:
-    no lift dumping).
-
-    Parameters
-    ----------
-    ratio : float [-]             ``L/W`` at touchdown
-    dump_ratio : float or None [-]  ``L/W`` after the ground spoilers deploy
-    dump_delay : float [s]; dump_time : float [s]
-    """
-
-    ratio: float = 0.0
-    dump_ratio: float | None = None
-    dump_delay: float = 0.0
-    dump_time: float = 0.5
-
-    def __post_init__(self):
-        require_in_range("ratio", self.ratio, "-", 0.0, 1.5)
-        if self.dump_ratio is not None:
-            require_in_range("dump_ratio", self.dump_ratio, "-", 0.0, 1.5)
-        require_non_negative("dump_delay", self.dump_delay, "s")
-        require_positive("dump_time", self.dump_time, "s")
-
-    def fraction(self, t):
-        """``L/W`` at time ``t`` [s] after touchdown [-]."""
-        if self.dump_ratio is None:
-            return self.ratio + 0.0 * t
-        ramp = xp.minimum(xp.maximum((t - self.dump_delay) / self.dump_time, 0.0), 1.0)
-        return self.ratio + (self.dump_ratio - self.ratio) * ramp
+# -- the equations of motion on floats ------------------------------------------------------
+# One source for the Python (LSODA) and the compiled (DOPRI5) paths: plain float code on a
+# parameter vector ``p`` (layout below, :meth:`DropTest.kernel_params`) and the strut's
+# ``kernel_params()`` ``q``; lgmodels.sim.integrate compiles these very functions.
+_M1, _M2, _G, _W_LIFT, _S0, _LIFT, _SPIN, _TYRE = 0, 1, 2, 3, 4, 5, 10, 17
+N_PARAMS = 21
+#: columns of :func:`drop_series`
+SERIES = ("strut_force", "gas_force", "damping_force", "p_low", "p_high", "tyre_force",
+          "lift", "drag", "strut_energy", "tyre_energy")
 
 
-@dataclass(frozen=True)
-class SpinUp:
-    """Wheel spin-up at touchdown: rotating inertia, rolling radius, forward speed.
+def _tyre_force(deflection, p):
+    return tyre_force_scalar(deflection, p[_TYRE], p[_TYRE + 1], p[_TYRE + 2], p[_TYRE + 3])
 
-    Friction follows the simplified Magic Formula ``μ = D sin(C atan(B κ))``
-    of the slip ratio ``κ = (V - ω R)/V`` (Pacejka, *Tire and Vehicle
-    Dynamics*, ch. 4; the paper 004 uses the MF-Tyre, section 6.3).
+
+def _lift(t, p):
+    return p[_W_LIFT] * lift_fraction_scalar(t, p[_LIFT], p[_LIFT + 1], p[_LIFT + 2],
+                                             p[_LIFT + 3], p[_LIFT + 4])
+
+
+def _spin_up_mu(omega, p):
+    """``μ(κ)`` of the spin-up wheel (:meth:`~lgmodels.components.wheel.SpinUp.mu`)."""
+    return magic_formula_friction(slip_ratio(p[_SPIN + 6], omega, p[_SPIN + 4]),
+                                  p[_SPIN + 1], p[_SPIN + 2], p[_SPIN + 3])
+
+
+def drop_rhs(t, y, p, q, dy):
+    """``dy/dt`` of the drop (rows as :meth:`DropTest.rhs_function`) into ``dy``.
 
     Parameters
     ----------
-    inertia : float [kg m^2]   rotating inertia of all wheels of the gear
-    radius : float [m]         rolling radius
-    forward_speed : float [m/s]  ground speed at touchdown
-    mu_peak, shape, stiffness : float [-]  ``D``, ``C``, ``B``
+    t : float [s]; y : sequence of 8 floats [SI]; p : :meth:`DropTest.kernel_params`;
+    q : the strut's ``kernel_params()``; dy : mutable sequence of 8 floats (written)
     """
+    f_strut, p_diss, _, _, _, _ = strut_forces_scalar(p[_S0] + y[2] - y[0], y[3] - y[1], q)
+    drop_motion(t, y, p, f_strut, p_diss, dy)
 
-    inertia: float
-    radius: float
-    forward_speed: float
-    mu_peak: float = 0.8
-    shape: float = 1.9
-    stiffness: float = 10.0
 
-    def __post_init__(self):
-        require_positive("inertia", self.inertia, "kg m^2")
-        require_positive("radius", self.radius, "m")
-        require_positive("forward_speed", self.forward_speed, "m/s")
-        require_in_range("mu_peak", self.mu_peak, "-", 0.0, 2.0, low_open=True)
-        require_positive("shape", self.shape, "-")
-        require_positive("stiffness", self.stiffness, "-")
+def drop_motion(t, y, p, f_strut, p_diss, dy):
+    """The equations of motion given the strut force [N] and its dissipated power [W]
+    (the rest as :func:`drop_rhs`; a strut without kernel parameters computes them
+    with its own float law)."""
+    v1, z2, v2, omega = y[1], y[2], y[3], y[6]
+    f_tyre = _tyre_force(-z2, p)
+    lift = _lift(t, p)
+    if p[_SPIN] == 0.0:
+        d_omega = p_slip = 0.0
+    else:
+        f_x = _spin_up_mu(omega, p) * f_tyre
+        d_omega = f_x * p[_SPIN + 4] / p[_SPIN + 5]
+        p_slip = f_x * (p[_SPIN + 6] - omega * p[_SPIN + 4])
+    dy[0] = v1
+    dy[1] = (f_strut + lift) / p[_M1] - p[_G]
+    dy[2] = v2
+    dy[3] = (f_tyre - f_strut) / p[_M2] - p[_G]
+    dy[4] = p_diss
+    dy[5] = lift * v1
+    dy[6] = d_omega
+    dy[7] = p_slip
 
-    def mu(self, omega):
-        """Friction coefficient at wheel speed ``omega`` [rad/s] [-]."""
-        slip = (self.forward_speed - omega * self.radius) / self.forward_speed
-        return magic_formula_friction(slip, self.mu_peak, self.shape, self.stiffness)
+
+def drop_series(t, y, p, q, out):
+    """The recorded quantities (:data:`SERIES`) of one state into ``out`` [SI]:
+    strut force breakdown and pressures, tyre force, lift, spin-up drag, and the
+    strut (from zero stroke) and tyre elastic energies."""
+    z1, z2, omega = y[0], y[2], y[6]
+    s = p[_S0] + z2 - z1
+    total, _, spring, damping, p_low, p_high = strut_forces_scalar(s, y[3] - y[1], q)
+    f_tyre = _tyre_force(-z2, p)
+    out[0] = total
+    out[1] = spring
+    out[2] = damping
+    out[3] = p_low
+    out[4] = p_high
+    out[5] = f_tyre
+    out[6] = _lift(t, p)
+    out[7] = 0.0 if p[_SPIN] == 0.0 else _spin_up_mu(omega, p) * f_tyre
+    # the energies from the pressure and force just computed: the same laws, no second power
+    out[8] = strut_energy_at(s, p_low, q)
+    out[9] = tyre_energy_at(f_tyre, -z2, p[_TYRE + 3])
 
 
 @dataclass(frozen=True)
@@ -111,7 +137,8 @@ class DropTest:
 
     Parameters
     ----------
-    strut : OleoStrut or LinearStrut
+    strut : Strut                an :class:`~lgmodels.components.strut.OleoStrut`,
+                                 :class:`~lgmodels.components.strut.LinearStrut`...
     tyre : Tyre
     mass_sprung : float [kg]     mass above the strut
     mass_unsprung : float [kg]   mass below the strut
@@ -121,12 +148,14 @@ class DropTest:
                                  (default: the weight of both masses)
     reference_weight : float [N] weight for the reaction factor ``N = F/W``
                                  (default: the weight of both masses)
-    duration : float [s]; rtol : float [-]; output_step : float [s]
+    duration : float [s]         simulated time
+    rtol : float [-]             relative tolerance of the integrator
+    output_step : float [s]      sampling step of the result
     gravity : float [m/s^2]
-    spin_up : SpinUp or None
+    spin_up : SpinUp or None     wheel spin-up (default none)
     """
 
-    strut: object
+    strut: Strut
     tyre: Tyre
     mass_sprung: float
     mass_unsprung: float
@@ -137,7 +166,7 @@ class DropTest:
     duration: float = 0.8
     rtol: float = 1e-6
     output_step: float = 2e-4
-    gravity: float = 9.80665
+    gravity: float = u.g0
     spin_up: SpinUp | None = None
 
     def __post_init__(self):
@@ -157,12 +186,12 @@ class DropTest:
             raise ValueError(f"duration / output_step = {self.duration / self.output_step:.3g}"
                              " points: choose a larger output_step [s]")
 
-    # -- alternative constructor ------------------------------------------------------
+    # -- build ------------------------------------------------------------------------
     @classmethod
-    def with_equivalent_mass(cls, strut, tyre, aircraft_mass: float, mass_unsprung: float,
-                             sink_speed: float, lift_ratio: float = 1.0, tol: float = 1e-4,
-                             **kw):
-        """Drop test whose total mass is the equivalent reduced mass.
+    def with_equivalent_mass(cls, strut: Strut, tyre: Tyre, aircraft_mass: float,
+                             mass_unsprung: float, sink_speed: float, lift_ratio: float = 1.0,
+                             tol: float = 1e-4, **kw) -> "DropResult":
+        """The drop whose total mass is the equivalent reduced mass, run.
 
         ``W_e = W (h + (1 - L/W) d)/(h + d)`` (paper 004, section 6.6.1) with
         ``h = V^2/2g`` and ``d`` the tyre deflection plus stroke at maximum
@@ -172,13 +201,16 @@ class DropTest:
 
         Parameters
         ----------
-        aircraft_mass : [kg] ``W/g`` on this gear (``reference_weight`` defaults to its weight)
-        mass_unsprung : [kg]; sink_speed : [m/s]; lift_ratio : [-] ``L/W``
-        tol : [m] tolerance on ``d``
+        strut : Strut; tyre : Tyre
+        aircraft_mass : float [kg]  ``W/g`` on this gear (``reference_weight`` defaults to its weight)
+        mass_unsprung : float [kg]; sink_speed : float [m/s]
+        lift_ratio : float [-]      ``L/W``
+        tol : float [m]             tolerance on ``d``
+        **kw                        further :class:`DropTest` fields
 
         Returns
         -------
-        (DropTest, DropResult)  the converged test and its result
+        DropResult  of the converged test (``result.test`` is the test)
 
         Raises
         ------
@@ -187,19 +219,19 @@ class DropTest:
         """
         require_positive("aircraft_mass", aircraft_mass, "kg")
         require_positive("sink_speed", sink_speed, "m/s")
-        gravity = kw.get("gravity", 9.80665)
+        gravity = kw.get("gravity", u.g0)
         kw.setdefault("reference_weight", aircraft_mass * gravity)
         h = free_drop_height(sink_speed, gravity)
-        runs = {}
+        runs: dict[float, DropResult] = {}
 
         def gap(travel):
             mass_e = equivalent_drop_mass(aircraft_mass, h, travel, lift_ratio)
             if mass_e <= mass_unsprung:
                 raise ValueError(f"equivalent mass {mass_e:.1f} kg (travel {travel:.3f} m) is "
                                  f"not above mass_unsprung = {mass_unsprung!r} [kg]")
-            test = cls(strut, tyre, mass_e - mass_unsprung, mass_unsprung, sink_speed, **kw)
-            runs[travel] = (test, test.run())
-            return runs[travel][1].max_travel - travel
+            runs[travel] = cls(strut, tyre, mass_e - mass_unsprung, mass_unsprung, sink_speed,
+                               **kw).run()
+            return runs[travel].max_travel - travel
 
         lo, hi = 1e-3, 3.0 * strut.stroke_max
         if gap(lo) < 0 or gap(hi) > 0:
@@ -208,7 +240,6 @@ class DropTest:
         d = brentq(gap, lo, hi, xtol=tol)
         return runs[d] if d in runs else runs[min(runs, key=lambda x: abs(x - d))]
 
-    # -- model -----------------------------------------------------------------------
     @property
     def total_mass(self) -> float:
         """Both masses [kg]."""
@@ -230,56 +261,103 @@ class DropTest:
         """
         lift0 = float(self.lift.fraction(0.0)) * self._lift_weight()
         target = -lift0 * self.mass_unsprung / self.total_mass
-        f = lambda s: float(self.strut.force(s, 0.0)) - target  # noqa: E731
+        if getattr(self.strut, "has_kernel", lambda: False)():
+            q = self.strut.kernel_params()   # the same law on floats, without the array layers
+            f = lambda s: strut_forces_scalar(s, 0.0, q)[0] - target  # noqa: E731
+        else:
+            f = lambda s: float(self.strut.force(s, 0.0)) - target  # noqa: E731
         if f(0.0) <= 0.0:
             return brentq(f, 0.0, self.strut.stroke_max, xtol=1e-12)
         return brentq(f, -0.05, 0.0, xtol=1e-12)
 
-    def _rhs(self, t, y, s0):
-        """Derivatives of the state (plain floats: the laws' fast path).
+    # -- forces -----------------------------------------------------------------------
+    def rhs_function(self, s0: float):
+        """The right-hand side ``f(t, y) -> dy/dt`` on floats, for an integrator.
 
-        Rows: z1, v1, z2, v2, strut energy dissipated, lift work, wheel speed,
-        slip energy.
+        State rows: z1 [m], v1 [m/s], z2 [m], v2 [m/s], strut energy dissipated
+        [J], lift work [J], wheel speed [rad/s], slip energy [J]. Assembled once
+        from the components' float laws (``scalar_*`` methods, each tested equal
+        to the component's array law), so a call is a few float operations.
+
+        Parameters
+        ----------
+        s0 : float [m]  stroke at touchdown (:meth:`initial_stroke`)
         """
-        z1, v1, z2, v2, _, _, omega, _ = y
-        s = s0 + z2 - z1
-        rate = v2 - v1
-        f_strut, p_diss = self.strut.force_and_dissipation(s, rate)
-        f_tyre = self.tyre.force(-z2)
-        lift = self.lift.fraction(t) * self._lift_weight()
-        g = self.gravity
-        if self.spin_up is None:
-            d_omega = p_slip = 0.0
-        else:
-            su = self.spin_up
-            f_x = su.mu(omega) * f_tyre
-            d_omega = f_x * su.radius / su.inertia
-            p_slip = f_x * (su.forward_speed - omega * su.radius)
-        return [v1, (f_strut + lift) / self.mass_sprung - g,
-                v2, (f_tyre - f_strut) / self.mass_unsprung - g,
-                p_diss, lift * v1, d_omega, p_slip]
+        p = self.kernel_params(s0)
+        if getattr(self.strut, "has_kernel", lambda: False)():
+            q = self.strut.kernel_params()
 
-    def _integrate(self):
-        """Integrate the drop with LSODA (scipy ``odeint``: its Fortran loop keeps the
-        per-step cost low; it switches to a stiff method in the end stops)."""
-        s0 = self.initial_stroke()
-        y0 = [0.0, -self.sink_speed, 0.0, -self.sink_speed, 0.0, 0.0, 0.0, 0.0]
-        t_eval = np.arange(0.0, self.duration + 0.5 * self.output_step, self.output_step)
-        # absolute tolerances at rtol 1e-6: 1 µm, 1 µm/s, 1 mJ, 0.01 rad/s
-        atol = np.array([1e-3, 1e-3, 1e-3, 1e-3, 1.0, 1.0, 1e-2, 1.0]) * self.rtol * 1e3
-        y, info = odeint(lambda t, yy: self._rhs(t, yy.tolist(), s0), y0, t_eval,
+            def rhs(t, y):
+                dy = [0.0] * 8
+                drop_rhs(t, y, p, q, dy)
+                return dy
+        else:
+            strut = self.strut.scalar_force_and_dissipation()
+
+            def rhs(t, y):
+                dy = [0.0] * 8
+                drop_motion(t, y, p, *strut(s0 + y[2] - y[0], y[3] - y[1]), dy)
+                return dy
+
+        return rhs
+
+    def kernel_params(self, s0: float) -> tuple:
+        """The parameter vector of :func:`drop_rhs` (floats, SI) for touchdown stroke
+        ``s0`` [m]: masses, gravity, lift weight, ``s0``, the lift's and the spin-up's
+        parameters (flag first) and the tyre's."""
+        su = self.spin_up
+        spin = (0.0,) * 7 if su is None else \
+            (1.0, su.mu_peak, su.shape, su.stiffness, su.radius, su.inertia, su.forward_speed)
+        p = ((self.mass_sprung, self.mass_unsprung, self.gravity, self._lift_weight(), s0)
+             + self.lift.kernel_params() + spin + self.tyre.kernel_params())
+        return tuple(float(x) for x in p)
+
+    # -- integrate --------------------------------------------------------------------
+    def integrate(self, y0, t_eval, s0: float) -> np.ndarray:
+        """States (rows as :meth:`rhs_function`) at ``t_eval`` [s] from ``y0`` at ``t_eval[0]``.
+
+        LSODA (scipy ``odeint``: its Fortran loop keeps the per-step cost low;
+        it switches to a stiff method in the end stops).
+
+        Parameters
+        ----------
+        y0 : sequence of 8 floats [SI]; t_eval : array [s]; s0 : float [m] stroke at touchdown
+        """
+        rhs = self.rhs_function(s0)
+        atol = self._atol()
+        y, info = odeint(lambda t, yy: rhs(t, yy.tolist()), y0, t_eval,
                          rtol=self.rtol, atol=atol, tfirst=True, full_output=True,
                          mxstep=200_000)
         if info["message"] != "Integration successful." or not np.all(np.isfinite(y)):
             last = t_eval[min(len(info["tcur"]) - 1, len(t_eval) - 1)]
             raise RuntimeError(f"drop test integration failed near t = {last:.4g} s: "
                                f"{info['message']}")
-        return t_eval, y.T, s0
+        return y.T
+
+    def _atol(self) -> np.ndarray:
+        # absolute tolerances at rtol 1e-6: 1 µm, 1 µm/s, 1 mJ, 0.01 rad/s
+        return np.array([1e-3, 1e-3, 1e-3, 1e-3, 1.0, 1.0, 1e-2, 1.0]) * self.rtol * 1e3
+
+    def compiled(self) -> bool:
+        """True if :meth:`run` takes the compiled path (numba importable, the strut has
+        float kernel parameters: no metering pin); else LSODA on the same laws."""
+        from lgmodels.sim import integrate
+
+        has_kernel = getattr(self.strut, "has_kernel", lambda: False)()
+        return has_kernel and integrate.available()
 
     def run(self) -> "DropResult":
-        """Simulate the drop; returns a :class:`DropResult`."""
-        t, y, s0 = self._integrate()
-        return DropResult._from_states(self, t, y, s0)
+        """Simulate the drop; returns a :class:`DropResult`.
+
+        Compiled DOPRI5 with dense output (:mod:`lgmodels.sim.integrate`) when
+        :meth:`compiled`, else LSODA; both integrate :func:`drop_rhs`.
+        """
+        s0 = self.initial_stroke()
+        y0 = [0.0, -self.sink_speed, 0.0, -self.sink_speed, 0.0, 0.0, 0.0, 0.0]
+        t = np.arange(0.0, self.duration + 0.5 * self.output_step, self.output_step)
+        if self.compiled():
+            return DropResult.from_solution(self, t, _Solution.solve(self, y0, t, s0))
+        return DropResult.from_states(self, t, self.integrate(y0, t, s0), s0)
 
     def run_many(self, sink_speeds) -> list["DropResult"]:
         """The same gear dropped at each of ``sink_speeds`` [m/s]."""
@@ -294,51 +372,64 @@ class DropTest:
                              .report().as_dict() for v in sink_speeds])
 
 
+#: integrator tolerance of the compiled path relative to the test's ``rtol``: DOPRI5 at
+#: ``rtol / 10`` (1.5 times the steps of ``rtol``) lands as close to a tight reference as
+#: LSODA at ``rtol`` or closer (measured at rtol 1e-6: 3e-7 against 2.6e-6, README)
+COMPILED_TOL_FACTOR = 0.1
+
+
 @dataclass(frozen=True)
-class TouchdownReport:
-    """The numbers an engineer reads first after a drop."""
+class _Solution:
+    """A compiled run: the kernel parameters, the samples and every step's interpolant."""
 
-    sink_speed: float
-    peak_ground_load: float
-    peak_strut_force: float
-    reaction_factor: float
-    max_stroke: float
-    stroke_max: float
-    max_tyre_deflection: float
-    efficiency: float
-    energy_error: float
-    bottomed: bool
-    peak_drag: float | None
-    drag_ratio: float | None
+    p: np.ndarray
+    q: np.ndarray
+    s0: float
+    y: np.ndarray          # (samples, 8)
+    series: np.ndarray     # (samples, len(SERIES))
+    t_steps: np.ndarray
+    y_steps: np.ndarray
+    q_steps: np.ndarray
+    nfev: int
 
-    def as_dict(self) -> dict:
-        """Values with unit-suffixed keys."""
-        return {"sink_speed_m_s": self.sink_speed, "peak_ground_load_N": self.peak_ground_load,
-                "peak_strut_force_N": self.peak_strut_force,
-                "reaction_factor": self.reaction_factor, "max_stroke_m": self.max_stroke,
-                "max_tyre_deflection_m": self.max_tyre_deflection,
-                "efficiency": self.efficiency, "energy_error": self.energy_error,
-                "bottomed": self.bottomed, "peak_drag_N": self.peak_drag,
-                "drag_ratio": self.drag_ratio}
+    @classmethod
+    def solve(cls, test: DropTest, y0, t, s0: float) -> "_Solution":
+        from lgmodels.sim import _drop_jit as jit
+        from lgmodels.sim.integrate import STATUS_OK
 
-    def __str__(self) -> str:
-        lines = [
-            "touchdown report",
-            f"  sink speed               {self.sink_speed:10.3f} m/s",
-            f"  peak ground load         {self.peak_ground_load / 1e3:10.1f} kN",
-            f"  peak strut force         {self.peak_strut_force / 1e3:10.1f} kN",
-            f"  reaction factor N        {self.reaction_factor:10.3f}",
-            f"  maximum stroke           {self.max_stroke * 1e3:10.1f} mm of "
-            f"{self.stroke_max * 1e3:.0f} mm",
-            f"  maximum tyre deflection  {self.max_tyre_deflection * 1e3:10.1f} mm",
-            f"  shock-absorber efficiency{self.efficiency:10.3f}",
-            f"  energy audit error       {self.energy_error:10.2e}",
-            f"  bottomed                 {'YES' if self.bottomed else 'no':>10s}",
-        ]
-        if self.peak_drag is not None:
-            lines.append(f"  peak spin-up drag        {self.peak_drag / 1e3:10.1f} kN "
-                         f"({self.drag_ratio:.2f} of peak vertical)")
-        return "\n".join(lines)
+        p = np.array(test.kernel_params(s0))
+        q = np.array(test.strut.kernel_params())
+        rtol = test.rtol * COMPILED_TOL_FACTOR
+        y, t_steps, y_steps, q_steps, status, nfev = jit.solve(
+            np.array(y0, float), t, p, q, rtol, test._atol() * COMPILED_TOL_FACTOR,
+            np.inf, 200_000)
+        if status != STATUS_OK:
+            raise RuntimeError(f"drop test integration failed near t = {t_steps[-1]:.4g} s "
+                               f"(DOPRI5 status {status})")
+        return cls(p, q, s0, y, jit.series(t, y, p, q), t_steps, y_steps, q_steps, nfev)
+
+    def window(self, times):
+        """States ``(len(times), 8)`` and series at ``times`` [s] from the dense output."""
+        from lgmodels.sim import _drop_jit as jit
+
+        return jit.window(self.t_steps, self.y_steps, self.q_steps, times, self.p, self.q)
+
+
+class _FineWindow(NamedTuple):
+    """The series a peak reads, between two samples, from a compiled run's dense output
+    (the attributes of :class:`DropResult` that :attr:`DropResult.peaks` uses)."""
+
+    time: np.ndarray
+    stroke: np.ndarray
+    strut_force: np.ndarray
+    tyre_force: np.ndarray
+    tyre_deflection: np.ndarray
+    drag: np.ndarray
+
+    @classmethod
+    def of(cls, sol: _Solution, t) -> "_FineWindow":
+        y, ser = sol.window(t)
+        return cls(t, sol.s0 + y[:, 2] - y[:, 0], ser[:, 0], ser[:, 5], -y[:, 2], ser[:, 7])
 
 
 @dataclass(frozen=True)
@@ -350,6 +441,7 @@ class DropResult:
     ``wheel_speed`` [rad/s], ``slip_energy`` [J]. The vertical energy audit is
     ``audit``; the wheel's spin-up is horizontal and balances separately
     (friction work at the contact = wheel kinetic energy + ``slip_energy``).
+    Peaks are refined between samples (:func:`~lgmodels.sim.result.peak_of`).
     """
 
     test: DropTest
@@ -374,9 +466,17 @@ class DropResult:
     wheel_speed: np.ndarray
     slip_energy: np.ndarray
     audit: EnergyAudit
+    states: np.ndarray = field(repr=False)
+    #: fine re-integrations between samples, by sample window (see :meth:`_window`)
+    _windows: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+    #: the compiled run's dense output (None for an LSODA run)
+    solution: _Solution | None = field(default=None, repr=False, compare=False)
 
+    # -- record -----------------------------------------------------------------------
     @classmethod
-    def _from_states(cls, test: DropTest, t, y, s0: float) -> "DropResult":
+    def from_states(cls, test: DropTest, t, y, s0: float) -> "DropResult":
+        """The result of the state history ``y`` (rows as :meth:`DropTest.rhs_function`)
+        at times ``t`` [s], stroke at touchdown ``s0`` [m]; every series vectorised."""
         z1, v1, z2, v2, e_diss, w_lift, omega, e_slip = y
         s = s0 + z2 - z1
         rate = v2 - v1
@@ -394,31 +494,118 @@ class DropResult:
                     "tyre": test.tyre.energy(-z2)},
             dissipated={"strut": e_diss},
         )
-        return cls(test, t, z1, v1, z2, v2, s, rate, fs.total + 0.0 * t, fs.spring + 0.0 * t,
-                   fs.damping + 0.0 * t, f_tyre, -z2, fs.p_low + 0.0 * t, fs.p_high + 0.0 * t,
+        full = lambda x: x + 0.0 * t  # noqa: E731  (a force constant in time, as a series)
+        return cls(test, t, z1, v1, z2, v2, s, rate, full(fs.total), full(fs.spring),
+                   full(fs.damping), f_tyre, -z2, full(fs.p_low), full(fs.p_high),
                    lift, (fs.total + lift) / m1 - g, (f_tyre - fs.total) / m2 - g, drag, omega,
-                   e_slip, audit)
+                   e_slip, audit, y)
 
-    # -- peaks and events ------------------------------------------------------------
+    @classmethod
+    def from_solution(cls, test: DropTest, t, sol: _Solution) -> "DropResult":
+        """The result of a compiled run: samples and series from the compiled
+        :func:`drop_series` (the same float laws), vectorised arithmetic only."""
+        y, ser = sol.y, sol.series
+        z1, v1, z2, v2, e_diss, w_lift, omega, e_slip = y.T
+        s0 = sol.s0
+        s = s0 + z2 - z1
+        total, f_tyre, lift = ser[:, 0], ser[:, 5], ser[:, 6]
+        m1, m2, g = test.mass_sprung, test.mass_unsprung, test.gravity
+        audit = EnergyAudit(
+            time=t,
+            kinetic=0.5 * m1 * v1**2 + 0.5 * m2 * v2**2,
+            work_gravity=-g * (m1 * z1 + m2 * z2),
+            work_external=w_lift,
+            stored={"strut": ser[:, 8] - strut_energy_scalar(s0, tuple(sol.q)),
+                    "tyre": ser[:, 9]},
+            dissipated={"strut": e_diss},
+        )
+        return cls(test, t, z1, v1, z2, v2, s, v2 - v1, total, ser[:, 1], ser[:, 2],
+                   f_tyre, -z2, ser[:, 3], ser[:, 4], lift, (total + lift) / m1 - g,
+                   (f_tyre - total) / m2 - g, ser[:, 7], omega, e_slip, audit, y.T,
+                   solution=sol)
+
+    #: samples of a fine window between two output samples' neighbours
+    _WINDOW_POINTS = 17
+
+    def _window(self, lo: int, hi: int):
+        """The run between samples ``lo`` and ``hi`` on a fine grid (cached): from the
+        dense output of a compiled run, else re-integrated."""
+        if (lo, hi) not in self._windows:
+            t = np.linspace(self.time[lo], self.time[hi], self._WINDOW_POINTS)
+            s0 = float(self.stroke[0])
+            if self.solution is not None:
+                self._windows[lo, hi] = _FineWindow.of(self.solution, t)
+            else:
+                y = self.test.integrate(self.states[:, lo], t, s0)
+                self._windows[lo, hi] = DropResult.from_states(self.test, t, y, s0)
+        return self._windows[lo, hi]
+
+    def _prefetch_windows(self, series) -> None:
+        """Fill the window cache for the grid maxima of ``series`` in one compiled call."""
+        last = self.time.size - 1
+        keys = sorted({(max(i - 1, 0), min(i + 1, last))
+                       for i in (int(np.argmax(x)) for x in series)} - set(self._windows))
+        if not keys or last < 1:
+            return
+        n = self._WINDOW_POINTS
+        u = np.linspace(0.0, 1.0, n)
+        times = np.concatenate([self.time[lo] + (self.time[hi] - self.time[lo]) * u
+                                for lo, hi in keys])
+        fine = _FineWindow.of(self.solution, times)
+        for k, key in enumerate(keys):
+            part = slice(k * n, (k + 1) * n)
+            self._windows[key] = _FineWindow(*(x[part] for x in fine))
+
+    def _peak(self, name: str, series, unit: str) -> Peak:
+        """Peak of ``series(result)`` resolved between samples from the solution."""
+        def window(lo, hi):
+            fine = self._window(lo, hi)
+            return fine.time, series(fine)
+
+        return refined_peak(name, self.time, series(self), unit, window)
+
+    # -- peaks and events -------------------------------------------------------------
+    @cached_property
+    def peaks(self) -> dict[str, Peak]:
+        """Named peaks, refined between samples: ground load, strut force, stroke,
+        tyre deflection, travel (and spin-up drag with a spin-up)."""
+        s0 = float(self.stroke[0])
+        if self.solution is not None:
+            self._prefetch_windows([self.tyre_force, self.strut_force, self.stroke,
+                                    self.tyre_deflection, self.stroke + self.tyre_deflection]
+                                   + ([self.drag] if self.test.spin_up is not None else []))
+        out = {
+            "ground_load": self._peak("peak ground load", lambda r: r.tyre_force, "N"),
+            "strut_force": self._peak("peak strut force", lambda r: r.strut_force, "N"),
+            "stroke": self._peak("maximum stroke", lambda r: r.stroke, "m"),
+            "tyre_deflection": self._peak("maximum tyre deflection",
+                                          lambda r: r.tyre_deflection, "m"),
+            "travel": self._peak("maximum travel",
+                                 lambda r: r.stroke - s0 + r.tyre_deflection, "m"),
+        }
+        if self.test.spin_up is not None:
+            out["drag"] = self._peak("peak spin-up drag", lambda r: r.drag, "N")
+        return out
+
     @property
     def max_stroke(self) -> float:
         """Largest stroke [m]."""
-        return float(np.max(self.stroke))
+        return self.peaks["stroke"].value
 
     @property
     def max_travel(self) -> float:
         """Largest stroke plus tyre deflection at that instant [m] (``d`` of the equivalent mass)."""
-        return float(np.max(self.stroke - self.stroke[0] + self.tyre_deflection))
+        return self.peaks["travel"].value
 
     @property
     def peak_ground_load(self) -> float:
         """Largest tyre (ground) vertical force [N]."""
-        return float(np.max(self.tyre_force))
+        return self.peaks["ground_load"].value
 
     @property
     def peak_strut_force(self) -> float:
         """Largest strut force [N]."""
-        return float(np.max(self.strut_force))
+        return self.peaks["strut_force"].value
 
     @property
     def bottomed(self) -> bool:
@@ -440,41 +627,43 @@ class DropResult:
 
     @property
     def events(self) -> list[Event]:
-        """Touchdown, peaks, maximum stroke, bottoming, lift-off, as they happened."""
-        t = self.time
+        """Touchdown, peaks, maximum stroke, bottoming, lift-off, as they happened
+        (times refined between samples)."""
+        t, peaks = self.time, self.peaks
         ev = [Event("touchdown", 0.0, self.test.sink_speed, "m/s", "sink speed")]
-        i = int(np.argmax(self.tyre_force))
-        ev.append(Event("peak ground load", float(t[i]), float(self.tyre_force[i]), "N"))
-        i = int(np.argmax(self.stroke))
-        ev.append(Event("maximum stroke", float(t[i]), float(self.stroke[i]), "m"))
-        over = np.nonzero(self.stroke > self.test.strut.stroke_max)[0]
-        if over.size:
-            ev.append(Event("bottoming", float(t[over[0]]), float(self.stroke[over[0]]), "m",
-                            "strut reached its bump stop"))
+        for key in ("ground_load", "stroke"):
+            p = peaks[key]
+            ev.append(Event(p.name, p.time, p.value, p.unit))
+        smax = self.test.strut.stroke_max
+        hit = first_crossing(t, self.stroke, smax)
+        if hit is not None:
+            ev.append(Event("bottoming", hit, smax, "m", "strut reached its bump stop"))
         tmax = self.test.tyre.max_deflection
         if tmax is not None:
-            over = np.nonzero(self.tyre_deflection > tmax)[0]
-            if over.size:
-                ev.append(Event("tyre bottoming", float(t[over[0]]),
-                                float(self.tyre_deflection[over[0]]), "m"))
-        contact = self.tyre_force > 0.0
-        off = np.nonzero(np.diff(contact.astype(int)) < 0)[0]
-        if off.size:
-            ev.append(Event("lift-off", float(t[off[0] + 1]), 0.0, "N", "tyre leaves the ground"))
+            hit = first_crossing(t, self.tyre_deflection, tmax)
+            if hit is not None:
+                ev.append(Event("tyre bottoming", hit, tmax, "m"))
+        loaded = np.flatnonzero(self.tyre_force > 0.0)
+        if loaded.size:
+            i = int(loaded[0])
+            off = first_crossing(t[i:], self.tyre_deflection[i:], 0.0, downward=True)
+            if off is not None:
+                ev.append(Event("lift-off", off, 0.0, "N", "tyre leaves the ground"))
         return sorted(ev, key=lambda e: e.time)
 
     def report(self) -> TouchdownReport:
         """The :class:`TouchdownReport` of this run."""
-        drag = self.test.spin_up is not None
+        peaks = self.peaks
+        drag = peaks.get("drag")
         return TouchdownReport(
             sink_speed=self.test.sink_speed, peak_ground_load=self.peak_ground_load,
             peak_strut_force=self.peak_strut_force, reaction_factor=self.reaction_factor,
             max_stroke=self.max_stroke, stroke_max=self.test.strut.stroke_max,
-            max_tyre_deflection=float(np.max(self.tyre_deflection)),
+            max_tyre_deflection=peaks["tyre_deflection"].value,
             efficiency=self.efficiency, energy_error=self.audit.rel_error,
             bottomed=self.bottomed,
-            peak_drag=float(np.max(self.drag)) if drag else None,
-            drag_ratio=float(np.max(self.drag) / self.peak_ground_load) if drag else None)
+            peak_drag=None if drag is None else drag.value,
+            drag_ratio=None if drag is None else drag.value / self.peak_ground_load)
 
     def to_dataframe(self):
         """Time series as a pandas DataFrame with unit-suffixed columns."""
