@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from lgmodels.laws import _xp as xp
 
-__all__ = ["dumped_lift_fraction"]
+__all__ = ["dumped_lift_fraction", "decelerating_lift_factor"]
 
 
 def dumped_lift_fraction(t, ratio, dump_ratio, dump_delay, dump_time):
@@ -29,3 +29,25 @@ def dumped_lift_fraction(t, ratio, dump_ratio, dump_delay, dump_time):
     """
     ramp = xp.minimum(xp.maximum((t - dump_delay) / dump_time, 0.0), 1.0)
     return ratio + (dump_ratio - ratio) * ramp
+
+
+def decelerating_lift_factor(t, touchdown_speed, deceleration):
+    """Lift over its touchdown value at a fixed lift coefficient while the aircraft decelerates.
+
+    ``L = ½ ρ V² S C_L``: at a fixed ``C_L`` the lift scales as ``(V/V_0)²``,
+    with the ground speed ``V = max(V_0 - a t, 0)`` of a constant deceleration
+    ``a`` (paper 004: lift about equal to the weight at touchdown, sec. 6.5; a
+    constant-deceleration ground roll, sec. 5).
+
+    Parameters
+    ----------
+    t : float or array [s]         time after touchdown
+    touchdown_speed : float [m/s]  ``V_0`` (> 0)
+    deceleration : float [m/s^2]   ``a`` (>= 0)
+
+    Returns
+    -------
+    float or array [-]
+    """
+    ratio = xp.maximum(touchdown_speed - deceleration * t, 0.0) / touchdown_speed
+    return ratio * ratio

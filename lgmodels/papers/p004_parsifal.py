@@ -79,6 +79,8 @@ class Assumptions(AssumptionSet):
     rotor_share : [-]            share of the brake heat pack that rotates with the wheel
     tyre_mu_peak, tyre_friction_shape, tyre_slip_stiffness : [-]  Magic-Formula D, C, B
     lift_dump_ratio [-], lift_dump_delay [s], lift_dump_time [s]: lift dumping
+    ground_deceleration : [m/s^2]  deceleration of the landing run (the lift falls as V^2)
+    final_time : [s]             time after touchdown at which the 'final equilibrium' is read
     strut_efficiency, tyre_efficiency : [-]  energy-method efficiencies
     """
 
@@ -103,6 +105,8 @@ class Assumptions(AssumptionSet):
     lift_dump_ratio: float = 0.3
     lift_dump_delay: float = 0.2
     lift_dump_time: float = 1.0
+    ground_deceleration: float = 6 * u.ft
+    final_time: float = 5.0
     strut_efficiency: float = 0.85
     tyre_efficiency: float = 0.47
 
@@ -112,6 +116,7 @@ class Assumptions(AssumptionSet):
             raise ValueError(f"main_gears = {self.main_gears!r} [-] must be a whole number >= 1")
         for name, unit in (("recoil_orifice_area", "m^2"), ("v_ref", "m/s"),
                            ("wheel_gyration", "m"), ("lift_dump_time", "s"),
+                           ("ground_deceleration", "m/s^2"), ("final_time", "s"),
                            ("tyre_friction_shape", "-"), ("tyre_slip_stiffness", "-")):
             require_positive(name, getattr(self, name), unit)
         for name in ("strut_efficiency", "tyre_efficiency", "discharge_coefficient",
@@ -149,6 +154,10 @@ class Assumptions(AssumptionSet):
         "lift_dump_ratio": "ground spoilers leave 30 % of the lift (sec. 6.5 gives no value)",
         "lift_dump_delay": "spoilers deploy 0.2 s after touchdown",
         "lift_dump_time": "spoilers take 1 s to act fully",
+        "ground_deceleration": "the constant deceleration of the paper's reference landing, "
+                               "6 ft/s^2 (sec. 5), for the Fig. 16 landing (not given)",
+        "final_time": "Fig. 16's 'final equilibrium' read 5 s after touchdown (its time axis "
+                      "is not printed)",
         "strut_efficiency": "oleo with metering pin, 0.8-0.9 (Currey ch. 2)",
         "tyre_efficiency": "tyre efficiency 0.47 (Currey ch. 2)",
     }
@@ -200,6 +209,11 @@ class Assumptions(AssumptionSet):
                                  "weight on wheels: from the first contact to 0.5 s", unit="s"),
         "lift_dump_time": Range(0.5, 2.0, "spoiler extension and the lift's response, 0.5-2 s",
                                 unit="s"),
+        "ground_deceleration": Range(1.0, 3.0, "landing runs of transports: idle reverse and "
+                                     "light braking (about 1 m/s^2) to a medium autobrake "
+                                     "(about 3 m/s^2)", unit="m/s^2"),
+        "final_time": Range(3.0, 8.0, "a reading of 'final equilibrium' (Fig. 16's time axis is "
+                            "not printed): 3 to 8 s after touchdown", unit="s"),
         "strut_efficiency": Range(0.80, 0.90, "oleo with metering pin, 0.8-0.9 (Currey ch. 2)",
                                   unit="-"),
         "tyre_efficiency": Range(0.45, 0.50, "aircraft tyres, about 0.47 (Currey ch. 2; Raymer)",
@@ -259,6 +273,8 @@ CRITERIA = {
                        "peak", absolute=True),
     "pronounced": Exceeds(0.10, "'pronounced effect': the study reads 'pronounced' as at least "
                           "10 % of the maximum stroke"),
+    "pronounced_load": Exceeds(0.10, "'pronounced effect': the study reads 'pronounced' as at "
+                               "least 10 % of the static load"),
     "similar": Criterion(0.20, "'similar': the study reads it as within 20 % of each other"),
     "brake": Criterion(0.10, "brake sizing by the paper's method with an assumed reference "
                        "speed: 10 %"),
@@ -356,16 +372,23 @@ class Gear:
         res = self.drop(orifice_area, weight, sink_speed, spin_up)
         return res.test, res
 
-    def landing(self, orifice_area: float, weight: str, sink_speed: float,
-                lift_dumping: bool, duration: float = 3.0) -> DropResult:
-        """Vertical landing: the full aircraft share with lift ``L = W``, dumped or not."""
+    def lift(self, lift_dumping: bool) -> Lift:
+        """Lift ``L = W`` at touchdown, falling as ``(V/V_0)^2`` on the decelerating run and,
+        with lift dumping, by the spoilers' ramp (sec. 6.5)."""
         a = self.assumptions
-        lift = Lift(1.0, a.lift_dump_ratio, a.lift_dump_delay, a.lift_dump_time) \
-            if lift_dumping else Lift(1.0)
+        ground_roll = {"touchdown_speed": a.v_ref, "deceleration": a.ground_deceleration}
+        if lift_dumping:
+            return Lift(1.0, a.lift_dump_ratio, a.lift_dump_delay, a.lift_dump_time, **ground_roll)
+        return Lift(1.0, **ground_roll)
+
+    def landing(self, orifice_area: float, weight: str, sink_speed: float,
+                lift_dumping: bool) -> DropResult:
+        """Vertical landing of the full aircraft share to the assumed ``final_time``."""
         m = self.aircraft_mass(weight)
         return DropTest(self.strut(orifice_area), self.tyre, m - self.mass_unsprung,
-                        self.mass_unsprung, sink_speed, lift=lift, duration=duration,
-                        output_step=1e-3, spin_up=self.spin_up()).run()
+                        self.mass_unsprung, sink_speed, lift=self.lift(lift_dumping),
+                        duration=self.assumptions.final_time, output_step=1e-3,
+                        spin_up=self.spin_up()).run()
 
     def calibrate_orifice(self, target_n: float, sink_speed: float) -> Calibration:
         """Main orifice area giving reaction factor ``target_n`` in the MLW drop.
@@ -579,6 +602,19 @@ def drop_height_and_mass(gear: Gear, weight: str, sink_speed: float, travel: flo
 def final_stroke(result: DropResult, window: float = 0.3) -> float:
     """Mean stroke over the last ``window`` [s] of a run (the settling stroke) [m]."""
     return float(np.mean(result.stroke[result.time >= result.time[-1] - window]))
+
+
+def final_ground_load(result: DropResult, window: float = 0.3) -> float:
+    """Mean ground (tyre) load over the last ``window`` [s] of a run [N]."""
+    return float(np.mean(result.tyre_force[result.time >= result.time[-1] - window]))
+
+
+def settled(result: DropResult, window: float = 0.3, spread: float = 0.01) -> bool:
+    """Whether a run ends at rest on its wheels: the tyre loaded throughout the last
+    ``window`` [s] and the stroke within ``spread`` [m] there."""
+    last = result.time >= result.time[-1] - window
+    return bool(np.all(result.tyre_force[last] > 0.0)
+                and np.ptp(result.stroke[last]) <= spread)
 
 
 def gas_stroke(gas, force: float, stroke_max: float) -> float:
@@ -832,11 +868,21 @@ def _rows_landing(rec: ReproductionRecord, st: Study) -> None:
             row_id="s67_lift_dump_peak", null_model=0.0,
             null_note="no effect: the spoilers act after the first compression")
     change = (final_stroke(land["dump"]) - final_stroke(land["no_dump"])) / gear.stroke_max
+    settle = ", ".join(f"{k.replace('_', ' ')}: {'settled' if settled(r) else 'not settled'}"
+                       for k, r in land.items())
     rec.add(q.item(f"{t}/lift_dump_final_stroke_change"),
             "change of the final stroke by lift dumping / maximum stroke ('pronounced')", "1",
             q.si(f"{t}/lift_dump_final_stroke_change"), change, CRITERIA["pronounced"],
-            "derived", "cannot fail as modelled: without dumping the lift stays equal to the "
-            "weight and the gear unloads to zero stroke", row_id="s67_lift_dump_final_stroke")
+            "predicted", f"lift falling as (V/V0)^2 on the decelerating run, read at the "
+            f"assumed final time ({settle} at the nominal assumptions)",
+            row_id="s67_lift_dump_final_stroke")
+    w_mlw = gear.aircraft_mass("mlw") * G
+    load_change = (final_ground_load(land["dump"]) - final_ground_load(land["no_dump"])) / w_mlw
+    rec.add(q.item(f"{t}/lift_dump_final_load_change"),
+            "change of the final load on the wheels by lift dumping / static load ('pronounced')",
+            "1", q.si(f"{t}/lift_dump_final_load_change"), load_change,
+            CRITERIA["pronounced_load"], "predicted", "same runs as the final-stroke row",
+            row_id="s67_lift_dump_final_load")
     rec.add(q.item(f"{t}/landing_below_drop"), "landing peak load below the drop-test peak", "1",
             q.si(f"{t}/landing_below_drop"), 1.0 - peak["no_dump"] / drop_mlw.peak_ground_load,
             CRITERIA["about_10"], "predicted",

@@ -27,7 +27,7 @@ for _fn in (gas.polytropic_pressure, gas.polytropic_work, gas.polytropic_work_at
             tyre_laws.power_law_tyre_energy_at, tyre.tyre_energy_at, gas_spring.gas_energy_at,
             strut.strut_energy_at,
             tyre_laws.magic_formula_friction, tyre_laws.slip_ratio,
-            lift_laws.dumped_lift_fraction,
+            lift_laws.dumped_lift_fraction, lift_laws.decelerating_lift_factor,
             gas_spring.gas_pressures_scalar, gas_spring.gas_energy_scalar,
             orifice.orifice_drop_scalar, strut.stop_elastic_force, strut.linear_spring_force,
             strut.linear_spring_energy, strut.strut_forces_scalar,

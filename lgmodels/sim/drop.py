@@ -53,8 +53,8 @@ __all__ = ["DropTest", "DropResult", "TouchdownReport", "Lift", "SpinUp", "drop_
 # One source for the Python (LSODA) and the compiled (DOPRI5) paths: plain float code on a
 # parameter vector ``p`` (layout below, :meth:`DropTest.kernel_params`) and the strut's
 # ``kernel_params()`` ``q``; lgmodels.sim.integrate compiles these very functions.
-_M1, _M2, _G, _W_LIFT, _S0, _LIFT, _SPIN, _TYRE = 0, 1, 2, 3, 4, 5, 10, 17
-N_PARAMS = 21
+_M1, _M2, _G, _W_LIFT, _S0, _LIFT, _SPIN, _TYRE = 0, 1, 2, 3, 4, 5, 12, 19
+N_PARAMS = 23
 #: columns of :func:`drop_series`
 SERIES = ("strut_force", "gas_force", "damping_force", "p_low", "p_high", "tyre_force",
           "lift", "drag", "strut_energy", "tyre_energy")
@@ -66,7 +66,8 @@ def _tyre_force(deflection, p):
 
 def _lift(t, p):
     return p[_W_LIFT] * lift_fraction_scalar(t, p[_LIFT], p[_LIFT + 1], p[_LIFT + 2],
-                                             p[_LIFT + 3], p[_LIFT + 4])
+                                             p[_LIFT + 3], p[_LIFT + 4], p[_LIFT + 5],
+                                             p[_LIFT + 6])
 
 
 def _spin_up_mu(omega, p):

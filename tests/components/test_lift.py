@@ -16,3 +16,25 @@ def test_lift_dumping_ramps_between_the_two_ratios():
 def test_invalid_lift(kw, match):
     with pytest.raises(ValueError, match=match):
         Lift(**kw)
+
+
+def test_lift_falls_with_the_square_of_the_decelerating_speed():
+    # L/W = r (V/V0)^2 with V = V0 - a t: 70 m/s at 2 m/s^2 is 63 m/s after 3.5 s
+    lift = Lift(1.0, touchdown_speed=70.0, deceleration=2.0)
+    assert lift.fraction(3.5) == pytest.approx((63.0 / 70.0) ** 2)
+    assert lift.fraction(100.0) == 0.0                      # stopped: no lift
+    assert lift.scalar_fraction()(3.5) == pytest.approx(lift.fraction(3.5))
+    dumped = Lift(1.0, 0.2, dump_delay=0.1, dump_time=0.3, touchdown_speed=70.0, deceleration=2.0)
+    assert dumped.fraction(1.0) == pytest.approx(0.2 * (68.0 / 70.0) ** 2)
+    assert dumped.scalar_fraction()(1.0) == pytest.approx(dumped.fraction(1.0))
+
+
+def test_lift_without_a_touchdown_speed_is_unchanged():
+    assert Lift(0.7, deceleration=2.0).fraction(5.0) == 0.7
+
+
+@pytest.mark.parametrize("kw,match", [({"touchdown_speed": 0.0}, r"touchdown_speed = 0.0 \[m/s\]"),
+                                      ({"deceleration": -1.0}, r"deceleration = -1.0 \[m/s\^2\]")])
+def test_invalid_ground_roll(kw, match):
+    with pytest.raises(ValueError, match=match):
+        Lift(1.0, **kw)
