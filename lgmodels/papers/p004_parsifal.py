@@ -617,6 +617,16 @@ def settled(result: DropResult, window: float = 0.3, spread: float = 0.01) -> bo
                 and np.ptp(result.stroke[last]) <= spread)
 
 
+def end_state(result: DropResult, window: float = 0.3) -> str:
+    """How a run ends over its last ``window`` [s]: on the wheels or not, and the stroke's
+    spread there (a sentence for a record note)."""
+    last = result.time >= result.time[-1] - window
+    contact = np.mean(result.tyre_force[last] > 0.0)
+    where = ("on its wheels" if contact == 1.0 else "in the air" if contact == 0.0
+             else "bouncing")
+    return f"{where}, stroke spread {np.ptp(result.stroke[last]) / u.mm:.0f} mm"
+
+
 def gas_stroke(gas, force: float, stroke_max: float) -> float:
     """Stroke [m] at which ``gas`` pushes ``force`` [N], clipped to ``[0, stroke_max]``."""
     if force <= float(gas.force(0.0)):
@@ -868,8 +878,7 @@ def _rows_landing(rec: ReproductionRecord, st: Study) -> None:
             row_id="s67_lift_dump_peak", null_model=0.0,
             null_note="no effect: the spoilers act after the first compression")
     change = (final_stroke(land["dump"]) - final_stroke(land["no_dump"])) / gear.stroke_max
-    settle = ", ".join(f"{k.replace('_', ' ')}: {'settled' if settled(r) else 'not settled'}"
-                       for k, r in land.items())
+    settle = "; ".join(f"{k.replace('_', ' ')}: {end_state(r)}" for k, r in land.items())
     rec.add(q.item(f"{t}/lift_dump_final_stroke_change"),
             "change of the final stroke by lift dumping / maximum stroke ('pronounced')", "1",
             q.si(f"{t}/lift_dump_final_stroke_change"), change, CRITERIA["pronounced"],
