@@ -166,3 +166,23 @@ def test_peaks_come_from_the_solution_not_the_grid():
     assert peak.time == pytest.approx(t[i], abs=2e-5)          # the grid step is 2e-3 s
     grid = float(np.max(res.tyre_force))
     assert abs(grid - f_tyre[i]) > 100 * abs(peak.value - f_tyre[i])
+
+
+def test_landing_with_the_lift_falling_with_speed_matches_lsoda_and_keeps_the_balance(tyre):
+    # the decelerating lift travels through the drop's kernel parameters (7 lift floats):
+    # the compiled run, the Python LSODA run and the series' lift all follow the same law
+    soft = OleoStrut.simple(GasSpring(p0=5e5, v0=0.012, area=0.01), Orifice(2e-4),
+                            stroke_max=0.4)
+    lift = Lift(1.0, 0.3, 0.1, 0.5, touchdown_speed=60.0, deceleration=3.0)
+    test = DropTest(soft, tyre, 800.0, 80.0, 1.5, lift=lift, duration=2.0, output_step=1e-3)
+    fast = test.run()
+    assert fast.solution is not None and fast.audit.rel_error < 1e-4
+    assert fast.lift[-1] == pytest.approx(880.0 * G * 0.3 * (54.0 / 60.0) ** 2)
+    s0 = test.initial_stroke()
+    y0 = [0.0, -test.sink_speed, 0.0, -test.sink_speed, 0.0, 0.0, 0.0, 0.0]
+    slow = type(fast).from_states(test, fast.time, test.integrate(y0, fast.time, s0), s0)
+    assert fast.stroke[-1] == pytest.approx(slow.stroke[-1], rel=1e-4)
+    # less lift at the end than with the spoilers alone: a deeper final stroke
+    spoilers_only = DropTest(soft, tyre, 800.0, 80.0, 1.5, lift=Lift(1.0, 0.3, 0.1, 0.5),
+                             duration=2.0, output_step=1e-3).run()
+    assert fast.stroke[-1] > spoilers_only.stroke[-1]
