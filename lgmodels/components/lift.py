@@ -12,10 +12,23 @@ __all__ = ["Lift", "lift_fraction_scalar"]
 
 def lift_fraction_scalar(t, ratio, dump_ratio, dump_delay, dump_time, dumped,
                          touchdown_speed, deceleration):
-    """``L/W`` [-] at ``t`` [s] on floats (:meth:`Lift.fraction`; ``dumped`` 0: constant
-    ``ratio``; ``touchdown_speed`` 0: no speed law); plain float code shared by the Python
-    and compiled right-hand sides. ``dump_delay``, ``dump_time`` [s]; ``ratio``,
-    ``dump_ratio`` [-]; ``touchdown_speed`` [m/s]; ``deceleration`` [m/s^2]."""
+    """``L/W`` [-] at ``t`` on floats (:meth:`Lift.fraction`).
+
+    Plain float code shared by the Python and compiled right-hand sides; the
+    arguments after ``t`` are :meth:`Lift.kernel_params`.
+
+    Parameters
+    ----------
+    t : float [s]             time after touchdown
+    ratio : float [-]         ``L/W`` at touchdown
+    dump_ratio : float [-]    ``L/W`` after the ground spoilers deploy
+    dump_delay : float [s]    delay of the spoiler deployment after touchdown
+    dump_time : float [s]     duration of the lift decay
+    dumped : float [-]        1.0 if the lift is dumped, 0.0 for a constant ``ratio``
+    touchdown_speed : float [m/s]  forward speed at touchdown (0.0: the lift does not fall
+                              with the speed)
+    deceleration : float [m/s^2]   constant deceleration of the landing run
+    """
     base = dumped_lift_fraction(t, ratio, dump_ratio, dump_delay, dump_time) if dumped \
         else ratio
     if touchdown_speed > 0.0:
@@ -62,7 +75,10 @@ class Lift:
         require_non_negative("deceleration", self.deceleration, "m/s^2")
 
     def fraction(self, t):
-        """``L/W`` [-] at time ``t`` [s] after touchdown (floats or arrays)."""
+        """``L/W`` [-] at time ``t`` after touchdown.
+
+        t : float or array [s]
+        """
         if self.dump_ratio is None:
             base = self.ratio + 0.0 * t
         else:
