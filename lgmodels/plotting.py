@@ -122,7 +122,8 @@ def plot_tornado(robust, row_ids: list, *, top: int = 6):
         allowed = (crit.tolerance if crit.absolute else crit.tolerance * abs(row["paper"])) * scale
         band = {"within": (paper - allowed, paper + allowed),
                 "at most": (ax.get_xlim()[0], paper + allowed),
-                "at least": (paper - allowed, ax.get_xlim()[1])}[crit.check]
+                "at least": (paper - allowed, ax.get_xlim()[1]),
+                "beyond": (paper + allowed, ax.get_xlim()[1])}[crit.check]
         ax.axvspan(*band, color="green", alpha=0.12, label="passes")
         ax.axvline(paper, color="crimson", ls="--", label="paper")
         ax.axvline(nominal, color="k", lw=0.8, label="model (nominal)")

@@ -13,7 +13,7 @@ import math
 from dataclasses import dataclass
 
 KINDS = ("predicted", "calibrated", "derived", "assumed")
-CHECKS = ("within", "at most", "at least")
+CHECKS = ("within", "at most", "at least", "beyond")
 STATUSES = ("reproduced", "depends", "differs", "not reproducible")
 COLUMNS = ["item", "quantity", "unit", "paper", "model", "model_low", "model_high", "rel_error",
            "tolerance", "tolerance_reason", "check", "kind", "status", "deciding_assumption",
@@ -28,13 +28,16 @@ class Criterion:
 
     ``within``: ``|model - paper| <= tolerance * |paper|`` (``absolute``:
     ``<= tolerance``); ``at most``/``at least``: a bound from the paper's text,
-    ``model <= paper (1 + tolerance)`` or ``model >= paper (1 - tolerance)``.
+    ``model <= paper (1 + tolerance)`` or ``model >= paper (1 - tolerance)``;
+    ``beyond``: a claim that a change is large, ``model >= paper (1 + tolerance)``
+    (``paper`` is the claim's reference, typically 0 for "no change", with an
+    absolute tolerance saying how large the paper's word is).
 
     Attributes
     ----------
     tolerance : float [-] relative, or in the row's SI unit when ``absolute``
     reason : str, where the tolerance comes from
-    check : str, ``"within"``, ``"at most"`` or ``"at least"``
+    check : str, ``"within"``, ``"at most"``, ``"at least"`` or ``"beyond"``
     absolute : bool, the tolerance is absolute (in the row's unit), not relative
     """
 
@@ -56,13 +59,7 @@ class Criterion:
         ----------
         paper, model : float [``unit``] the paper's and our value, in the row's SI unit
         """
-        if self.check == "within":
-            allowed = self.tolerance if self.absolute else self.tolerance * abs(paper)
-            return abs(model - paper) <= allowed
-        if self.check == "at most":
-            return model <= paper + (self.tolerance if self.absolute
-                                     else self.tolerance * abs(paper))
-        return model >= paper - (self.tolerance if self.absolute else self.tolerance * abs(paper))
+        return self.margin(paper, model) >= 0.0
 
     def margin(self, paper: float, model: float) -> float:
         """Signed distance of ``model`` to this criterion's limit [unit of the row].
@@ -79,6 +76,8 @@ class Criterion:
             return allowed - abs(model - paper)
         if self.check == "at most":
             return paper + allowed - model
+        if self.check == "beyond":
+            return model - (paper + allowed)
         return model - (paper - allowed)
 
 

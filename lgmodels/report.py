@@ -245,6 +245,8 @@ def tolerance_band(row) -> tuple[float, float] | None:
         return -math.inf, paper + allowed
     if check.startswith("at least"):
         return paper - allowed, math.inf
+    if check.startswith("beyond"):
+        return paper + allowed, math.inf
     return paper - allowed, paper + allowed
 
 

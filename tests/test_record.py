@@ -135,6 +135,10 @@ def test_margin_sign_and_zero_on_the_limit():
     assert within.margin(10.0, 8.0) == pytest.approx(-1.0)
     assert Criterion(0.0, "b", check="at most").margin(2.0, 2.5) == pytest.approx(-0.5)
     assert Criterion(0.0, "b", check="at least").margin(2.0, 2.5) == pytest.approx(0.5)
+    # 'beyond': a change claimed large must exceed the reference by the tolerance
+    large = Criterion(0.1, "pronounced", check="beyond", absolute=True)
+    assert large.passes(0.0, 0.15) and not large.passes(0.0, 0.05)
+    assert large.margin(0.0, 0.15) == pytest.approx(0.05) and not large.passes(0.0, -0.2)
 
 
 def test_absolute_check_is_labelled():
@@ -146,7 +150,7 @@ def test_absolute_check_is_labelled():
 
 def test_vocabulary():
     assert KINDS == ("predicted", "calibrated", "derived", "assumed")
-    assert CHECKS == ("within", "at most", "at least")
+    assert CHECKS == ("within", "at most", "at least", "beyond")
     assert STATUSES == ("reproduced", "depends", "differs", "not reproducible")
 
 

@@ -221,30 +221,6 @@ class Assumptions(AssumptionSet):
     }
 
 
-@dataclass(frozen=True)
-class Exceeds(Criterion):
-    """A claim that a change is *large*: passes when ``model >= paper + tolerance``.
-
-    ``paper`` is the reference of the claim (no change, 0) and ``tolerance`` the
-    study's reading of how large the paper's word is (absolute, in the row's
-    unit). :class:`~lgmodels.record.Criterion`'s ``at least`` allows only
-    ``model >= paper - tolerance``; this subclass moves the limit to the other
-    side of the reference (the tornado chart still draws the ``at least`` band).
-    """
-
-    check: str = "at least"
-    absolute: bool = True
-
-    def passes(self, paper: float, model: float) -> bool:
-        """Whether ``model`` is at least ``tolerance`` above ``paper``."""
-        return self.margin(paper, model) >= 0.0
-
-    def margin(self, paper: float, model: float) -> float:
-        """``model - (paper + tolerance)`` [unit of the row]."""
-        allowed = self.tolerance if self.absolute else self.tolerance * abs(paper)
-        return model - (paper + allowed)
-
-
 #: every tolerance of the record, fixed before any comparison, each with where it comes from.
 #: Paper 004 compares no simulation with a test, so no row has a simulation-test gap to respect.
 CRITERIA = {
@@ -271,10 +247,10 @@ CRITERIA = {
                           "points", absolute=True),
     "small": Criterion(0.05, "'small influence': the study reads 'small' as at most 5 % of the "
                        "peak", absolute=True),
-    "pronounced": Exceeds(0.10, "'pronounced effect': the study reads 'pronounced' as at least "
-                          "10 % of the maximum stroke"),
-    "pronounced_load": Exceeds(0.10, "'pronounced effect': the study reads 'pronounced' as at "
-                               "least 10 % of the static load"),
+    "pronounced": Criterion(0.10, "'pronounced effect': the study reads 'pronounced' as at least "
+                            "10 % of the maximum stroke", check="beyond", absolute=True),
+    "pronounced_load": Criterion(0.10, "'pronounced effect': the study reads 'pronounced' as at "
+                                 "least 10 % of the static load", check="beyond", absolute=True),
     "similar": Criterion(0.20, "'similar': the study reads it as within 20 % of each other"),
     "brake": Criterion(0.10, "brake sizing by the paper's method with an assumed reference "
                        "speed: 10 %"),
