@@ -1,35 +1,69 @@
 """Paper 003: UAV nose landing gear optimised by response surface and SLSQP.
 
-The landing model is :class:`lgmodels.sim.planar_landing.PlanarLanding`: a
-300 kg airframe in the vertical plane, the two main legs lumped into one, the
-nose leg with the design variables (stiffness, damping, inclination). The
-response is the nose strut's peak axial load and the root stress of a stated
-tube section (axial plus bending). Quoted values are in ``data/003/``.
+*Multi-Objective Optimization of Front Landing Gear Impact Based on Multivariate
+Nonlinear Regression.* The paper sweeps the nose strut's stiffness, damping and
+inclination one factor at a time (Table 3), fits polynomial surfaces (sec. 4.2,
+eq. 18), optimises within bounds (19) and compares a 1:8 model test (Table 5).
+
+Part 1 re-analyses the paper's own numbers (no model): the refitted R², the four
+unit readings of eq. (18) with their optima, the identifiable part of a second-order
+surface fitted to one-factor-at-a-time data, and the arithmetic of the printed
+numbers. Part 2 is our landing (:class:`lgmodels.sim.planar_landing.PlanarLanding`):
+a 300 kg airframe in the vertical plane, the two main legs lumped into one, the nose
+leg with the design variables. The response is the nose strut's root stress (axial
+plus bending of a tube whose size is calibrated to Table 3 at one design).
+
+:func:`build_record` computes every record row at one assumption set, calibration
+included, so :func:`lgmodels.robust.evaluate` can re-run it in each scenario.
+Quoted values are in ``data/003/``; every quantity inside is SI (angles in rad).
 """
 
 from __future__ import annotations
 
+import functools
+import itertools
 import math
 from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
+from scipy.optimize import brentq
+from scipy.stats import spearmanr
 
 from lgmodels import units as u
 from lgmodels.components import LinearStrut, Tyre
-from lgmodels.papers.assumptions import AssumptionSet
+from lgmodels.papers.assumptions import AssumptionSet, Range
 from lgmodels.papers.quoted import QuotedValues
+from lgmodels.record import Criterion, ReproductionRecord
+from lgmodels.rsm import ResponseSurface, _matrix, _scale
 from lgmodels.sim.planar_landing import GearLeg, PlanarLanding, Wheel
 from lgmodels.validation import require_positive
 
 SEED = "003"
 VARIABLES = ("stiffness", "damping", "angle")
+#: SI unit of each design variable
+VARIABLE_UNITS = {"stiffness": "N/m", "damping": "N s/m", "angle": "rad"}
+#: the Table 3 row that sweeps each variable, and the data-key prefix of its points
+ROW_PREFIX = {"damping": "d", "stiffness": "k", "angle": "a"}
+
+_T3_SOURCE = ("the paper's own design space, bounds (19): a Table 3 row's fixed factor is not "
+              "printed (sec. 3.4) but lies inside the region the paper optimised over")
 
 
 @dataclass(frozen=True)
 class Assumptions(AssumptionSet):
-    """Inputs paper 003 does not give, each with its reason (``REASONS``)."""
+    """Inputs paper 003 does not give, with reasons (``REASONS``) and ranges (``RANGES``)."""
 
+    # -- Part 1: readings of Table 3 -----------------------------------------------------------
+    t3_damping_row_stiffness: float = 40e3
+    t3_damping_row_angle: float = 8 * u.deg
+    t3_stiffness_row_damping: float = 2500.0
+    t3_stiffness_row_angle: float = 8 * u.deg
+    t3_angle_row_stiffness: float = 40e3
+    t3_angle_row_damping: float = 2500.0
+    t3_last_damping: float = 7000.0
+    conclusion_gap_reading: int = 0
+    # -- Part 2: the landing model -------------------------------------------------------------
     wheelbase: float = 1.5
     attach_height: float = -0.30
     strut_length: float = 0.35
@@ -40,13 +74,24 @@ class Assumptions(AssumptionSet):
     nose_tyre_stiffness: float = 1.5e5
     main_tyre_radius: float = 0.15
     main_tyre_stiffness: float = 2.5e5
+    tyre_mu_peak: float = 0.8
     pitch_radius_of_gyration: float = 0.9
-    tube_outer_diameter: float = 0.050
-    tube_wall: float = 0.005
+    tube_wall_ratio: float = 0.10
     use_quoted_lift: bool = True
     duration: float = 0.6
 
     REASONS = {
+        "t3_damping_row_stiffness": "Table 3's damping row holds stiffness fixed at a value the paper "
+                                    "does not print: taken at Table 4's pre-optimisation 40 N/mm",
+        "t3_damping_row_angle": "damping row's fixed strut angle: Table 4's pre-optimisation 8 deg",
+        "t3_stiffness_row_damping": "stiffness row's fixed damping: Table 4's 2.5 N s/mm",
+        "t3_stiffness_row_angle": "stiffness row's fixed strut angle: Table 4's 8 deg",
+        "t3_angle_row_stiffness": "angle row's fixed stiffness: Table 4's 40 N/mm",
+        "t3_angle_row_damping": "angle row's fixed damping: Table 4's 2.5 N s/mm",
+        "t3_last_damping": "Table 3's damping row ends ..., 7, 8, 7 N s/mm: the last value as printed "
+                           "(7) or as the series continues (9)",
+        "conclusion_gap_reading": "the conclusion's 'within 0.5 %' read as percentage points of the "
+                                  "reductions (0) or relative to the simulated reduction (1)",
         "wheelbase": "main-to-nose distance of a 300 kg UAV; split 2:1 (main farther) per sec. 3.1",
         "attach_height": "strut attachments 0.30 m below the c.g.",
         "strut_length": "strut length attachment-to-axle at full extension",
@@ -57,82 +102,454 @@ class Assumptions(AssumptionSet):
         "nose_tyre_stiffness": "nose tyre vertical stiffness 150 N/mm",
         "main_tyre_radius": "main tyre radius",
         "main_tyre_stiffness": "each of two main tyres 250 N/mm",
+        "tyre_mu_peak": "peak tyre-runway friction of the spin-up (the paper's MF-Tyre data are not given)",
         "pitch_radius_of_gyration": "pitch inertia = mass x (0.9 m)^2",
-        "tube_outer_diameter": "nose strut root: aluminium tube 50 mm outer diameter (no section "
-                               "in the paper; stresses scale with it, their ratios hardly)",
-        "tube_wall": "5 mm wall",
+        "tube_wall_ratio": "nose strut root: an aluminium tube of wall/outer diameter 0.1; its "
+                           "diameter is calibrated to Table 3 (stresses scale with the section)",
         "use_quoted_lift": "lift = the 2350 N of sec. 3.3 (True) or the weight, eq. (7) (False)",
         "duration": "0.6 s after main-gear touchdown covers the nose impact",
     }
 
+    RANGES = {
+        "t3_damping_row_stiffness": Range(10e3, 100e3, _T3_SOURCE, unit="N/m"),
+        "t3_damping_row_angle": Range(2 * u.deg, 25 * u.deg, _T3_SOURCE, unit="rad"),
+        "t3_stiffness_row_damping": Range(500.0, 10e3, _T3_SOURCE, unit="N s/m"),
+        "t3_stiffness_row_angle": Range(2 * u.deg, 25 * u.deg, _T3_SOURCE, unit="rad"),
+        "t3_angle_row_stiffness": Range(10e3, 100e3, _T3_SOURCE, unit="N/m"),
+        "t3_angle_row_damping": Range(500.0, 10e3, _T3_SOURCE, unit="N s/m"),
+        "t3_last_damping": Range(7000.0, 9000.0, "two readings of the printed series (sec. 3.4, "
+                                 "Table 3): as printed, or its continuation", levels=(7000.0, 9000.0),
+                                 unit="N s/m"),
+        "conclusion_gap_reading": Range(0, 1, "two readings of the conclusion's '<= 0.5 % deviation' "
+                                        "(sec. 6)", levels=(0, 1)),
+        "wheelbase": Range(1.0, 2.0, "a 300 kg fixed-wing UAV is 4-6 m long; a tricycle wheelbase "
+                           "is 25-40 % of the fuselage length (Currey, Aircraft Landing Gear "
+                           "Design, ch. 3)", unit="m"),
+        "attach_height": Range(-0.40, -0.20, "c.g. 0.45-0.75 m above the runway with the assumed "
+                               "struts and tyres (turnover angle of a tricycle, Currey ch. 3)",
+                               unit="m"),
+        "strut_length": Range(0.25, 0.45, "fixed by the attachment height and tyre radius within "
+                              "+-0.1 m; stroke_max must stay shorter", unit="m"),
+        "main_stiffness": Range(0.6e5, 2.4e5, "both mains, 30-120 N/mm each: the span of the nose "
+                                "stiffness the paper itself considers (Table 3, 10-100 N/mm)",
+                                unit="N/m"),
+        "main_damping": Range(1.5e3, 6.0e3, "both mains, 0.75-3 N s/mm each: damping ratio about "
+                              "0.2-0.7 of a light-aircraft gear (Currey ch. 5)", unit="N s/m"),
+        "stroke_max": Range(0.10, 0.20, "light-aircraft strokes of 0.1-0.2 m (Currey ch. 5; the "
+                            "paper gives none)", unit="m"),
+        "nose_tyre_radius": Range(0.085, 0.12, "from the paper's own nose wheel (0.84 kg, Izz "
+                                  "0.006 kg m^2, sec. 3.3): radius of a ring sqrt(I/m) to a disc "
+                                  "sqrt(2 I/m)", unit="m"),
+        "nose_tyre_stiffness": Range(0.75e5, 3.0e5, "small pneumatic tyres 75-300 N/mm (factor 2 "
+                                     "either way of the nominal; Pacejka, Tire and Vehicle "
+                                     "Dynamics, ch. 1)", unit="N/m"),
+        "main_tyre_radius": Range(0.12, 0.30, "a 300 kg UAV's main tyre 0.24-0.35 m in diameter at "
+                                  "the low end; the paper's rear-wheel inertia (0.134 kg m^2 for "
+                                  "1.5 kg, sec. 3.3) implies a 0.30 m radius of gyration at the high "
+                                  "end", unit="m"),
+        "main_tyre_stiffness": Range(1.25e5, 5.0e5, "small pneumatic tyres, factor 2 either way "
+                                     "(Pacejka ch. 1)", unit="N/m"),
+        "tyre_mu_peak": Range(0.5, 1.0, "peak friction of a tyre on a dry to damp runway "
+                              "(Pacejka ch. 4)"),
+        "pitch_radius_of_gyration": Range(0.6, 1.2, "Roskam's nondimensional pitch radius of "
+                                          "gyration 0.3-0.4 of half the length, for a 4-6 m "
+                                          "airframe (Roskam, Airplane Design V)", unit="m"),
+        "tube_wall_ratio": Range(0.06, 0.15, "wall/diameter of aluminium strut tubes, thin to thick "
+                                 "(D/t 7-17)"),
+        "use_quoted_lift": Range(0, 1, "two readings of the paper: eq. (7) (lift = weight) or the "
+                                 "2350 N of Fig. 8 (sec. 3.3)", levels=(0, 1)),
+    }
 
-    @property
-    def section(self) -> tuple[float, float]:
-        """Tube area [m^2] and elastic section modulus [m^3]."""
-        do, di = self.tube_outer_diameter, self.tube_outer_diameter - 2 * self.tube_wall
-        area = math.pi / 4 * (do**2 - di**2)
-        modulus = math.pi / 32 * (do**4 - di**4) / do
-        return area, modulus
+
+# -- the paper's values -------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class PaperValues:
+    """The quoted values of ``data/003/`` looked up once: ``si[ref]`` and ``item[ref]``."""
+
+    si: dict
+    item: dict
+
+    def __getitem__(self, ref: str) -> float:
+        return self.si[ref]
 
 
-def landing(stiffness: float, damping: float, angle_deg: float,
-            assumptions: Assumptions = Assumptions(),
-            quoted: QuotedValues | None = None) -> PlanarLanding:
+@functools.lru_cache(maxsize=1)
+def paper() -> PaperValues:
+    """Every value of ``data/003/`` in SI, read once per process (the data files are inputs).
+
+    Returns
+    -------
+    PaperValues
+    """
+    q = QuotedValues.load(SEED)
+    refs = [f"{t}/{k}" for t, k in zip(q.frame["table"], q.frame["key"])]
+    return PaperValues({r: q.si(r) for r in refs}, {r: q.item(r) for r in refs})
+
+
+def eq19_bounds(q=None) -> dict:
+    """Bounds (19) as ``{variable: (low, high)}`` in SI: N/m, N s/m, rad.
+
+    The bounds are printed without units; they are read in Table 4's units (N/m, N s/m) and
+    degrees, the only reading that matches Table 3's ranges. ``q`` is accepted for old callers.
+    """
+    p = paper()
+    scale = {"stiffness": 1.0, "damping": 1.0, "angle": u.deg}
+    return {v: (p[f"eq19_bounds/x{i}_low"] * scale[v], p[f"eq19_bounds/x{i}_high"] * scale[v])
+            for i, v in enumerate(VARIABLES, 1)}
+
+
+def _design(p: PaperValues, which: str) -> tuple[float, float, float]:
+    """Table 4's ``pre`` or ``post`` design: stiffness [N/m], damping [N s/m], angle [rad]."""
+    return tuple(p[f"text_values/{which}_{v}"] for v in VARIABLES)
+
+
+def printed_optimum(p: PaperValues | None = None) -> tuple[float, float, float]:
+    """The optimum of sec. 4.2 (25 N/mm, 1.5 N s/mm, 10 deg) in SI."""
+    p = p or paper()
+    return tuple(p[f"text_values/opt_{v}"] for v in VARIABLES)
+
+
+# -- Part 1: Table 3 and its surfaces -----------------------------------------------------------
+
+def table3(assumptions: Assumptions = Assumptions(), q=None) -> pd.DataFrame:
+    """Table 3's 30 one-factor-at-a-time points in SI with each row's fixed factors.
+
+    The two factors a row does not vary are not printed; they are the ``t3_*``
+    assumptions (nominal: Table 4's pre-optimisation design). ``q`` is ignored (old callers).
+
+    Returns
+    -------
+    DataFrame  ``key``, ``sweep``, ``stiffness`` [N/m], ``damping`` [N s/m], ``angle`` [rad],
+    ``stress_Pa``
+    """
+    p, a = paper(), assumptions
+    fixed = {"damping": {"stiffness": a.t3_damping_row_stiffness, "angle": a.t3_damping_row_angle},
+             "stiffness": {"damping": a.t3_stiffness_row_damping, "angle": a.t3_stiffness_row_angle},
+             "angle": {"stiffness": a.t3_angle_row_stiffness, "damping": a.t3_angle_row_damping}}
+    rows = []
+    for sweep, prefix in ROW_PREFIX.items():
+        for level in range(1, 11):
+            key = f"{prefix}{level:02d}"
+            value = p[f"table3_ofat/{key}"]
+            if key == "d10":
+                value = a.t3_last_damping      # printed 7 again after 8: a reading
+            rows.append({"key": key, "sweep": sweep, **fixed[sweep], sweep: value,
+                         "stress_Pa": p[f"table3_stress/{key}"]})
+    return pd.DataFrame(rows, columns=["key", "sweep", *VARIABLES, "stress_Pa"])
+
+
+def fit_additive(x, y, bounds: dict) -> ResponseSurface:
+    """Second-order surface without interactions, ``c + sum b_i z_i + a_i z_i^2``, on scaled ``z``.
+
+    On one-factor-at-a-time data the interaction columns ``z_i z_j`` are (near) linear
+    combinations of the others, so these seven terms are the part of a second-order
+    surface such data identify.
+
+    Parameters
+    ----------
+    x : (n, 3) array [SI]  points; y : (n,) array [any unit]; bounds : {name: (low, high)} [SI]
+
+    Returns
+    -------
+    ResponseSurface  (``order = 2``, seven terms)
+    """
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    terms = [()] + [(i,) for i in range(x.shape[1])] + [(i, i) for i in range(x.shape[1])]
+    a = _matrix(_scale(x, bounds), terms)
+    coef, _, rank, _ = np.linalg.lstsq(a, y, rcond=None)
+    resid = y - a @ coef
+    r2 = 1.0 - float(resid @ resid) / float(((y - y.mean()) ** 2).sum())
+    dof = len(y) - len(terms)
+    adj = 1.0 - (1.0 - r2) * (len(y) - 1) / dof if dof > 0 else math.nan
+    return ResponseSurface(tuple(bounds), dict(bounds), 2, tuple(terms), coef, r2, adj, int(rank),
+                           len(y))
+
+
+def estimable(surface: ResponseSurface, x_fit, x, tol: float = 1e-8) -> bool:
+    """Whether the surface's value at ``x`` is determined by the fit data ``x_fit``.
+
+    A prediction ``phi(x) . beta`` is estimable when ``phi(x)`` has no component in
+    the null space of the design matrix: adding a null-space vector to ``beta``
+    leaves every residual unchanged but moves a non-estimable prediction freely.
+
+    Parameters
+    ----------
+    surface : ResponseSurface  (its terms and bounds); x_fit : (n, k) [SI]; x : (k,) [SI]
+    tol : float [-]  relative size of the null-space component counted as zero
+    """
+    design = _matrix(_scale(np.asarray(x_fit, dtype=float), surface.bounds), surface.terms)
+    phi = _matrix(_scale(np.atleast_2d(np.asarray(x, dtype=float)), surface.bounds),
+                  surface.terms)[0]
+    _, sv, vt = np.linalg.svd(design)
+    null = vt[int(np.sum(sv > sv[0] * 1e-10)):]
+    return bool(np.linalg.norm(null @ phi) <= tol * max(np.linalg.norm(phi), 1.0))
+
+
+def null_space_spread(surface: ResponseSurface, x_fit, x, coefficient_size: float) -> float:
+    """How far the value at ``x`` moves when null-space vectors of norm ``coefficient_size`` are added.
+
+    Returns ``coefficient_size * |P_null phi(x)|`` [unit of y]: zero for an estimable
+    prediction; for a non-estimable one, the change a coefficient vector as large as
+    the fitted one can make without changing a single residual.
+    """
+    design = _matrix(_scale(np.asarray(x_fit, dtype=float), surface.bounds), surface.terms)
+    phi = _matrix(_scale(np.atleast_2d(np.asarray(x, dtype=float)), surface.bounds),
+                  surface.terms)[0]
+    _, sv, vt = np.linalg.svd(design)
+    null = vt[int(np.sum(sv > sv[0] * 1e-10)):]
+    return float(coefficient_size * np.linalg.norm(null @ phi))
+
+
+@dataclass(frozen=True)
+class BoxMinimum:
+    """Global minimum of a quadratic over a box: point [SI] and value."""
+
+    x: tuple
+    value: float
+
+
+def quadratic_box_minimum(hessian, gradient, constant: float, low, high) -> BoxMinimum:
+    """Global minimum of ``c + g.z + z.H.z/2`` over the box ``low <= z <= high``, by active sets.
+
+    A continuous function on a box attains its minimum; at that point each
+    coordinate is at a bound or the restricted gradient vanishes. Enumerating the
+    ``3^n`` choices (low, high, free) and solving for the free coordinates finds every
+    such candidate, so the best feasible one is the global minimum, convex or not
+    (a singular restricted Hessian has its minimum on a lower face, also enumerated).
+
+    Parameters
+    ----------
+    hessian : (n, n) array; gradient : (n,) array; constant : float  [unit of the objective]
+    low, high : (n,) arrays  [unit of z]
+
+    Returns
+    -------
+    BoxMinimum
+    """
+    h, g = np.asarray(hessian, dtype=float), np.asarray(gradient, dtype=float)
+    lo, hi = np.asarray(low, dtype=float), np.asarray(high, dtype=float)
+    n = len(g)
+    best_z, best_f = None, math.inf
+    for choice in itertools.product((0, 1, 2), repeat=n):
+        z = np.where(np.array(choice) == 0, lo, hi)
+        free = [i for i, c in enumerate(choice) if c == 2]
+        if free:
+            fixed = [i for i in range(n) if i not in free]
+            hff = h[np.ix_(free, free)]
+            rhs = -(g[free] + h[np.ix_(free, fixed)] @ z[fixed])
+            if abs(np.linalg.det(hff)) < 1e-12 * max(1.0, np.abs(hff).max() ** len(free)):
+                continue
+            z[free] = np.linalg.solve(hff, rhs)
+            if np.any(z < lo - 1e-12 * (hi - lo)) or np.any(z > hi + 1e-12 * (hi - lo)):
+                continue
+        f = float(constant + g @ z + 0.5 * z @ h @ z)
+        if f < best_f:
+            best_z, best_f = z.copy(), f
+    return BoxMinimum(tuple(best_z.tolist()), best_f)
+
+
+def _quadratic_form(terms, coefficients, n: int):
+    """Hessian, gradient and constant of a polynomial given as monomial ``terms`` and coefficients."""
+    h, g, c = np.zeros((n, n)), np.zeros(n), 0.0
+    for t, a in zip(terms, coefficients):
+        if len(t) == 0:
+            c += a
+        elif len(t) == 1:
+            g[t[0]] += a
+        elif t[0] == t[1]:
+            h[t[0], t[0]] += 2.0 * a
+        else:
+            h[t[0], t[1]] += a
+            h[t[1], t[0]] += a
+    return h, g, c
+
+
+def surface_minimum(surface: ResponseSurface) -> BoxMinimum:
+    """Global minimum of a second-order :class:`ResponseSurface` over its bounds (point in SI)."""
+    n = len(surface.bounds)
+    h, g, c = _quadratic_form(surface.terms, surface.coefficients, n)
+    m = quadratic_box_minimum(h, g, c, -np.ones(n), np.ones(n))
+    lo = np.array([b[0] for b in surface.bounds.values()])
+    hi = np.array([b[1] for b in surface.bounds.values()])
+    return BoxMinimum(tuple((lo + (np.array(m.x) + 1.0) / 2.0 * (hi - lo)).tolist()), m.value)
+
+
+EQ18_READINGS = ("as printed", "per mm, MPa", "coded [-1, 1], MPa", "unit interval, MPa")
+#: short names of the readings, for row ids
+EQ18_SLUGS = dict(zip(EQ18_READINGS, ("printed", "per_mm", "coded", "unit")))
+_EQ18_TERMS = {"x1x1": (0, 0), "x2x2": (1, 1), "x3x3": (2, 2), "x1x2": (0, 1), "x1x3": (0, 2),
+               "x2x3": (1, 2), "x1": (0,), "x2": (1,), "x3": (2,), "const": ()}
+
+
+def _eq18_reading(reading: str):
+    """Eq. (18) under ``reading`` as a quadratic in ``z``: (terms, coefficients, to_z, from_z, z-box, to Pa)."""
+    if reading not in EQ18_READINGS:
+        raise ValueError(f"reading = {reading!r}: use one of {EQ18_READINGS}")
+    p = paper()
+    coef = {k: p[f"eq18_coefficients/{k}"] for k in _EQ18_TERMS}
+    to_pa = 1.0
+    if reading != "as printed":
+        coef["const"] /= u.MPa      # printed 62.85 x 10^6: the other terms are then MPa too
+        to_pa = u.MPa
+    b = eq19_bounds()
+    lo = np.array([b[v][0] for v in VARIABLES])
+    hi = np.array([b[v][1] for v in VARIABLES])
+    # the paper's own variables: N/m, N s/m and degrees (bounds 19)
+    paper_unit = np.array([1.0, 1.0, u.deg])
+    if reading == "as printed":
+        scale, shift = 1.0 / paper_unit, np.zeros(3)
+    elif reading == "per mm, MPa":
+        scale, shift = np.array([1.0 / u.kN, 1.0 / u.kN, 1.0 / u.deg]), np.zeros(3)
+    elif reading == "coded [-1, 1], MPa":
+        scale, shift = 2.0 / (hi - lo), -(hi + lo) / (hi - lo)
+    else:
+        scale, shift = 1.0 / (hi - lo), -lo / (hi - lo)
+    terms = [_EQ18_TERMS[k] for k in coef]
+    return terms, [coef[k] for k in coef], scale, shift, (lo * scale + shift, hi * scale + shift), to_pa
+
+
+def eq18(x1, x2, x3, q=None, reading: str = "as printed"):
+    """The paper's eq. (18) under a reading of its units; SI in, [Pa] out.
+
+    Parameters
+    ----------
+    x1 : stiffness [N/m]; x2 : damping [N s/m]; x3 : strut angle [rad] (floats or arrays)
+    q : ignored (old callers)
+    reading : str  ``as printed``: x in the units of bounds (19) (N/m, N s/m, deg), the
+        constant ``62.85e6`` read as Pa; ``per mm, MPa``: stiffness in N/mm, damping in
+        N s/mm, every term in MPa; ``coded [-1, 1], MPa``: each variable scaled to
+        [-1, 1] over the bounds (19), terms in MPa; ``unit interval, MPa``: scaled to [0, 1]
+
+    Returns
+    -------
+    float or array [Pa]
+    """
+    terms, coefs, scale, shift, _, to_pa = _eq18_reading(reading)
+    z = [np.asarray(x, dtype=float) * s + d for x, s, d in zip((x1, x2, x3), scale, shift)]
+    y = 0.0
+    for t, c in zip(terms, coefs):
+        y = y + c * (np.prod([z[i] for i in t], axis=0) if t else 1.0)
+    return y * to_pa
+
+
+def eq18_minimum(reading: str) -> BoxMinimum:
+    """Global minimum of eq. (18) under ``reading`` within bounds (19): point [SI], value [Pa]."""
+    terms, coefs, scale, shift, (zlo, zhi), to_pa = _eq18_reading(reading)
+    h, g, c = _quadratic_form(terms, coefs, 3)
+    m = quadratic_box_minimum(h, g, c, zlo, zhi)
+    return BoxMinimum(tuple(((np.array(m.x) - shift) / scale).tolist()), m.value * to_pa)
+
+
+def refits(assumptions: Assumptions = Assumptions()) -> dict:
+    """Fits of Table 3 at the assumed row positions: first order, second order, additive second order.
+
+    Returns
+    -------
+    dict  ``table`` (DataFrame), ``x`` (30, 3) [SI], ``y`` [Pa], ``first``, ``second``,
+    ``additive`` (ResponseSurface, y in Pa)
+    """
+    t3 = table3(assumptions)
+    x, y = t3[list(VARIABLES)].to_numpy(), t3["stress_Pa"].to_numpy()
+    b = eq19_bounds()
+    return {"table": t3, "x": x, "y": y,
+            "first": ResponseSurface.fit(x, y, b, order=1),
+            "second": ResponseSurface.fit(x, y, b, order=2),
+            "additive": fit_additive(x, y, b)}
+
+
+def table3_at(sweep: str, value: float) -> float:
+    """Table 3's stress [Pa] along row ``sweep`` linearly interpolated at ``value`` [SI].
+
+    The repeated last damping value is left out (it breaks the ordering).
+    """
+    t3 = table3()
+    row = t3[(t3["sweep"] == sweep) & (t3["key"] != "d10")].sort_values(sweep)
+    return float(np.interp(value, row[sweep], row["stress_Pa"]))
+
+
+# -- Part 2: our landing ------------------------------------------------------------------------
+
+def landing(stiffness: float, damping: float, angle: float,
+            assumptions: Assumptions = Assumptions()) -> PlanarLanding:
     """The paper's landing (sec. 3.3) with one nose-gear design.
 
     Parameters
     ----------
-    stiffness : [N/m]; damping : [N s/m]; angle_deg : [deg] nose strut inclination
+    stiffness : float [N/m]; damping : float [N s/m]; angle : float [rad] nose strut inclination
+    assumptions : Assumptions
+
+    Returns
+    -------
+    PlanarLanding
     """
     require_positive("stiffness", stiffness, "N/m")
     require_positive("damping", damping, "N s/m")
-    q = quoted or _quoted()
-    a = assumptions
-    ratio = q.si("text_values/gear_ratio")
+    p, a = paper(), assumptions
+    ratio = p["text_values/gear_ratio"]
     d_nose = a.wheelbase / (1.0 + ratio)
     d_main = a.wheelbase - d_nose
-    mass = q.si("text_values/mass")
-    g = u.g0
+    mass = p["text_values/mass"]
     main = GearLeg(
         strut=LinearStrut(a.main_stiffness, a.main_damping, stroke_max=a.stroke_max),
         tyre=Tyre.linear(a.main_tyre_stiffness, count=2),
-        wheel=Wheel(a.main_tyre_radius, 2 * q.si("text_values/main_wheel_izz")),
+        wheel=Wheel(a.main_tyre_radius, 2 * p["text_values/main_wheel_izz"], mu_peak=a.tyre_mu_peak),
         attach=(-d_main, a.attach_height), length=a.strut_length)
     nose = GearLeg(
         strut=LinearStrut(stiffness, damping, stroke_max=a.stroke_max),
         tyre=Tyre.linear(a.nose_tyre_stiffness),
-        wheel=Wheel(a.nose_tyre_radius, q.si("text_values/nose_wheel_izz")),
-        attach=(d_nose, a.attach_height), length=a.strut_length, angle=math.radians(angle_deg))
-    lift = q.si("text_values/lift") if a.use_quoted_lift else mass * g
+        wheel=Wheel(a.nose_tyre_radius, p["text_values/nose_wheel_izz"], mu_peak=a.tyre_mu_peak),
+        attach=(d_nose, a.attach_height), length=a.strut_length, angle=angle)
+    lift = p["text_values/lift"] if a.use_quoted_lift else mass * u.g0
     return PlanarLanding(mass=mass, pitch_inertia=mass * a.pitch_radius_of_gyration**2,
                          legs=(("main", main), ("nose", nose)),
-                         pitch=q.si("text_values/pitch"),
-                         forward_speed=q.si("text_values/forward_speed"),
-                         sink_speed=q.si("text_values/sink_speed"), lift=lift,
+                         pitch=p["text_values/pitch"],
+                         forward_speed=p["text_values/forward_speed"],
+                         sink_speed=p["text_values/sink_speed"], lift=lift,
                          duration=a.duration)
 
 
-_CACHE: dict = {}
+def tube_section(diameter: float, wall_ratio: float) -> tuple[float, float]:
+    """Area [m^2] and elastic section modulus [m^3] of a round tube.
 
-
-def _quoted() -> QuotedValues:
-    if "q" not in _CACHE:
-        _CACHE["q"] = QuotedValues.load(SEED)
-    return _CACHE["q"]
-
-
-def nose_response(stiffness: float, damping: float, angle: float,
-                  assumptions: Assumptions = Assumptions()) -> dict:
-    """Nose strut responses of one landing: the sweep's model function.
+    ``A = pi/4 (D^2 - d^2)``, ``Z = pi/32 (D^4 - d^4)/D`` with ``d = D (1 - 2 w)``.
 
     Parameters
     ----------
-    stiffness : [N/m]; damping : [N s/m]; angle : [deg]
+    diameter : float [m] outer diameter; wall_ratio : float [-] wall thickness / outer diameter
+    """
+    require_positive("diameter", diameter, "m")
+    if not 0.0 < wall_ratio <= 0.5:
+        raise ValueError(f"wall_ratio = {wall_ratio!r} [-] must be in (0, 0.5]")
+    inner = diameter * (1.0 - 2.0 * wall_ratio)
+    return (math.pi / 4 * (diameter**2 - inner**2),
+            math.pi / 32 * (diameter**4 - inner**4) / diameter)
 
-    Returns
-    -------
-    dict  ``peak_axial_load_N``, ``peak_stress_Pa``, ``nose_max_stroke_m``,
-          ``nose_touchdown_s``, ``energy_error``
+
+@dataclass(frozen=True)
+class NoseLoads:
+    """Load histories at the nose strut root of one landing: axial force [N], bending moment [N m]."""
+
+    axial: np.ndarray
+    moment: np.ndarray
+    peak_axial: float
+    max_stroke: float
+    touchdown: float
+    energy_error: float
+
+    def peak_stress(self, diameter: float, wall_ratio: float) -> float:
+        """Largest ``F_ax/A + |M|/Z`` [Pa] of the tube (:func:`tube_section`)."""
+        area, modulus = tube_section(diameter, wall_ratio)
+        return float(np.max(self.axial / area + self.moment / modulus))
+
+
+def nose_loads(stiffness: float, damping: float, angle: float,
+               assumptions: Assumptions = Assumptions()) -> NoseLoads:
+    """Run one landing and return the nose strut root loads.
+
+    Parameters
+    ----------
+    stiffness : [N/m]; damping : [N s/m]; angle : [rad]
 
     Raises
     ------
@@ -143,73 +560,251 @@ def nose_response(stiffness: float, damping: float, angle: float,
     if td is None:
         raise RuntimeError(f"nose gear never touched down within {assumptions.duration} s")
     leg = res.legs["nose"]
-    area, modulus = assumptions.section
-    return {"peak_axial_load_N": leg.peak_axial_force,
-            "peak_stress_Pa": leg.peak_stress(area, modulus),
-            "nose_max_stroke_m": float(np.max(leg.stroke)),
-            "nose_touchdown_s": td, "energy_error": res.audit.rel_error}
+    return NoseLoads(leg.axial_force, np.abs(leg.cross_force) * leg.exposed_length,
+                     leg.peak_axial_force, float(np.max(leg.stroke)), td, res.audit.rel_error)
 
 
-def table3(q: QuotedValues) -> pd.DataFrame:
-    """Table 3's 30 one-factor-at-a-time points, SI: stiffness, damping, angle [deg], stress [Pa].
+def calibrate_diameter(loads: NoseLoads, target_stress: float, wall_ratio: float) -> float:
+    """The tube diameter [m] whose peak stress in ``loads`` equals ``target_stress`` [Pa].
 
-    The two factors a row does not vary are not printed in the paper; they
-    are taken at the pre-optimisation design of Table 4 (an assumption).
+    The stress falls monotonically with the diameter at a fixed wall ratio, so the
+    root is unique (Brent's method between 5 mm and 0.5 m).
     """
-    f = q.frame
-    levels = f[f["table"] == "table3_ofat"].set_index("key")
-    stress = f[f["table"] == "table3_stress"].set_index("key")
-    base = {"stiffness": q.si("text_values/pre_stiffness"),
-            "damping": q.si("text_values/pre_damping"),
-            "angle": q.si("text_values/pre_angle") / u.deg}
-    rows = []
-    for key, row in levels.iterrows():
-        point = dict(base)
-        value = row["si_value"] / u.deg if row["sweep"] == "angle" else row["si_value"]
-        point[row["sweep"]] = value
-        rows.append({"key": key, "sweep": row["sweep"], **point,
-                     "stress_Pa": stress.loc[key, "si_value"]})
-    return pd.DataFrame(rows)
+    require_positive("target_stress", target_stress, "Pa")
+    return brentq(lambda d: loads.peak_stress(d, wall_ratio) - target_stress, 0.005, 0.5,
+                  xtol=1e-9, rtol=1e-12)
 
 
-EQ18_READINGS = ("as printed", "per mm, MPa", "coded [-1, 1], MPa", "unit interval, MPa")
+def nose_response(stiffness: float, damping: float, angle: float,
+                  assumptions: Assumptions = Assumptions(), diameter: float = 0.05) -> dict:
+    """Nose strut responses of one landing: the sweep's model function.
 
+    Parameters
+    ----------
+    stiffness : [N/m]; damping : [N s/m]; angle : [rad]; diameter : [m] tube (calibrated value
+    from :func:`calibrate_diameter` for the record's stresses)
 
-def eq18(x1, x2, x3, q: QuotedValues, reading: str = "as printed"):
-    """The paper's eq. (18) under a reading of its units; returns [Pa].
-
-    ``as printed``: x in the units of bounds (19) (N/m, N s/m, deg), the
-    constant ``62.85e6`` read as Pa; ``per mm, MPa``: stiffness in N/mm,
-    damping in N s/mm, every term in MPa; ``coded [-1, 1], MPa``: each variable
-    scaled to [-1, 1] over the bounds (19), terms in MPa; ``unit interval, MPa``:
-    scaled to [0, 1] instead.
+    Returns
+    -------
+    dict  ``peak_axial_load_N``, ``peak_stress_Pa``, ``nose_max_stroke_m``,
+          ``nose_touchdown_s``, ``energy_error``
     """
-    c = {k: q.si(f"eq18_coefficients/{k}") for k in
-         ("x1x1", "x2x2", "x3x3", "x1x2", "x1x3", "x2x3", "x1", "x2", "x3", "const")}
-    to_pa = 1.0
-    if reading != "as printed":
-        c["const"] /= 1e6
-        to_pa = 1e6
-    b = eq19_bounds(q)
-    xs = [x1, x2, x3]
-    if reading == "per mm, MPa":
-        xs = [x1 / 1e3, x2 / 1e3, x3]
-    elif reading in ("coded [-1, 1], MPa", "unit interval, MPa"):
-        lows = [b[v][0] for v in VARIABLES]
-        highs = [b[v][1] for v in VARIABLES]
-        xs = [(x - lo) / (hi - lo) for x, lo, hi in zip(xs, lows, highs)]
-        if reading.startswith("coded"):
-            xs = [2 * z - 1 for z in xs]
-    elif reading != "as printed":
-        raise ValueError(f"reading = {reading!r}: use one of {EQ18_READINGS}")
-    x1, x2, x3 = xs
-    y = (c["x1x1"] * x1**2 + c["x2x2"] * x2**2 + c["x3x3"] * x3**2 + c["x1x2"] * x1 * x2
-         + c["x1x3"] * x1 * x3 + c["x2x3"] * x2 * x3 + c["x1"] * x1 + c["x2"] * x2
-         + c["x3"] * x3 + c["const"])
-    return y * to_pa
+    loads = nose_loads(stiffness, damping, angle, assumptions)
+    return {"peak_axial_load_N": loads.peak_axial,
+            "peak_stress_Pa": loads.peak_stress(diameter, assumptions.tube_wall_ratio),
+            "nose_max_stroke_m": loads.max_stroke, "nose_touchdown_s": loads.touchdown,
+            "energy_error": loads.energy_error}
 
 
-def eq19_bounds(q: QuotedValues) -> dict:
-    """Bounds (19) as ``{variable: (low, high)}`` in N/m, N s/m, deg."""
-    return {v: (q.si(f"eq19_bounds/x{i}_low"), q.si(f"eq19_bounds/x{i}_high"))
-            for i, v in enumerate(VARIABLES, 1)}
+def model_table3(assumptions: Assumptions = Assumptions()) -> dict:
+    """Our landing at Table 3's 30 designs (the assumed row positions), calibrated at one of them.
+
+    The tube diameter is calibrated so that our stress at the stiffness row's 40 N/mm point
+    equals Table 3's there (the row's fixed factors are the assumptions, so the calibration
+    is redone in every scenario).
+
+    Returns
+    -------
+    dict  ``table`` (Table 3 with ``model_Pa``), ``diameter`` [m], ``calibration_key``,
+    ``loads`` (list of NoseLoads)
+    """
+    t3 = table3(assumptions)
+    loads = [nose_loads(r.stiffness, r.damping, r.angle, assumptions) for r in t3.itertuples()]
+    key = CALIBRATION_KEY
+    i = int(np.nonzero(t3["key"].to_numpy() == key)[0][0])
+    d = calibrate_diameter(loads[i], float(t3["stress_Pa"].iloc[i]), assumptions.tube_wall_ratio)
+    t3 = t3.assign(model_Pa=[lo.peak_stress(d, assumptions.tube_wall_ratio) for lo in loads],
+                   energy_error=[lo.energy_error for lo in loads])
+    return {"table": t3, "diameter": d, "calibration_key": key, "loads": loads}
+
+
+#: the Table 3 point the tube is calibrated at: the stiffness row at 40 N/mm (Table 4's
+#: pre-optimisation stiffness, at the nominal positions the pre-optimisation design itself)
+CALIBRATION_KEY = "k04"
+
+
+# -- criteria, fixed before any comparison ------------------------------------------------------
+
+def _criteria() -> dict:
+    p = paper()
+    gap = abs(p["text_values/test_reduction"] - p["text_values/sim_reduction"])
+    return {
+        "r2": Criterion(0.01, "R^2 refitted to the paper's own 30 points: within 0.01 (printed to "
+                        "3 decimals; a different least-squares tool agrees to 1e-12)", absolute=True),
+        "arith": Criterion(0.01, "arithmetic on the paper's own printed values: 1 % (the values are "
+                           "printed to 3-4 digits, rounding is below 0.2 %)"),
+        "point": Criterion(0.05, "an optimum coordinate or stress recomputed from the paper's own "
+                           "numbers: 5 %, the paper's own validation tolerance (sec. 3.3: inertial "
+                           "properties within 5 %)"),
+        "stress": Criterion(0.05, "a simulated stress: 5 %, the paper's own validation tolerance "
+                            "(sec. 3.3)"),
+        "reduction": Criterion(gap, "a stress reduction [fraction]: not looser than the paper's own "
+                               "simulation-test gap, |20.96 % - 20.58 %| (Table 5)", absolute=True),
+        "sign": Criterion(0.0, "the same sign of the trend (Spearman rank correlation over the "
+                          "row's 10 points)", absolute=True),
+        "bound": Criterion(0.0, "the paper's own bound (sec. 6: 'within 0.5 %')", check="at most"),
+        "calibrated": Criterion(1e-6, "calibration target: met to the root finder's tolerance"),
+    }
+
+
+CRITERIA = _criteria()
+
+
+# -- the record ---------------------------------------------------------------------------------
+
+def _record_part1(rec: ReproductionRecord, a: Assumptions) -> None:
+    p, c = paper(), CRITERIA
+    item = p.item
+    f = refits(a)
+    t3, x = f["table"], f["x"]
+    nominal_positions = "fixed factors of each Table 3 row at the t3_* assumptions"
+    rec.add(item["text_values/r2_first"], "R^2, first-order fit of Table 3", "1",
+            p["text_values/r2_first"], f["first"].r2, c["r2"], "derived", nominal_positions,
+            row_id="r2_first")
+    rec.add(item["text_values/r2_second"], "R^2, second-order fit of Table 3", "1",
+            p["text_values/r2_second"], f["second"].r2, c["r2"], "derived",
+            f"{nominal_positions}; rank {f['second'].rank} of {len(f['second'].terms)}",
+            row_id="r2_second")
+
+    # eq. (18): every reading with its own optimum (none is chosen after the fact)
+    opt = printed_optimum(p)
+    opt_stress = p["text_values/opt_stress"]
+    keys = [f"text_values/opt_{v}" for v in VARIABLES]
+    for reading in EQ18_READINGS:
+        s = EQ18_SLUGS[reading]
+        rec.add(item["text_values/opt_stress"], f"eq. (18) at the printed optimum, reading "
+                f"'{reading}'", "Pa", opt_stress, float(eq18(*opt, reading=reading)), c["arith"],
+                "derived", row_id=f"eq18_{s}_at_printed_optimum")
+        m = eq18_minimum(reading)
+        rec.add(item["text_values/opt_stress"], f"minimum of eq. (18) within (19), reading "
+                f"'{reading}'", "Pa", opt_stress, m.value, c["arith"], "derived",
+                "global minimum over the box (active sets; SLSQP agrees)", row_id=f"eq18_{s}_minimum")
+        for v, key, value in zip(VARIABLES, keys, m.x):
+            rec.add(item[key], f"optimum {v} of eq. (18), reading '{reading}'", VARIABLE_UNITS[v],
+                    p[key], value, c["point"], "derived", row_id=f"eq18_{s}_opt_{v}")
+
+    # the identifiable part of the second-order surface: no interactions
+    add = f["additive"]
+    m = surface_minimum(add)
+    rec.add(item["text_values/opt_stress"], "minimum within (19) of the refitted second-order "
+            "surface without interactions (the part Table 3 identifies)", "Pa", opt_stress,
+            m.value, c["point"], "derived", nominal_positions, row_id="refit_additive_minimum")
+    for v, key, value in zip(VARIABLES, keys, m.x):
+        rec.add(item[key], f"optimum {v} of the refitted surface without interactions",
+                VARIABLE_UNITS[v], p[key], value, c["point"], "derived",
+                row_id=f"refit_additive_opt_{v}")
+    rec.add(item["text_values/opt_stress"], "refitted surface without interactions at the "
+            "printed optimum", "Pa", opt_stress, float(add.predict(opt)[0]), c["point"], "derived",
+            nominal_positions, row_id="refit_additive_at_printed_optimum")
+    full = f["second"]
+    corner = [b[1] for b in eq19_bounds().values()]
+    spread = null_space_spread(full, x, corner, float(np.linalg.norm(full.coefficients)))
+    rec.add(item["text_values/opt_stress"], "minimum of the full second-order surface (with "
+            "interactions) refitted to Table 3", "Pa", opt_stress, None, c["point"], "derived",
+            f"not identifiable from one-factor-at-a-time data: the design has rank {full.rank} "
+            f"of {len(full.terms)}; a null-space vector as large as the fitted coefficients "
+            f"moves the value at the upper corner of (19) by {spread / u.MPa:.3g} MPa without "
+            "changing a residual. Needs Table 3 points off the one-factor lines, which the "
+            "paper does not give", row_id="refit_full_minimum")
+
+    # arithmetic of the printed numbers
+    lowest = float(t3["stress_Pa"].min())
+    where = t3.loc[t3["stress_Pa"].idxmin()]
+    rec.add(item["text_values/opt_stress"], "lowest of Table 3's 30 stresses", "Pa", opt_stress,
+            lowest, c["arith"], "derived",
+            f"55.01 MPa lies below every Table 3 point; the lowest is at the {where['sweep']} "
+            f"row's {where[where['sweep']]:.4g} {VARIABLE_UNITS[where['sweep']]}, not at the "
+            "printed optimum", row_id="table3_lowest")
+    implied = opt_stress / (1.0 - p["text_values/sim_reduction"])
+    rec.add(item[f"table3_stress/{CALIBRATION_KEY}"], "pre-optimisation stress implied by "
+            "55.01 MPa and the 20.58 % reduction (Table 5)", "Pa",
+            p[f"table3_stress/{CALIBRATION_KEY}"], implied, c["arith"], "derived",
+            "paper: Table 3's stiffness row at 40 N/mm (pre-optimisation stiffness); the damping "
+            f"and angle rows at 2.5 N s/mm and 8 deg give {table3_at('damping', 2500.0) / u.MPa:.3g} "
+            f"and {table3_at('angle', 8 * u.deg) / u.MPa:.3g} MPa", row_id="implied_pre_stress")
+    test = 1.0 - p["text_values/test_post_stress"] / p["text_values/test_pre_stress"]
+    rec.add(item["text_values/test_reduction"], "test stress reduction from 17.52 and 13.96 MPa",
+            "1", p["text_values/test_reduction"], test, c["arith"], "derived",
+            row_id="test_reduction_arithmetic")
+    gap = abs(p["text_values/test_reduction"] - p["text_values/sim_reduction"])
+    if a.conclusion_gap_reading:
+        gap /= p["text_values/sim_reduction"]
+    rec.add(item["text_values/conclusion_deviation"], "simulation-test deviation of the stress "
+            "reduction (Table 5)", "1", p["text_values/conclusion_deviation"], gap, c["bound"],
+            "derived", "reading: " + ("relative to the simulated reduction"
+                                      if a.conclusion_gap_reading else "percentage points"),
+            row_id="conclusion_deviation")
+    rec.add(item["text_values/conclusion_damping"], "optimum damping as printed in the "
+            "conclusions, against Table 4's post-optimisation damping", "N s/m",
+            p["text_values/conclusion_damping"], p["text_values/post_damping"], c["arith"],
+            "derived", "sec. 4.2 and Table 4 give 1.5 N s/mm", row_id="conclusion_damping_unit")
+    rec.add(item["text_values/eq7_lift_ratio"], "lift of Fig. 8 over the weight", "1",
+            p["text_values/eq7_lift_ratio"], p["text_values/lift"] / (p["text_values/mass"] * u.g0),
+            c["arith"], "derived", "eq. (7) makes the lift equal the weight", row_id="lift_vs_eq7")
+
+
+def _trend_sign(table: pd.DataFrame, sweep: str, column: str) -> tuple[float, float]:
+    rows = table[table["sweep"] == sweep]
+    rho = float(spearmanr(rows[sweep], rows[column]).statistic)
+    return float(np.sign(rho)), rho
+
+
+def _record_part2(rec: ReproductionRecord, a: Assumptions) -> None:
+    p, c = paper(), CRITERIA
+    item = p.item
+    mt = model_table3(a)
+    t3, d = mt["table"], mt["diameter"]
+    cal = t3[t3["key"] == mt["calibration_key"]].iloc[0]
+    rec.add(item[f"table3_stress/{mt['calibration_key']}"], "nose strut stress at Table 3's "
+            "stiffness row, 40 N/mm", "Pa", cal["stress_Pa"], cal["model_Pa"], c["calibrated"],
+            "calibrated", f"tube outer diameter fitted: {d * 1e3:.4g} mm at wall/diameter "
+            f"{a.tube_wall_ratio:.3g}", row_id="calibration_stress")
+    for sweep in VARIABLES:
+        paper_sign, paper_rho = _trend_sign(t3, sweep, "stress_Pa")
+        model_sign, model_rho = _trend_sign(t3, sweep, "model_Pa")
+        rec.add(item[f"table3_stress/{ROW_PREFIX[sweep]}01"], f"sign of the stress trend with "
+                f"{sweep}", "1", paper_sign, model_sign, c["sign"], "predicted",
+                f"Spearman rho: paper {paper_rho:.2f}, model {model_rho:.2f}",
+                row_id=f"trend_{sweep}")
+    wall = a.tube_wall_ratio
+    pre = nose_loads(*_design(p, "pre"), a).peak_stress(d, wall)
+    post = nose_loads(*_design(p, "post"), a).peak_stress(d, wall)
+    # an undamped spring-mass impact: peak force v sqrt(k m), so stress ~ sqrt(k) (stiffness only)
+    k_ratio = p["text_values/post_stiffness"] / cal["stiffness"]
+    rec.add(item["text_values/opt_stress"], "nose strut stress at the post-optimisation design",
+            "Pa", p["text_values/opt_stress"], post, c["stress"], "predicted",
+            "Table 4's post-optimisation design, tube calibrated at Table 3's 40 N/mm point",
+            row_id="post_stress", null_model=cal["stress_Pa"] * math.sqrt(k_ratio),
+            null_note="calibration stress scaled by sqrt(k_post / k_calibration), an undamped "
+                      "spring-mass impact")
+    reduction = 1.0 - post / pre
+    naive = 1.0 - math.sqrt(p["text_values/post_stiffness"] / p["text_values/pre_stiffness"])
+    rec.add(item["text_values/sim_reduction"], "stress reduction, pre- to post-optimisation "
+            "(simulation)", "1", p["text_values/sim_reduction"], reduction, c["reduction"],
+            "predicted", "Table 4 designs", row_id="reduction_simulation", null_model=naive,
+            null_note="1 - sqrt(k_post / k_pre): an undamped spring-mass impact, stiffness only")
+    rec.add(item["text_values/test_reduction"], "stress reduction, pre- to post-optimisation "
+            "(test)", "1", p["text_values/test_reduction"], reduction, c["reduction"], "predicted",
+            "Table 4 designs; the same model value as the simulation row",
+            row_id="reduction_test", null_model=naive, duplicate_of="reduction_simulation")
+
+
+def build_record(assumptions: Assumptions = Assumptions()) -> ReproductionRecord:
+    """Every row of paper 003's reproduction record at one assumption set.
+
+    Part 1 (the paper's own numbers) and Part 2 (our landing, calibrated inside this call at
+    the assumed Table 3 positions). Top-level and picklable: :func:`lgmodels.robust.evaluate`
+    runs it in each scenario.
+
+    Parameters
+    ----------
+    assumptions : Assumptions
+
+    Returns
+    -------
+    ReproductionRecord
+    """
+    rec = ReproductionRecord(SEED)
+    _record_part1(rec, assumptions)
+    _record_part2(rec, assumptions)
+    return rec
