@@ -1,37 +1,147 @@
+import dataclasses
+import math
+
+import numpy as np
 import pytest
 
 from lgmodels import units as u
 from lgmodels.papers import p003_uav as p
-from lgmodels.papers.quoted import QuotedValues
+from lgmodels.papers.assumptions import Range
+from lgmodels.rsm import ResponseSurface, minimise
 
 
-@pytest.fixture(scope="module")
-def q():
-    return QuotedValues.load("003")
+# -- Part 1: the paper's own numbers ------------------------------------------------------------
 
-
-def test_table3_points_and_units(q):
-    t3 = p.table3(q)
+def test_table3_points_take_the_assumed_row_positions():
+    t3 = p.table3()
     assert len(t3) == 30
     row = t3[t3["key"] == "k03"].iloc[0]
-    assert row["stiffness"] == 30e3 and row["damping"] == 2500 and row["angle"] == 8
+    assert row["stiffness"] == 30e3 and row["damping"] == 2500
+    assert row["angle"] == pytest.approx(8 * u.deg)
     assert row["stress_Pa"] == pytest.approx(62.2e6)
+    moved = p.table3(p.Assumptions(t3_stiffness_row_angle=20 * u.deg, t3_last_damping=9000.0))
+    assert moved.loc[moved["key"] == "k03", "angle"].iloc[0] == pytest.approx(20 * u.deg)
+    assert moved.loc[moved["key"] == "d10", "damping"].iloc[0] == 9000.0
+    # the other rows keep their own positions
+    assert moved.loc[moved["key"] == "d03", "angle"].iloc[0] == pytest.approx(8 * u.deg)
 
 
-def test_eq18_readings_hand_calculation(q):
-    # coded [-1, 1] at the bounds' centre: only the constant remains
-    assert p.eq18(55000, 5250, 13.5, q, "coded [-1, 1], MPa") == pytest.approx(62.85e6)
+def test_eq18_readings_hand_values():
+    b = p.eq19_bounds()
+    centre = [0.5 * (lo + hi) for lo, hi in b.values()]
+    lows = [lo for lo, _ in b.values()]
+    # coded [-1, 1] at the centre and unit interval at the lower bounds: only the constant
+    assert p.eq18(*centre, reading="coded [-1, 1], MPa") == pytest.approx(62.85e6)
+    assert p.eq18(*lows, reading="unit interval, MPa") == pytest.approx(62.85e6)
     # as printed at x = 0: the constant 62.85e6 Pa
-    assert p.eq18(0.0, 0.0, 0.0, q) == pytest.approx(62.85e6)
+    assert p.eq18(0.0, 0.0, 0.0) == pytest.approx(62.85e6)
+    # per mm at 1 N/mm, 1 N s/mm, 1 deg: every coefficient once, in MPa
+    total = -2.53 + 6.08 + 8.46 - 0.47 + 0.98 + 2.29 + 8.37 - 5 - 16.20 + 62.85
+    assert p.eq18(1e3, 1e3, 1 * u.deg, reading="per mm, MPa") == pytest.approx(total * 1e6)
     with pytest.raises(ValueError, match="reading"):
-        p.eq18(1, 1, 1, q, "furlongs")
+        p.eq18(1, 1, 1, reading="furlongs")
 
 
-def test_nose_response_is_finite_and_bounded(q):
-    r = p.nose_response(40e3, 2500, 8)
-    assert 0 < r["peak_axial_load_N"] < 20 * 300 * u.g0
-    assert r["energy_error"] < 1e-4
-    area, modulus = p.Assumptions().section
-    assert r["peak_stress_Pa"] >= r["peak_axial_load_N"] / area
-    with pytest.raises(ValueError, match=r"stiffness = -1.0 \[N/m\]"):
-        p.nose_response(-1.0, 2500, 8)
+def test_quadratic_box_minimum_hand_cases():
+    # convex, interior: (z - 0.3)^2 on [0, 1]
+    m = p.quadratic_box_minimum([[2.0]], [-0.6], 0.09, [0.0], [1.0])
+    assert m.x[0] == pytest.approx(0.3) and m.value == pytest.approx(0.0, abs=1e-12)
+    # concave: -z^2 on [-1, 2] has its minimum on the far bound
+    m = p.quadratic_box_minimum([[-2.0]], [0.0], 0.0, [-1.0], [2.0])
+    assert m.x[0] == 2.0 and m.value == pytest.approx(-4.0)
+    # saddle z0^2 - z1^2 + z0 on the unit box [-1, 1]^2: z0 = -1/2, z1 = +-1, value -1.25
+    m = p.quadratic_box_minimum([[2.0, 0.0], [0.0, -2.0]], [1.0, 0.0], 0.0, [-1, -1], [1, 1])
+    assert m.x[0] == pytest.approx(-0.5) and abs(m.x[1]) == 1.0 and m.value == pytest.approx(-1.25)
+
+
+@pytest.mark.parametrize("reading", p.EQ18_READINGS)
+def test_eq18_minimum_agrees_with_slsqp(reading):
+    exact = p.eq18_minimum(reading)
+    slsqp = minimise(lambda x: p.eq18(*x, reading=reading), p.eq19_bounds(), starts=8)
+    assert slsqp.value >= exact.value - 1e-6 * abs(exact.value)
+    assert slsqp.value == pytest.approx(exact.value, rel=1e-6)
+
+
+def test_additive_fit_is_exact_on_additive_data_and_the_corner_is_not_estimable():
+    b = p.eq19_bounds()
+    t3 = p.table3()
+    x = t3[list(p.VARIABLES)].to_numpy()
+    z = (2 * x - np.array([lo + hi for lo, hi in b.values()])) / np.array(
+        [hi - lo for lo, hi in b.values()])
+    y = 3.0 + z[:, 0] - 2.0 * z[:, 2] + 0.5 * z[:, 1] ** 2
+    fit = p.fit_additive(x, y, b)
+    assert fit.r2 == pytest.approx(1.0) and fit.rank == 7
+    m = p.surface_minimum(fit)
+    # minimum of 3 + z0 - 2 z2 + z1^2/2 over [-1, 1]^3: z0 = -1, z1 = 0, z2 = 1
+    assert m.value == pytest.approx(0.0, abs=1e-9)
+    full = ResponseSurface.fit(x, y, b, order=2)
+    assert full.rank == 7                           # one-factor-at-a-time: 7 of 10
+    on_line = x[3]
+    corner = [hi for _, hi in b.values()]
+    assert p.estimable(full, x, on_line) and not p.estimable(full, x, corner)
+    assert p.null_space_spread(full, x, on_line, 1.0) == pytest.approx(0.0, abs=1e-9)
+    assert p.null_space_spread(full, x, corner, 1.0) > 0.1
+
+
+def test_r2_rows_move_with_the_row_positions():
+    nominal = p.refits()
+    assert nominal["first"].r2 == pytest.approx(0.9393, abs=1e-4)   # baseline refit
+    moved = p.refits(p.Assumptions(t3_damping_row_angle=2 * u.deg))
+    assert abs(moved["first"].r2 - nominal["first"].r2) > 0.02
+
+
+def test_table3_interpolation_hand_value():
+    # damping row: 2 N s/mm -> 64.4 MPa, 3 N s/mm -> 63.8 MPa; halfway 64.1
+    assert p.table3_at("damping", 2500.0) == pytest.approx(64.1e6)
+
+
+# -- Part 2: our landing ------------------------------------------------------------------------
+
+def test_tube_section_hand_value():
+    area, modulus = p.tube_section(0.05, 0.1)
+    assert area == pytest.approx(math.pi / 4 * (0.05**2 - 0.04**2))
+    assert modulus == pytest.approx(math.pi / 32 * (0.05**4 - 0.04**4) / 0.05)
+    with pytest.raises(ValueError, match="wall_ratio"):
+        p.tube_section(0.05, 0.6)
+
+
+def test_calibrated_diameter_meets_its_target():
+    loads = p.NoseLoads(np.array([0.0, 4000.0, 1000.0]), np.array([0.0, 300.0, 50.0]),
+                        4000.0, 0.1, 0.05, 0.0)
+    d = p.calibrate_diameter(loads, 60e6, 0.1)
+    assert loads.peak_stress(d, 0.1) == pytest.approx(60e6, rel=1e-9)
+    area, modulus = p.tube_section(d, 0.1)
+    assert 60e6 == pytest.approx(4000.0 / area + 300.0 / modulus, rel=1e-9)
+
+
+def test_ranges_are_valid_and_sourced():
+    ranges = p.Assumptions.ranges()
+    fields = {f.name for f in dataclasses.fields(p.Assumptions)}
+    assert set(ranges) <= fields and set(p.Assumptions.REASONS) == fields
+    for name, rng in ranges.items():
+        assert isinstance(rng, Range) and rng.low < rng.high and len(rng.source) > 20, name
+    table = p.Assumptions().table()
+    assert table["low"].notna().sum() == len(ranges)
+
+
+def test_criteria_tolerances_follow_the_papers_own_gap():
+    # Table 5: simulation 20.58 %, test 20.96 %: the reduction tolerance is that gap
+    assert p.CRITERIA["reduction"].tolerance == pytest.approx(0.0038)
+    assert p.CRITERIA["reduction"].absolute
+
+
+@pytest.mark.slow
+def test_build_record_is_finite_and_recalibrates_per_scenario():
+    nominal = p.Assumptions()
+    rec = p.build_record(nominal)
+    values = [r["model"] for r in rec.rows if r["status"] != "not reproducible"]
+    assert values and np.all(np.isfinite(values))
+    assert rec.row("reduction_test")["duplicate_of"] == "reduction_simulation"
+    cal = rec.row("calibration_stress")
+    assert cal["kind"] == "calibrated" and cal["model"] == pytest.approx(cal["paper"], rel=1e-6)
+    # moving the stiffness row's fixed factors moves the calibration design: a new diameter
+    moved = dataclasses.replace(nominal, t3_stiffness_row_angle=20 * u.deg)
+    a, b = p.model_table3(nominal), p.model_table3(moved)
+    assert abs(a["diameter"] - b["diameter"]) > 1e-4
+    row = b["table"][b["table"]["key"] == p.CALIBRATION_KEY].iloc[0]
+    assert row["model_Pa"] == pytest.approx(row["stress_Pa"], rel=1e-6)
