@@ -65,6 +65,7 @@ class Assumptions(AssumptionSet):
     conclusion_gap_reading: int = 0
     # -- Part 2: the landing model -------------------------------------------------------------
     wheelbase: float = 1.5
+    gear_ratio_inverted: int = 0
     attach_height: float = -0.30
     strut_length: float = 0.35
     main_stiffness: float = 1.2e5
@@ -92,7 +93,9 @@ class Assumptions(AssumptionSet):
                            "(7) or as the series continues (9)",
         "conclusion_gap_reading": "the conclusion's 'within 0.5 %' read as percentage points of the "
                                   "reductions (0) or relative to the simulated reduction (1)",
-        "wheelbase": "main-to-nose distance of a 300 kg UAV; split 2:1 (main farther) per sec. 3.1",
+        "wheelbase": "main-to-nose distance of a 300 kg UAV",
+        "gear_ratio_inverted": "sec. 3.1's 'main/nose gear CG distance ratio of 2:1' read as printed, "
+                               "the main gear twice as far from the c.g. (0), or inverted (1)",
         "attach_height": "strut attachments 0.30 m below the c.g.",
         "strut_length": "strut length attachment-to-axle at full extension",
         "main_stiffness": "both main legs together, 60 N/mm each",
@@ -125,6 +128,9 @@ class Assumptions(AssumptionSet):
         "wheelbase": Range(1.0, 2.0, "a 300 kg fixed-wing UAV is 4-6 m long; a tricycle wheelbase "
                            "is 25-40 % of the fuselage length (Currey, Aircraft Landing Gear "
                            "Design, ch. 3)", unit="m"),
+        "gear_ratio_inverted": Range(0, 1, "two readings of sec. 3.1: as printed the aft gear carries "
+                                     "1/3 of the weight; inverted 2/3, as sec. 3.1's 'main wheels "
+                                     "... absorbing primary impact loads' suggests", levels=(0, 1)),
         "attach_height": Range(-0.40, -0.20, "c.g. 0.45-0.75 m above the runway with the assumed "
                                "struts and tyres (turnover angle of a tricycle, Currey ch. 3)",
                                unit="m"),
@@ -199,8 +205,11 @@ def eq19_bounds(q=None) -> dict:
             for i, v in enumerate(VARIABLES, 1)}
 
 
-def _design(p: PaperValues, which: str) -> tuple[float, float, float]:
+def table4_design(which: str, p: PaperValues | None = None) -> tuple[float, float, float]:
     """Table 4's ``pre`` or ``post`` design: stiffness [N/m], damping [N s/m], angle [rad]."""
+    if which not in ("pre", "post"):
+        raise ValueError(f"which = {which!r}: use 'pre' or 'post'")
+    p = p or paper()
     return tuple(p[f"text_values/{which}_{v}"] for v in VARIABLES)
 
 
@@ -486,7 +495,7 @@ def landing(stiffness: float, damping: float, angle: float,
     require_positive("stiffness", stiffness, "N/m")
     require_positive("damping", damping, "N s/m")
     p, a = paper(), assumptions
-    ratio = p["text_values/gear_ratio"]
+    ratio = p["text_values/gear_ratio"] ** (-1.0 if a.gear_ratio_inverted else 1.0)
     d_nose = a.wheelbase / (1.0 + ratio)
     d_main = a.wheelbase - d_nose
     mass = p["text_values/mass"]
@@ -507,6 +516,23 @@ def landing(stiffness: float, damping: float, angle: float,
                          forward_speed=p["text_values/forward_speed"],
                          sink_speed=p["text_values/sink_speed"], lift=lift,
                          duration=a.duration)
+
+
+def landing_summary(result) -> dict:
+    """Plausibility numbers of a landing: c.g. rise [m], pitch extremes [rad], pitch rate [rad/s].
+
+    ``cg_rise_m``: highest c.g. above its touchdown height (a landing settles, it does not
+    climb); ``min_pitch_rad`` and ``final_pitch_rad``; ``pitch_rate_at_nose_touchdown_rad_s``
+    (the nose slap) from the sampled pitch history.
+    """
+    rate = np.gradient(result.pitch, result.time)
+    td = result.touchdown_time("nose")
+    out = {"cg_rise_m": float(np.max(result.z) - result.z[0]),
+           "min_pitch_rad": float(np.min(result.pitch)), "final_pitch_rad": float(result.pitch[-1]),
+           "pitch_rate_at_nose_touchdown_rad_s": math.nan}
+    if td is not None:
+        out["pitch_rate_at_nose_touchdown_rad_s"] = float(np.interp(td, result.time, rate))
+    return out
 
 
 def tube_section(diameter: float, wall_ratio: float) -> tuple[float, float]:
@@ -762,13 +788,17 @@ def _record_part2(rec: ReproductionRecord, a: Assumptions) -> None:
     for sweep in VARIABLES:
         paper_sign, paper_rho = _trend_sign(t3, sweep, "stress_Pa")
         model_sign, model_rho = _trend_sign(t3, sweep, "model_Pa")
+        # an undamped spring-mass impact: peak force v sqrt(k m) rises with stiffness and
+        # ignores damping and angle, so it gives a naive sign for the stiffness row only
+        naive = {"null_model": 1.0, "null_note": "stress ~ sqrt(k) of an undamped spring-mass "
+                 "impact"} if sweep == "stiffness" else {}
         rec.add(item[f"table3_stress/{ROW_PREFIX[sweep]}01"], f"sign of the stress trend with "
                 f"{sweep}", "1", paper_sign, model_sign, c["sign"], "predicted",
                 f"Spearman rho: paper {paper_rho:.2f}, model {model_rho:.2f}",
-                row_id=f"trend_{sweep}")
+                row_id=f"trend_{sweep}", **naive)
     wall = a.tube_wall_ratio
-    pre = nose_loads(*_design(p, "pre"), a).peak_stress(d, wall)
-    post = nose_loads(*_design(p, "post"), a).peak_stress(d, wall)
+    pre = nose_loads(*table4_design("pre", p), a).peak_stress(d, wall)
+    post = nose_loads(*table4_design("post", p), a).peak_stress(d, wall)
     # an undamped spring-mass impact: peak force v sqrt(k m), so stress ~ sqrt(k) (stiffness only)
     k_ratio = p["text_values/post_stiffness"] / cal["stiffness"]
     rec.add(item["text_values/opt_stress"], "nose strut stress at the post-optimisation design",
