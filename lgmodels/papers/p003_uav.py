@@ -8,7 +8,7 @@ eq. 18), optimises within bounds (19) and compares a 1:8 model test (Table 5).
 Part 1 re-analyses the paper's own numbers (no model): the refitted R², the four
 unit readings of eq. (18) with their optima, the identifiable part of a second-order
 surface fitted to one-factor-at-a-time data, and the arithmetic of the printed
-numbers. Part 2 is our landing (:class:`lgmodels.sim.planar_landing.PlanarLanding`):
+numbers. Part 2 is our landing (:class:`lgmodels.sim.landing.PlanarLanding`):
 a 300 kg airframe in the vertical plane, the two main legs lumped into one, the nose
 leg with the design variables. The response is the nose strut's root stress (axial
 plus bending of a tube whose size is calibrated to Table 3 at one design).
@@ -31,12 +31,12 @@ from scipy.optimize import brentq
 from scipy.stats import spearmanr
 
 from lgmodels import units as u
-from lgmodels.components import LinearStrut, Tyre
+from lgmodels.components import GearLeg, LinearStrut, Tyre, Wheel
 from lgmodels.papers.assumptions import AssumptionSet, Range
 from lgmodels.papers.quoted import QuotedValues
 from lgmodels.record import Criterion, ReproductionRecord
 from lgmodels.rsm import ResponseSurface, _matrix, _scale
-from lgmodels.sim.planar_landing import GearLeg, PlanarLanding, Wheel
+from lgmodels.sim.landing import LegSeries, PlanarLanding
 from lgmodels.validation import require_positive
 
 SEED = "003"
@@ -554,24 +554,42 @@ def tube_section(diameter: float, wall_ratio: float) -> tuple[float, float]:
 
 @dataclass(frozen=True)
 class NoseLoads:
-    """Load histories at the nose strut root of one landing: axial force [N], bending moment [N m]."""
+    """The nose leg of one landing: its series (peaks re-resolved from the solution), touchdown, audit.
 
-    axial: np.ndarray
-    moment: np.ndarray
-    peak_axial: float
-    max_stroke: float
+    Parameters
+    ----------
+    leg : LegSeries  the nose leg's series of the run
+    touchdown : float [s]  nose-wheel touchdown time
+    energy_error : float [-]  relative error of the run's energy audit
+    """
+
+    leg: LegSeries
     touchdown: float
     energy_error: float
 
+    @property
+    def peak_axial(self) -> float:
+        """Largest axial strut force [N]."""
+        return self.leg.peak_axial_force
+
+    @property
+    def max_stroke(self) -> float:
+        """Largest nose strut stroke [m]."""
+        return float(np.max(self.leg.stroke))
+
     def peak_stress(self, diameter: float, wall_ratio: float) -> float:
-        """Largest ``F_ax/A + |M|/Z`` [Pa] of the tube (:func:`tube_section`)."""
-        area, modulus = tube_section(diameter, wall_ratio)
-        return float(np.max(self.axial / area + self.moment / modulus))
+        """Largest root stress ``F_ax/A + |F_cross| l/Z`` [Pa] of the tube (:func:`tube_section`).
+
+        Parameters
+        ----------
+        diameter : float [m]; wall_ratio : float [-]
+        """
+        return self.leg.peak_stress(*tube_section(diameter, wall_ratio))
 
 
 def nose_loads(stiffness: float, damping: float, angle: float,
                assumptions: Assumptions = Assumptions()) -> NoseLoads:
-    """Run one landing and return the nose strut root loads.
+    """Run one landing and return the nose strut's loads.
 
     Parameters
     ----------
@@ -585,9 +603,7 @@ def nose_loads(stiffness: float, damping: float, angle: float,
     td = res.touchdown_time("nose")
     if td is None:
         raise RuntimeError(f"nose gear never touched down within {assumptions.duration} s")
-    leg = res.legs["nose"]
-    return NoseLoads(leg.axial_force, np.abs(leg.cross_force) * leg.exposed_length,
-                     leg.peak_axial_force, float(np.max(leg.stroke)), td, res.audit.rel_error)
+    return NoseLoads(res.legs["nose"], td, res.audit.rel_error)
 
 
 def calibrate_diameter(loads: NoseLoads, target_stress: float, wall_ratio: float) -> float:
