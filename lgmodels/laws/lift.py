@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from lgmodels.laws import _xp as xp
 
-__all__ = ["dumped_lift_fraction"]
+__all__ = ["dumped_lift_fraction", "angle_of_attack", "linear_lift"]
 
 
 def dumped_lift_fraction(t, ratio, dump_ratio, dump_delay, dump_time):
@@ -29,3 +29,45 @@ def dumped_lift_fraction(t, ratio, dump_ratio, dump_delay, dump_time):
     """
     ramp = xp.minimum(xp.maximum((t - dump_delay) / dump_time, 0.0), 1.0)
     return ratio + (dump_ratio - ratio) * ramp
+
+
+def angle_of_attack(pitch, vx, vz):
+    """Angle of attack of an airframe in still air: ``α = θ - γ``, ``γ = atan(v_z / v_x)``.
+
+    The flight-path angle ``γ`` is negative in a descent, so a sinking airframe
+    meets the air at more than its pitch (Anderson, *Introduction to Flight*,
+    sec. 6.2: the angle between the chord line and the relative wind).
+
+    Parameters
+    ----------
+    pitch : float or array [rad]  ``θ``, nose-up positive
+    vx : float or array [m/s]     forward speed (> 0)
+    vz : float or array [m/s]     vertical speed, up positive
+
+    Returns
+    -------
+    float or array [rad]
+    """
+    return pitch - xp.arctan(vz / vx)
+
+
+def linear_lift(alpha, lift_ref, alpha_ref, alpha_zero):
+    """Lift linear in the angle of attack: ``L = L_ref (α - α_0) / (α_ref - α_0)``.
+
+    Thin-aerofoil theory: ``c_l = 2π (α - α_{L=0})`` below the stall (Anderson,
+    *Fundamentals of Aerodynamics*, eq. 4.60); a finite wing keeps the form with a
+    smaller slope, so a lift ``L_ref`` known at ``α_ref`` and the zero-lift angle
+    ``α_0`` fix the line (the dynamic pressure held at its touchdown value).
+
+    Parameters
+    ----------
+    alpha : float or array [rad]  angle of attack
+    lift_ref : float [N]          lift at ``alpha_ref``
+    alpha_ref : float [rad]       reference angle of attack (> ``alpha_zero``)
+    alpha_zero : float [rad]      zero-lift angle of attack
+
+    Returns
+    -------
+    float or array [N]  (negative below ``α_0``)
+    """
+    return lift_ref * (alpha - alpha_zero) / (alpha_ref - alpha_zero)

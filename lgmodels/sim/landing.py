@@ -23,6 +23,7 @@ from scipy.integrate import odeint
 
 from lgmodels import units as u
 from lgmodels.components.leg import GearLeg
+from lgmodels.laws.lift import angle_of_attack, linear_lift
 from lgmodels.sim.result import EnergyAudit, Event, Peak, first_crossing, refined_peak
 from lgmodels.validation import require_in_range, require_positive
 
@@ -37,7 +38,10 @@ class PlanarLanding:
     """A landing: airframe mass and pitch inertia, legs, initial state, lift.
 
     The first leg touches at ``t = 0`` (the initial height is set so); lift is a
-    constant vertical force at the c.g.
+    vertical force at the c.g., constant, or (``lift_zero_aoa`` given) linear in the
+    angle of attack (:func:`lgmodels.laws.lift.linear_lift`), equal to ``lift`` at the
+    touchdown angle of attack: a pitch-down then sheds lift instead of floating the
+    airframe on its touchdown lift.
 
     Parameters
     ----------
@@ -47,11 +51,12 @@ class PlanarLanding:
     pitch : float [rad]           pitch at touchdown (nose-up positive)
     forward_speed : float [m/s]   ground speed at touchdown
     sink_speed : float [m/s]      vertical speed at touchdown
-    lift : float [N]              constant lift at the c.g.
+    lift : float [N]              lift at the c.g. at touchdown (constant by default)
     duration : float [s]          simulated time
     output_step : float [s]       sampling step of the result
     rtol : float [-]              relative tolerance of the integrator
     gravity : float [m/s^2]
+    lift_zero_aoa : float or None [rad]  zero-lift angle of attack; None: constant lift
     """
 
     mass: float
@@ -65,6 +70,7 @@ class PlanarLanding:
     output_step: float = 5e-4
     rtol: float = 1e-6
     gravity: float = u.g0
+    lift_zero_aoa: float | None = None
 
     def __post_init__(self):
         require_positive("mass", self.mass, "kg")
@@ -76,6 +82,22 @@ class PlanarLanding:
         require_positive("output_step", self.output_step, "s")
         if not self.legs:
             raise ValueError("legs: at least one gear leg is needed")
+        if self.lift_zero_aoa is not None and not self.lift_zero_aoa < self.touchdown_aoa:
+            raise ValueError(f"lift_zero_aoa = {self.lift_zero_aoa!r} [rad] must lie below the "
+                             f"touchdown angle of attack {self.touchdown_aoa!r} [rad]")
+
+    @property
+    def touchdown_aoa(self) -> float:
+        """Angle of attack at touchdown [rad]: the pitch plus the descent's flight-path angle."""
+        return float(angle_of_attack(self.pitch, self.forward_speed, -self.sink_speed))
+
+    def lift_function(self):
+        """Lift [N] as a float function ``f(pitch [rad], vx [m/s], vz [m/s])`` for the integrator."""
+        lift = self.lift
+        if self.lift_zero_aoa is None:
+            return lambda th, vx, vz: lift
+        a_td, a_0 = self.touchdown_aoa, self.lift_zero_aoa
+        return lambda th, vx, vz: linear_lift(angle_of_attack(th, vx, vz), lift, a_td, a_0)
 
     # -- build ------------------------------------------------------------------------
     def _initial_state(self) -> list[float]:
@@ -97,7 +119,8 @@ class PlanarLanding:
         n = len(self.legs)
         legs = [(_BODY + i, _BODY + n + i, leg.scalar_forces(),
                  leg.wheel.radius / leg.wheel.inertia) for i, (_, leg) in enumerate(self.legs)]
-        m, g, lift, inertia = self.mass, self.gravity, self.lift, self.pitch_inertia
+        m, g, inertia = self.mass, self.gravity, self.pitch_inertia
+        lift_of = self.lift_function()
 
         def rhs(t, y):
             _, z, th, vx, vz, q = y[:_BODY]
@@ -112,6 +135,7 @@ class PlanarLanding:
                 d_w.append(lf.drag * spin)
                 p_damp += (lf.axial_force - lf.conservative) * lf.stroke_rate
                 p_slip += lf.drag * lf.slip_speed
+            lift = lift_of(th, vx, vz)
             return ([vx, vz, q, fx / m, (fz + lift) / m - g, moment / inertia]
                     + d_s + d_w + [p_damp, p_slip, lift * vz])
 

@@ -86,3 +86,32 @@ def test_bottoming_nose_strut_stays_smooth_and_balanced():
     assert np.max(nose.stroke) > 0.15
     assert np.max(nose.stroke) < 0.15 + 1e-4
     assert res.audit.rel_error < 1e-4
+
+
+def test_lift_linear_in_the_angle_of_attack_hand_values():
+    from lgmodels.laws.lift import angle_of_attack, linear_lift
+
+    # 5 deg pitch sinking at 2 m/s at 30 m/s: alpha = 5 deg + atan(2/30)
+    one = landing(lift_zero_aoa=math.radians(-4))
+    assert one.touchdown_aoa == pytest.approx(math.radians(5) + math.atan(2.0 / 30.0))
+    lift = one.lift_function()
+    assert lift(math.radians(5), 30.0, -2.0) == pytest.approx(2000.0)       # touchdown: ``lift``
+    assert lift(math.radians(-4), 30.0, 0.0) == pytest.approx(0.0, abs=1e-9)  # zero-lift angle
+    # level roll at zero pitch: L = 2000 (0 + 4 deg) / (alpha_td + 4 deg)
+    expected = 2000.0 * math.radians(4) / (one.touchdown_aoa + math.radians(4))
+    assert lift(0.0, 30.0, 0.0) == pytest.approx(expected)
+    assert angle_of_attack(np.array([0.0]), np.array([30.0]), np.array([-30.0]))[0] == \
+        pytest.approx(math.pi / 4)
+    assert linear_lift(0.2, 100.0, 0.1, 0.0) == pytest.approx(200.0)
+    assert landing().lift_function()(-0.3, 30.0, 0.0) == 2000.0              # default: constant
+
+
+def test_lift_law_sheds_lift_and_keeps_the_energy_audit():
+    # constant touchdown lift floats the airframe after the nose slap; a lift that falls with
+    # the pitch keeps it on its wheels, and the audit (lift work from the same law) still closes
+    floating = landing(duration=0.6).run()
+    shed = landing(duration=0.6, lift_zero_aoa=math.radians(-4)).run()
+    assert shed.audit.rel_error < 1e-4
+    assert np.max(shed.z) - shed.z[0] < np.max(floating.z) - floating.z[0]
+    with pytest.raises(ValueError, match="lift_zero_aoa"):
+        landing(lift_zero_aoa=math.radians(30))
