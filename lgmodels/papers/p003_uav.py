@@ -65,7 +65,7 @@ class Assumptions(AssumptionSet):
     conclusion_gap_reading: int = 0
     # -- Part 2: the landing model -------------------------------------------------------------
     wheelbase: float = 1.5
-    gear_ratio_inverted: int = 0
+    gear_ratio_inverted: int = 1
     attach_height: float = -0.30
     strut_length: float = 0.35
     main_stiffness: float = 1.2e5
@@ -79,6 +79,7 @@ class Assumptions(AssumptionSet):
     pitch_radius_of_gyration: float = 0.9
     tube_wall_ratio: float = 0.10
     use_quoted_lift: bool = True
+    lift_zero_aoa: float = -4 * u.deg
     duration: float = 0.6
 
     REASONS = {
@@ -94,8 +95,11 @@ class Assumptions(AssumptionSet):
         "conclusion_gap_reading": "the conclusion's 'within 0.5 %' read as percentage points of the "
                                   "reductions (0) or relative to the simulated reduction (1)",
         "wheelbase": "main-to-nose distance of a 300 kg UAV",
-        "gear_ratio_inverted": "sec. 3.1's 'main/nose gear CG distance ratio of 2:1' read as printed, "
-                               "the main gear twice as far from the c.g. (0), or inverted (1)",
+        "gear_ratio_inverted": "sec. 3.1's 'main/nose gear CG distance ratio of 2:1' inverted (1): "
+                               "the nose gear twice as far from the c.g., so the aft gear carries "
+                               "2/3 of the weight, as sec. 3.1's 'main wheels ... absorbing primary "
+                               "impact loads' and every tricycle layout require; as printed (0) the "
+                               "aft gear 1.0 m behind the c.g. slaps the nose down at 130 deg/s",
         "attach_height": "strut attachments 0.30 m below the c.g.",
         "strut_length": "strut length attachment-to-axle at full extension",
         "main_stiffness": "both main legs together, 60 N/mm each",
@@ -110,6 +114,8 @@ class Assumptions(AssumptionSet):
         "tube_wall_ratio": "nose strut root: an aluminium tube of wall/outer diameter 0.1; its "
                            "diameter is calibrated to Table 3 (stresses scale with the section)",
         "use_quoted_lift": "lift = the 2350 N of sec. 3.3 (True) or the weight, eq. (7) (False)",
+        "lift_zero_aoa": "lift linear in the angle of attack, zero at -4 deg (a cambered wing "
+                         "section); it equals the touchdown lift at the touchdown angle of attack",
         "duration": "0.6 s after main-gear touchdown covers the nose impact",
     }
 
@@ -162,6 +168,9 @@ class Assumptions(AssumptionSet):
                                           "airframe (Roskam, Airplane Design V)", unit="m"),
         "tube_wall_ratio": Range(0.06, 0.15, "wall/diameter of aluminium strut tubes, thin to thick "
                                  "(D/t 7-17)"),
+        "lift_zero_aoa": Range(-8 * u.deg, -2 * u.deg, "zero-lift angle of cambered sections, -2 "
+                               "to -4 deg (Abbott and von Doenhoff, Theory of Wing Sections, "
+                               "app. IV), lower with landing flaps", unit="rad"),
         "use_quoted_lift": Range(0, 1, "two readings of the paper: eq. (7) (lift = weight) or the "
                                  "2350 N of Fig. 8 (sec. 3.3)", levels=(0, 1)),
     }
@@ -515,7 +524,7 @@ def landing(stiffness: float, damping: float, angle: float,
                          pitch=p["text_values/pitch"],
                          forward_speed=p["text_values/forward_speed"],
                          sink_speed=p["text_values/sink_speed"], lift=lift,
-                         duration=a.duration)
+                         lift_zero_aoa=a.lift_zero_aoa, duration=a.duration)
 
 
 def landing_summary(result) -> dict:
