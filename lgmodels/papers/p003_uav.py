@@ -606,13 +606,31 @@ def nose_loads(stiffness: float, damping: float, angle: float,
 
     Raises
     ------
-    RuntimeError  if the nose gear never touches down in the run
+    RuntimeError  if the nose gear never touches down in the run, or the airframe tips over
+        it (:func:`nose_over_time`): that is a crash, not a landing, and gives no landing stress
     """
     res = landing(stiffness, damping, angle, assumptions).run()
     td = res.touchdown_time("nose")
     if td is None:
         raise RuntimeError(f"nose gear never touched down within {assumptions.duration} s")
+    over = nose_over_time(res)
+    if over is not None:
+        raise RuntimeError(f"nose-over at {over:.3f} s: the c.g. passes ahead of the nose wheel "
+                           f"(pitch {res.pitch.min() / u.deg:.0f} deg), a crash, not a landing")
     return NoseLoads(res.legs["nose"], td, res.audit.rel_error)
+
+
+def nose_over_time(result) -> float | None:
+    """First time [s] the c.g. is ahead of the nose axle (the airframe tips over it), or None.
+
+    Past that point gravity and the forward speed rotate the airframe further over its
+    nose wheel: the tipping criterion of a tricycle (Currey, Aircraft Landing Gear Design,
+    ch. 3, turnover), here checked on the simulated motion.
+    """
+    leg = dict(result.landing.legs)["nose"]
+    ahead, _, _, _ = leg.axle(result.pitch, result.legs["nose"].stroke)
+    hit = np.flatnonzero(np.asarray(ahead) <= 0.0)
+    return float(result.time[hit[0]]) if hit.size else None
 
 
 def calibrate_diameter(loads: NoseLoads, target_stress: float, wall_ratio: float) -> float:

@@ -106,8 +106,14 @@ def test_tube_section_hand_value():
 
 
 def test_calibrated_diameter_meets_its_target():
-    loads = p.NoseLoads(np.array([0.0, 4000.0, 1000.0]), np.array([0.0, 300.0, 50.0]),
-                        4000.0, 0.1, 0.05, 0.0)
+    from lgmodels.sim.landing import LegSeries
+
+    t = np.linspace(0.0, 0.2, 5)
+    axial = np.array([0.0, 1000.0, 4000.0, 1000.0, 0.0])
+    cross = np.array([0.0, 75.0, 300.0, 75.0, 0.0])          # exposed length 1 m: M = |F_cross|
+    one = np.ones(5)
+    leg = LegSeries(t, 0.1 * one, axial, cross, axial, 0 * one, one, -one)
+    loads = p.NoseLoads(leg, 0.05, 0.0)
     d = p.calibrate_diameter(loads, 60e6, 0.1)
     assert loads.peak_stress(d, 0.1) == pytest.approx(60e6, rel=1e-9)
     area, modulus = p.tube_section(d, 0.1)
@@ -145,3 +151,35 @@ def test_build_record_is_finite_and_recalibrates_per_scenario():
     assert abs(a["diameter"] - b["diameter"]) > 1e-4
     row = b["table"][b["table"]["key"] == p.CALIBRATION_KEY].iloc[0]
     assert row["model_Pa"] == pytest.approx(row["stress_Pa"], rel=1e-6)
+
+
+@pytest.mark.parametrize("inverted", [1, 0])
+def test_the_landing_settles_instead_of_tipping_over_its_nose_gear(inverted):
+    # the issue-14 symptom: with a constant touchdown lift the airframe, slapped nose-down,
+    # tips over its nose wheel (c.g. ahead of it); a lift that falls with the angle of attack
+    # keeps it on its wheels, with the c.g. not rising, for either gear-distance reading
+    a = p.Assumptions(gear_ratio_inverted=inverted)
+    design = p.table4_design("pre")
+    res = p.landing(*design, a).run()
+    s = p.landing_summary(res)
+    assert p.nose_over_time(res) is None
+    assert s["cg_rise_m"] < 0.05 and abs(s["final_pitch_rad"]) < 10 * u.deg
+    assert res.audit.rel_error < 1e-4
+    constant = dataclasses.replace(p.landing(*design, a), lift_zero_aoa=None).run()
+    assert p.landing_summary(constant)["cg_rise_m"] > 0.2
+    assert p.landing_summary(constant)["min_pitch_rad"] < -20 * u.deg
+
+
+def test_landing_summary_hand_values():
+    class Run:
+        time = np.array([0.0, 0.1, 0.2])
+        z = np.array([1.0, 1.2, 0.9])
+        pitch = np.array([0.1, 0.0, -0.1])
+
+        def touchdown_time(self, name):
+            return 0.1
+
+    s = p.landing_summary(Run())
+    assert s["cg_rise_m"] == pytest.approx(0.2)
+    assert s["min_pitch_rad"] == -0.1 and s["final_pitch_rad"] == -0.1
+    assert s["pitch_rate_at_nose_touchdown_rad_s"] == pytest.approx(-1.0)
