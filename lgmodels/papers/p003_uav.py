@@ -791,6 +791,12 @@ def _record_part1(rec: ReproductionRecord, a: Assumptions) -> None:
             "paper: Table 3's stiffness row at 40 N/mm (pre-optimisation stiffness); the damping "
             f"and angle rows at 2.5 N s/mm and 8 deg give {table3_at('damping', 2500.0) / u.MPa:.3g} "
             f"and {table3_at('angle', 8 * u.deg) / u.MPa:.3g} MPa", row_id="implied_pre_stress")
+    pre, post = table4_design("pre", p), table4_design("post", p)
+    additive = 1.0 - float(add.predict(post)[0]) / float(add.predict(pre)[0])
+    rec.add(item["text_values/sim_reduction"], "stress reduction pre- to post-optimisation of the "
+            "refitted surface without interactions", "1", p["text_values/sim_reduction"], additive,
+            c["reduction"], "derived", f"{nominal_positions}: Table 3's one-factor effects of "
+            "Table 4's three changes, added", row_id="refit_additive_reduction")
     test = 1.0 - p["text_values/test_post_stress"] / p["text_values/test_pre_stress"]
     rec.add(item["text_values/test_reduction"], "test stress reduction from 17.52 and 13.96 MPa",
             "1", p["text_values/test_reduction"], test, c["arith"], "derived",
@@ -850,6 +856,17 @@ def _record_part2(rec: ReproductionRecord, a: Assumptions) -> None:
             row_id="post_stress", null_model=cal["stress_Pa"] * math.sqrt(k_ratio),
             null_note="calibration stress scaled by sqrt(k_post / k_calibration), an undamped "
                       "spring-mass impact")
+    # each of Table 4's three changes alone, against Table 3's row through the pre design
+    pre_design, post_design = table4_design("pre", p), table4_design("post", p)
+    for i, v in enumerate(VARIABLES):
+        alone = list(pre_design)
+        alone[i] = post_design[i]
+        stress = nose_loads(*alone, a).peak_stress(d, wall)
+        paper_alone = 1.0 - table3_at(v, post_design[i]) / table3_at(v, pre_design[i])
+        rec.add(item[f"table3_stress/{ROW_PREFIX[v]}01"], f"stress reduction from Table 4's {v} "
+                "change alone", "1", paper_alone, 1.0 - stress / pre, c["reduction"], "predicted",
+                f"paper: Table 3's {v} row interpolated at Table 4's pre and post {v} (the row "
+                "read as passing through the pre-optimisation design)", row_id=f"reduction_{v}_alone")
     reduction = 1.0 - post / pre
     naive = 1.0 - math.sqrt(p["text_values/post_stiffness"] / p["text_values/pre_stiffness"])
     rec.add(item["text_values/sim_reduction"], "stress reduction, pre- to post-optimisation "
