@@ -863,10 +863,14 @@ def _record_part2(rec: ReproductionRecord, a: Assumptions) -> None:
         alone[i] = post_design[i]
         stress = nose_loads(*alone, a).peak_stress(d, wall)
         paper_alone = 1.0 - table3_at(v, post_design[i]) / table3_at(v, pre_design[i])
+        naive = {"null_model": 1.0 - math.sqrt(post_design[0] / pre_design[0]),
+                 "null_note": "1 - sqrt(k_post / k_pre), an undamped spring-mass impact"} \
+            if v == "stiffness" else {}
         rec.add(item[f"table3_stress/{ROW_PREFIX[v]}01"], f"stress reduction from Table 4's {v} "
                 "change alone", "1", paper_alone, 1.0 - stress / pre, c["reduction"], "predicted",
                 f"paper: Table 3's {v} row interpolated at Table 4's pre and post {v} (the row "
-                "read as passing through the pre-optimisation design)", row_id=f"reduction_{v}_alone")
+                "read as passing through the pre-optimisation design)", row_id=f"reduction_{v}_alone",
+                **naive)
     reduction = 1.0 - post / pre
     naive = 1.0 - math.sqrt(p["text_values/post_stiffness"] / p["text_values/pre_stiffness"])
     rec.add(item["text_values/sim_reduction"], "stress reduction, pre- to post-optimisation "
