@@ -183,3 +183,22 @@ def test_landing_summary_hand_values():
     assert s["cg_rise_m"] == pytest.approx(0.2)
     assert s["min_pitch_rad"] == -0.1 and s["final_pitch_rad"] == -0.1
     assert s["pitch_rate_at_nose_touchdown_rad_s"] == pytest.approx(-1.0)
+
+
+def test_nose_over_time_hand_value():
+    # nose leg at (0.5, -0.3) m, 0.35 m long, vertical: its axle is ahead of the c.g. by
+    # 0.5 cos(theta) + 0.65 sin(theta), zero at theta = -atan(0.5 / 0.65) = -37.6 deg
+    from lgmodels.components import GearLeg, LinearStrut, Tyre, Wheel
+
+    nose = GearLeg(LinearStrut(4e4, 2500.0, stroke_max=0.15), Tyre.linear(1.5e5),
+                   Wheel(0.1, 0.006), attach=(0.5, -0.3), length=0.35)
+
+    class Run:
+        time = np.array([0.0, 0.1, 0.2])
+        pitch = np.array([0.0, -0.5, -0.7])
+        landing = type("L", (), {"legs": (("main", None), ("nose", nose))})()
+        legs = {"nose": type("S", (), {"stroke": np.zeros(3)})()}
+
+    assert p.nose_over_time(Run()) == 0.2
+    Run.pitch = np.array([0.0, -0.5, -0.6])
+    assert p.nose_over_time(Run()) is None
