@@ -20,6 +20,7 @@ Quoted values are in ``data/003/``; every quantity inside is SI (angles in rad).
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import itertools
 import math
@@ -542,6 +543,28 @@ def landing_summary(result) -> dict:
     if td is not None:
         out["pitch_rate_at_nose_touchdown_rad_s"] = float(np.interp(td, result.time, rate))
     return out
+
+
+def landing_variants(assumptions: Assumptions = Assumptions(), which: str = "pre") -> dict:
+    """The landing at Table 4's ``which`` design under the model choices that make it a landing.
+
+    ``constant lift, printed 2:1`` is the model before the fix (touchdown lift held constant,
+    the aft gear 1.0 m behind the c.g.); ``lift with angle of attack, printed 2:1`` sheds lift
+    as the nose drops; ``lift with angle of attack, inverted 2:1`` is the nominal model.
+
+    Returns
+    -------
+    dict  ``{label: LandingResult}``
+    """
+    design = table4_design(which)
+    printed = dataclasses.replace(assumptions, gear_ratio_inverted=0)
+    inverted = dataclasses.replace(assumptions, gear_ratio_inverted=1)
+    return {
+        "constant lift, printed 2:1":
+            dataclasses.replace(landing(*design, printed), lift_zero_aoa=None).run(),
+        "lift with angle of attack, printed 2:1": landing(*design, printed).run(),
+        "lift with angle of attack, inverted 2:1": landing(*design, inverted).run(),
+    }
 
 
 def tube_section(diameter: float, wall_ratio: float) -> tuple[float, float]:

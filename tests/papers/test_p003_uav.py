@@ -155,9 +155,9 @@ def test_build_record_is_finite_and_recalibrates_per_scenario():
 
 @pytest.mark.parametrize("inverted", [1, 0])
 def test_the_landing_settles_instead_of_tipping_over_its_nose_gear(inverted):
-    # the issue-14 symptom: with a constant touchdown lift the airframe, slapped nose-down,
-    # tips over its nose wheel (c.g. ahead of it); a lift that falls with the angle of attack
-    # keeps it on its wheels, with the c.g. not rising, for either gear-distance reading
+    # the issue-14 symptom: with a constant touchdown lift the airframe, slapped nose-down, is
+    # thrown off its gears and keeps rotating (c.g. rising, pitch far below level); a lift that
+    # falls with the angle of attack keeps it on its wheels, for either gear-distance reading
     a = p.Assumptions(gear_ratio_inverted=inverted)
     design = p.table4_design("pre")
     res = p.landing(*design, a).run()
