@@ -26,14 +26,16 @@ def measure(package: str, runs: int = 1000) -> dict:
     p003 = importlib.import_module(f"{package}.papers.p003_uav")
     quoted = importlib.import_module(f"{package}.papers.quoted")
     sweep = importlib.import_module(f"{package}.sweep")
-    p003.nose_response(20e3, 600.0, 10.0)
+    bounds = p003.eq19_bounds(quoted.QuotedValues.load("003"))
+    lo, hi = bounds["angle"]
+    angle = lo + (hi - lo) * (10.0 - 2.0) / (25.0 - 2.0)   # 10 deg in the units of the bounds
+    p003.nose_response(20e3, 600.0, angle)
     one = []
     for _ in range(20):
         t0 = time.perf_counter()
-        p003.nose_response(20e3, 600.0, 10.0)
+        p003.nose_response(20e3, 600.0, angle)
         one.append(time.perf_counter() - t0)
-    design = sweep.latin_hypercube(p003.eq19_bounds(quoted.QuotedValues.load("003")), runs,
-                                   seed=2026)
+    design = sweep.latin_hypercube(bounds, runs, seed=2026)
     each, responses = [], []
     for row in design[list(p003.VARIABLES)].itertuples(index=False):
         t0 = time.perf_counter()

@@ -13,10 +13,13 @@ from __future__ import annotations
 import numpy as np
 
 from lgmodels.components import leg
+from lgmodels.laws import lift
 from lgmodels.sim import _drop_jit  # noqa: F401  (registers the shared laws)
 from lgmodels.sim import landing
 from lgmodels.sim.integrate import jitable, njit
 
+jitable(lift.angle_of_attack)
+jitable(lift.linear_lift)
 jitable(leg.leg_forces_kernel)
 jitable(landing.landing_rhs)
 _rhs = landing.landing_rhs

@@ -23,6 +23,7 @@ from scipy.integrate import odeint
 
 from lgmodels import units as u
 from lgmodels.components.leg import LEG_INERTIA, LEG_RADIUS, GearLeg, leg_forces_kernel
+from lgmodels.laws.lift import angle_of_attack, linear_lift
 from lgmodels.sim.result import EnergyAudit, Event, Peak, first_crossing, refined_peak
 from lgmodels.validation import require_in_range, require_positive
 
@@ -41,11 +42,15 @@ def landing_rhs(t, y, p, legs, dy):
     Parameters
     ----------
     t : float [s]; y : sequence of floats [SI]; p : ``(mass [kg], gravity [m/s^2], lift [N],
-    pitch inertia [kg m^2])``; legs : one ``GearLeg.kernel_params()`` per leg; dy : written
+    pitch inertia [kg m^2], lift law [-] (0: constant, 1: linear in the angle of attack),
+    touchdown angle of attack [rad], zero-lift angle of attack [rad])``;
+    legs : one ``GearLeg.kernel_params()`` per leg; dy : written
     """
     m, g, lift, inertia = p[0], p[1], p[2], p[3]
     n = len(legs)
     z, th, vx, vz, q = y[1], y[2], y[3], y[4], y[5]
+    if p[4] > 0.0:
+        lift = linear_lift(angle_of_attack(th, vx, vz), lift, p[5], p[6])
     fx = fz = moment = p_damp = p_slip = 0.0
     for i in range(n):
         k = legs[i]
@@ -74,7 +79,10 @@ class PlanarLanding:
     """A landing: airframe mass and pitch inertia, legs, initial state, lift.
 
     The first leg touches at ``t = 0`` (the initial height is set so); lift is a
-    constant vertical force at the c.g.
+    vertical force at the c.g., constant, or (``lift_zero_aoa`` given) linear in the
+    angle of attack (:func:`lgmodels.laws.lift.linear_lift`), equal to ``lift`` at the
+    touchdown angle of attack: a pitch-down then sheds lift instead of floating the
+    airframe on its touchdown lift.
 
     Parameters
     ----------
@@ -84,11 +92,12 @@ class PlanarLanding:
     pitch : float [rad]           pitch at touchdown (nose-up positive)
     forward_speed : float [m/s]   ground speed at touchdown
     sink_speed : float [m/s]      vertical speed at touchdown
-    lift : float [N]              constant lift at the c.g.
+    lift : float [N]              lift at the c.g. at touchdown (constant by default)
     duration : float [s]          simulated time
     output_step : float [s]       sampling step of the result
     rtol : float [-]              relative tolerance of the integrator
     gravity : float [m/s^2]
+    lift_zero_aoa : float or None [rad]  zero-lift angle of attack; None: constant lift
     """
 
     mass: float
@@ -102,6 +111,7 @@ class PlanarLanding:
     output_step: float = 5e-4
     rtol: float = 1e-6
     gravity: float = u.g0
+    lift_zero_aoa: float | None = None
 
     def __post_init__(self):
         require_positive("mass", self.mass, "kg")
@@ -113,6 +123,22 @@ class PlanarLanding:
         require_positive("output_step", self.output_step, "s")
         if not self.legs:
             raise ValueError("legs: at least one gear leg is needed")
+        if self.lift_zero_aoa is not None and not self.lift_zero_aoa < self.touchdown_aoa:
+            raise ValueError(f"lift_zero_aoa = {self.lift_zero_aoa!r} [rad] must lie below the "
+                             f"touchdown angle of attack {self.touchdown_aoa!r} [rad]")
+
+    @property
+    def touchdown_aoa(self) -> float:
+        """Angle of attack at touchdown [rad]: the pitch plus the descent's flight-path angle."""
+        return float(angle_of_attack(self.pitch, self.forward_speed, -self.sink_speed))
+
+    def lift_function(self):
+        """Lift [N] as a float function ``f(pitch [rad], vx [m/s], vz [m/s])`` for the integrator."""
+        lift = self.lift
+        if self.lift_zero_aoa is None:
+            return lambda th, vx, vz: lift
+        a_td, a_0 = self.touchdown_aoa, self.lift_zero_aoa
+        return lambda th, vx, vz: linear_lift(angle_of_attack(th, vx, vz), lift, a_td, a_0)
 
     # -- build ------------------------------------------------------------------------
     def _initial_state(self) -> list[float]:
@@ -155,7 +181,10 @@ class PlanarLanding:
 
     def _kernel_params(self) -> tuple:
         """``(p, legs)`` of :func:`landing_rhs` (floats, SI)."""
-        p = (float(self.mass), float(self.gravity), float(self.lift), float(self.pitch_inertia))
+        aoa = self.lift_zero_aoa is not None
+        p = (float(self.mass), float(self.gravity), float(self.lift), float(self.pitch_inertia),
+             1.0 if aoa else 0.0, self.touchdown_aoa if aoa else 0.0,
+             float(self.lift_zero_aoa) if aoa else 0.0)
         return p, tuple(leg.kernel_params() for _, leg in self.legs)
 
     # -- integrate --------------------------------------------------------------------

@@ -8,6 +8,8 @@
 - without numba the drop falls back to LSODA with one warning.
 """
 
+import math
+
 import numpy as np
 import pytest
 from scipy.linalg import expm
@@ -176,7 +178,7 @@ def test_metering_pin_runs_on_lsoda():
 def uav_landing():
     from lgmodels.papers import p003_uav as p003
 
-    return p003.landing(20e3, 600.0, 10.0)
+    return p003.landing(20e3, 600.0, math.radians(10.0))   # angles in rad
 
 
 def test_compiled_landing_rhs_equals_the_python_laws():
