@@ -209,6 +209,12 @@ class RobustRecord:
             passes = [crit.passes(row["paper"], v) for v in values]
             row["status"] = ("reproduced" if all(passes) else
                              "differs" if not any(passes) else "depends")
+            if row["status"] == "differs" and _straddles(crit, row):
+                # values on both sides of a two-sided band: a model continuous in its
+                # assumptions passes somewhere between them, though no sample fell inside
+                row["status"] = "depends"
+                row["note"] = _join(row["note"], "the range straddles the pass band (no sampled "
+                                                  "scenario fell inside it)")
             oat = self.one_at_a_time(row["row_id"])
             row["deciding_assumption"] = self._deciding(row, oat, row["status"])
             if len(failed):
@@ -284,6 +290,14 @@ class RobustRecord:
         folder = Path(folder)
         self.record.write_csv(folder / "reproduction.csv")
         self.scenarios.to_csv(folder / "scenarios.csv", index=False)
+
+
+def _straddles(crit, row: dict) -> bool:
+    """Whether a ``within`` row's model range lies on both sides of its pass band."""
+    if crit.check != "within":
+        return False
+    allowed = crit.tolerance if crit.absolute else crit.tolerance * abs(row["paper"])
+    return row["model_low"] < row["paper"] - allowed and row["model_high"] > row["paper"] + allowed
 
 
 def _join(a: str, b: str) -> str:

@@ -128,3 +128,22 @@ def test_a_discrete_reading_names_its_levels_not_an_interpolated_flip():
     row = robust.record.row("y")
     assert row["status"] == "depends"
     assert row["deciding_assumption"] == "r: the verdict differs between its levels"
+
+
+def test_a_range_across_the_band_depends_even_when_no_sample_falls_inside():
+    r = judged(lhs=0)
+    far = r.record.row("far")     # 5..15 against 20 +- 1: entirely below
+    assert far["status"] == "differs"
+    rec = ReproductionRecord("toy")
+    rec.add("T", "narrow", "m", 10.0, 10.0 * Toy().a, Criterion(0.001, "0.1 %"), "predicted",
+            row_id="narrow")
+    design = scenario_design(Toy(), lhs=0, seed=0)
+    rows = [{**_run_scenario(toy_build, Toy(), a=x["a"], b=x["b"]), "status": "ok", "error": ""}
+            for _, x in design.iterrows()]
+    table = pd.concat([design, pd.DataFrame(rows)], axis=1)
+    table["row:narrow"] = [5.0, 15.0, 12.0, 12.0]     # no scenario inside 10 +- 0.01
+    rec.rows[0]["model"] = 12.0                      # nor the nominal
+    robust = RobustRecord(rec, table, Toy.ranges(), Toy())
+    robust.judge()
+    assert rec.row("narrow")["status"] == "depends"
+    assert "straddles the pass band" in rec.row("narrow")["note"]
