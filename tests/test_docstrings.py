@@ -48,17 +48,14 @@ from lgmodels import units
 # exports (laws.crush and laws.strut both define an ``end_stop_force``). THE LEAD EMPTIES
 # THIS SET once those branches are merged and fixed.
 PENDING = {
-    "lgmodels.components.crash_gear", "lgmodels.components.soil",
-    "lgmodels.components.trailing_arm", "lgmodels.components.tube",
-    "lgmodels.components.tube_chain",
+    "lgmodels.components.crash_gear",
     "lgmodels.laws.crush",
     # laws.strut documents every parameter and has a complete __all__; it stays here only
     # because lgmodels.laws withholds its ``end_stop_force`` (laws.crush defines another)
     "lgmodels.laws.strut",
-    "lgmodels.papers", "lgmodels.papers.p000_acap",
+    "lgmodels.papers.p000_acap",
     "lgmodels.papers.p003_uav", "lgmodels.papers.p004_parsifal",
     "lgmodels.sim.crash", "lgmodels.sim.landing",
-    "lgmodels.sim.trailing_arm",
 }
 
 #: packages that re-export everything their public submodules export

@@ -40,15 +40,34 @@ class SoilContact:
         require_positive("slip_speed", self.slip_speed, "m/s")
 
     def normal(self, penetration, penetration_rate):
-        """Normal force [N] at ``penetration`` [m] and its rate [m/s] (zero out of contact)."""
+        """Normal force [N] at ``penetration`` [m] and its rate [m/s] (zero out of contact).
+
+        Parameters
+        ----------
+        penetration : float or array [m]  depth below the soil surface (positive: in contact)
+        penetration_rate : float or array [m/s]  its rate (positive: sinking)
+        """
         return soil_normal_force(penetration, penetration_rate, self.stiffness, self.damping)
 
     def friction(self, sliding_speed, normal_force, mass, dt):
-        """Friction force [N] on a skid of ``mass`` [kg] sliding at [m/s] for one step ``dt`` [s]."""
+        """Friction force [N] on a skid of ``mass`` [kg] sliding at [m/s] for one step ``dt`` [s].
+
+        Parameters
+        ----------
+        sliding_speed : float or array [m/s]  the friction opposes it
+        normal_force : float or array [N]  soil normal force on the skid
+        mass : float or array [kg]  skid mass (caps the force at ``m |v| / dt``)
+        dt : float [s]  the explicit time step
+        """
         return skid_friction_force(sliding_speed, normal_force, self.mu_static, self.mu_dynamic,
                                    self.slip_speed, mass, dt)
 
     def stored_energy(self, penetration):
-        """Elastic energy ``½ k p²`` [J] in the soil spring (zero out of contact)."""
+        """Elastic energy ``½ k p²`` [J] in the soil spring (zero out of contact).
+
+        Parameters
+        ----------
+        penetration : float or array [m]  depth below the soil surface (positive: in contact)
+        """
         p = penetration * (penetration > 0.0)
         return 0.5 * self.stiffness * p * p

@@ -52,27 +52,52 @@ class TrailingArmGeometry:
             raise ValueError(f"wheel_radius = {self.wheel_radius!r} [m] does not fit the linkage")
 
     def strut_pin(self, phi):
-        """Strut lower pin relative to the pivot [m]."""
+        """Strut lower pin relative to the pivot, ``(x, y)`` [m].
+
+        Parameters
+        ----------
+        phi : float or array [rad]  lever angle (from +x, negative downwards)
+        """
         return self.strut_lever_point * np.cos(phi), self.strut_lever_point * np.sin(phi)
 
     def axle(self, phi):
-        """Axle relative to the pivot [m]."""
+        """Axle relative to the pivot, ``(x, y)`` [m].
+
+        Parameters
+        ----------
+        phi : float or array [rad]  lever angle (from +x, negative downwards)
+        """
         return self.lever_length * np.cos(phi), self.lever_length * np.sin(phi)
 
     def strut_length(self, phi):
-        """Pin-to-pin strut length [m]."""
+        """Pin-to-pin strut length [m].
+
+        Parameters
+        ----------
+        phi : float or array [rad]  lever angle (from +x, negative downwards)
+        """
         bx, by = self.strut_pin(phi)
         return np.hypot(self.strut_top[0] - bx, self.strut_top[1] - by)
 
     def dl_dphi(self, phi):
-        """Derivative of the strut length with the lever angle [m/rad]."""
+        """Derivative of the strut length with the lever angle [m/rad].
+
+        Parameters
+        ----------
+        phi : float or array [rad]  lever angle (from +x, negative downwards)
+        """
         bx, by = self.strut_pin(phi)
         ax, ay = self.strut_top
         dbx, dby = -self.strut_lever_point * np.sin(phi), self.strut_lever_point * np.cos(phi)
         return -((ax - bx) * dbx + (ay - by) * dby) / self.strut_length(phi)
 
     def motion_ratio(self, phi=None):
-        """Strut stroke per unit of vertical axle travel relative to the body, ``ds/dy`` [-]."""
+        """Strut stroke per unit of vertical axle travel relative to the body, ``ds/dy`` [-].
+
+        Parameters
+        ----------
+        phi : float or array [rad], optional  lever angle (default: ``lever_angle``, touchdown)
+        """
         phi = self.lever_angle if phi is None else phi
         # the axle rises (dy = L cos φ dφ) as the strut shortens (ds = -dℓ)
         return -self.dl_dphi(phi) / (self.lever_length * np.cos(phi))

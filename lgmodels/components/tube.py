@@ -85,7 +85,12 @@ class Tube:
                             m.exponent, m.ultimate)
 
     def hinge(self, length: float) -> "HingeLaw":
-        """The hinge that stands for ``length`` [m] of this tube: ``k = (M/κ)/ℓ``, ``My``, ``H``."""
+        """The hinge that stands for ``length`` [m] of this tube: ``k = (M/κ)/ℓ``, ``My``, ``H``.
+
+        Parameters
+        ----------
+        length : float [m]  length of tube the hinge stands for (a segment's share)
+        """
         require_positive("length", length, "m")
         b = self.bilinear()
         k = b["secant_stiffness"] / length

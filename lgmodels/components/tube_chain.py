@@ -72,6 +72,20 @@ class HingeSet:
     [N m/rad], ``yield_moment`` [N m], ``hardening`` [N m/rad], ``damping``
     [N m s/rad]; ``theta_p``, ``accumulated`` [rad] and ``moment`` [N m, the
     elasto-plastic part] are the state.
+
+    Parameters
+    ----------
+    row_a, row_b : array of int [-]  state-array rows of each hinge's bodies a and b
+    theta0 : array [rad]  rotation ``φ_b - φ_a`` of each hinge at rest
+    stiffness : array [N m/rad]; yield_moment : array [N m]
+    hardening : array [N m/rad]  plastic hardening modulus
+    damping : array [N m s/rad]  hinge damping on the relative angular velocity
+
+    Attributes
+    ----------
+    theta_p : array [rad]  plastic rotation after the last step
+    accumulated : array [rad]  accumulated plastic rotation ``ᾱ`` (the hardening variable)
+    moment : array [N m]  elasto-plastic moment at the last step (the damping part excluded)
     """
 
     row_a: np.ndarray
@@ -94,7 +108,13 @@ class HingeSet:
 
     @classmethod
     def from_rows(cls, rows: list) -> "HingeSet":
-        """From ``(row_a, row_b, theta0 [rad], law: HingeLaw, damping [N m s/rad])`` tuples."""
+        """From ``(row_a, row_b, theta0 [rad], law: HingeLaw, damping [N m s/rad])`` tuples.
+
+        Parameters
+        ----------
+        rows : list of tuple  one ``(row_a [-], row_b [-], theta0 [rad], HingeLaw,
+            damping [N m s/rad])`` per hinge
+        """
         ra, rb, th, laws, c = zip(*rows)
         return cls(np.array(ra), np.array(rb), np.array(th, float),
                    np.array([h.stiffness for h in laws]), np.array([h.yield_moment for h in laws]),
@@ -106,6 +126,12 @@ class HingeSet:
         ``state`` has one row per body (columns angle [rad], x, y [m], vx, vy
         [m/s], omega [rad/s]); ``torque`` [N m] (one entry per row) is
         overwritten. Returns the step's plastic work [J] and hinge-damping work [J].
+
+        Parameters
+        ----------
+        state : (rows, 6) array  per body: angle [rad], x, y [m], vx, vy [m/s], omega [rad/s]
+        torque : (rows,) array [N m]  output: each body's hinge torque (overwritten)
+        dt : float [s]  the time step
         """
         rel = self._difference @ state           # body b minus body a, per hinge
         theta = rel[:, 0] - self.theta0 if self._offset else rel[:, 0]
@@ -121,7 +147,12 @@ class HingeSet:
         return float(m_el @ dtp), float(m_d @ rate) * dt
 
     def bind(self, rows: int) -> "HingeSet":
-        """Size the torque incidence for state arrays of ``rows`` [-] rows; returns self."""
+        """Size the torque incidence for state arrays of ``rows`` [-] rows; returns self.
+
+        Parameters
+        ----------
+        rows : int [-]  rows of the state arrays (bodies in the scene)
+        """
         inc = np.zeros((rows, len(self.row_a)))
         j = np.arange(len(self.row_a))
         inc[self.row_a, j] += 1.0

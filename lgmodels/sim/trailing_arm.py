@@ -145,7 +145,12 @@ class TrailingArmGear:
         return math.sqrt(k_rot / i_pivot) + c_strut * dl**2 / i_pivot
 
     def check_time_step(self, limit: float = 0.2) -> float:
-        """``dt ω_max`` [-]; raise ``ValueError`` above ``limit`` (first-order integrator)."""
+        """``dt ω_max`` [-]; raise ``ValueError`` above ``limit`` (first-order integrator).
+
+        Parameters
+        ----------
+        limit : float [-]  largest accepted ``dt ω_max`` (:meth:`max_frequency`)
+        """
         value = self.dt * self.max_frequency()
         if value > limit:
             raise ValueError(f"dt = {self.dt!r} [s] is too large for the stiffest element: "
@@ -201,7 +206,12 @@ class TrailingArmGear:
         return [vy, w, ay, aphi, float(p_diss)]
 
     def run_reference(self, rtol: float = 1e-9) -> "LinkageResult":
-        """Same gear as two generalised coordinates (runner height, lever angle), scipy."""
+        """Same gear as two generalised coordinates (runner height, lever angle), scipy.
+
+        Parameters
+        ----------
+        rtol : float [-]  relative tolerance of scipy's DOP853 (absolute tolerance 1e-10)
+        """
         t = np.arange(int(round(self.duration / self.dt)) + 1) * self.dt
         q0 = [0.0, self.geometry.lever_angle, -self.sink_speed, 0.0, 0.0]
         sol = solve_ivp(self._rhs, (0.0, float(t[-1])), q0, method="DOP853", t_eval=t,
@@ -321,7 +331,23 @@ def _run_scene(gear: TrailingArmGear, sc: _Scene) -> "LinkageResult":
 
 @dataclass(frozen=True)
 class LinkageResult:
-    """Time series of a trailing-arm drop [SI], with peaks, events and an energy audit."""
+    """Time series of a trailing-arm drop [SI], with peaks, events and an energy audit.
+
+    Parameters
+    ----------
+    gear : TrailingArmGear  the drop that ran
+    engine : str  ``"pymunk"`` or ``"scipy"`` (the reference)
+    time : array [s]
+    y : array [m]  runner (mass and lever pivot) height from its touchdown position, up
+    vy : array [m/s]  its vertical velocity (up)
+    phi : array [rad]  lever angle (from +x, negative: the axle below the pivot)
+    omega : array [rad/s]  lever angular velocity
+    wheel_force : array [N]  vertical tyre force at the wheel axis
+    strut_force : array [N]  strut force from the strut law at the stroke and its rate
+    stroke : array [m]  strut stroke (damper relative shift) from touchdown
+    acceleration : array [m/s^2]  mass acceleration (differentiated ``vy``)
+    audit : EnergyAudit  kinetic, gravity work, stored (strut, tyre), dissipated (strut)
+    """
 
     gear: TrailingArmGear
     engine: str
@@ -400,7 +426,12 @@ class LinkageResult:
                              "mass_acceleration_m_s2": self.acceleration})
 
     def plot(self, instants=(0.0, 0.05, 0.1, 0.2)):
-        """Wheel-axis force, damper shift, mass acceleration, and the linkage at ``instants`` [s]."""
+        """Wheel-axis force, damper shift, mass acceleration, and the linkage at ``instants`` [s].
+
+        Parameters
+        ----------
+        instants : tuple of float [s]  times at which the linkage is drawn
+        """
         import matplotlib.pyplot as plt
 
         fig, axs = plt.subplots(1, 4, figsize=(16, 3.8), constrained_layout=True)
