@@ -3,13 +3,17 @@
 Quoted values are in ``data/000/``. The paper gives no gear or point
 locations, inertias or force levels beyond the nose gear's 8000 lb: those
 are fields of :class:`Assumptions` (stations in inches: BS aft, BL right, WL up,
-as the paper's c.g. x = 203.7 in, z = 87 in), each with a nominal value, a
-plausible range and its reason (``RANGES``, ``REASONS``).
+as the paper's c.g. x = 203.7 in, z = 87 in), each with a nominal value, its
+reason (``REASONS``) and a plausible range with its source (``RANGES``), fixed
+before the sensitivity study ran.
 
-The record's numbers come from one call, :func:`record_values`, which re-does
-the calibrations (nose gear length and keel water line from the test's contact
-times; the crush force from the 80 % design goal) at the assumption set it is
-given, so that a sensitivity study can vary every assumption.
+One assumption set, one call: :func:`simulate` re-does the calibrations (nose
+gear length and keel water line from the test's contact times; the crush force
+from the 80 % design goal by an energy balance) and runs the test and the design
+drop; :func:`record_values` turns the runs into every model number of the
+record; :func:`build_record` compares them with the paper under the fixed
+:data:`CRITERIA`. :func:`lgmodels.robust.evaluate` runs :func:`build_record` at
+every scenario of the assumption ranges.
 """
 
 from __future__ import annotations
@@ -24,15 +28,18 @@ from lgmodels import units as u
 from lgmodels.components.crash_gear import ConstantCrush, GearSpring, TwoStageCrashGear
 from lgmodels.laws.crush import crush_force_for_energy
 from lgmodels.laws.rotation import quat_from_axis_angle, quat_multiply, quat_to_matrix
-from lgmodels.papers.assumptions import AssumptionSet
+from lgmodels.papers.assumptions import AssumptionSet, Range
 from lgmodels.papers.quoted import QuotedValues
+from lgmodels.paths import data_dir
+from lgmodels.record import Criterion, ReproductionRecord
 from lgmodels.sim.crash import CrashResult, RigidCrash
 
-__all__ = ["SEED", "POINTS", "GROUPS", "ROWS", "ROW_RANGES", "FLOOR", "FIG20_TIMES",
-           "Assumptions", "quoted", "body_point", "attitude", "crush_force", "nose_force",
-           "crash", "design_drop", "design_share", "calibrate_geometry", "right_gear_contact",
-           "range_scenarios", "velocity_changes", "squared_velocities", "text_implied_errors",
-           "record_values", "plot_fig8", "plot_velocities", "plot_fig20"]
+__all__ = ["SEED", "POINTS", "GROUPS", "FLOOR", "FIG20_TIMES", "NOSE_FORCE_READINGS",
+           "CALIBRATION_BRACKETS", "CRITERIA", "ROWS", "SECTIONS", "Row", "Runs", "Assumptions",
+           "quoted", "body_point", "attitude", "crush_force", "nose_force", "crash",
+           "design_drop", "design_share", "calibrate_geometry", "simulate", "velocity_changes",
+           "squared_velocities", "text_implied_errors", "record_values", "build_record",
+           "plot_fig7", "plot_fig8", "plot_velocities", "plot_fig20"]
 
 SEED = "000"
 
@@ -59,51 +66,21 @@ FLOOR = ("pilot seat floor", "copilot seat floor", "left troop seat floor",
 #: the two instants of Fig. 20 [s]
 FIG20_TIMES = (0.065, 0.095)
 
+#: the two printed values of the nose gear force, "8000 lb (355000 N)" (Landing gear, text):
+#: ``Assumptions.nose_force_reading`` is the index of the one used
+NOSE_FORCE_READINGS = (("8000 lbf", "text_values/nose_force_lb"),
+                       ("355000 N", "text_values/nose_force_n"))
 
-#: what each :func:`record_values` key is compared with: (row id, paper value's data key, kind);
-#: a row id listed twice compares one model number with two paper values (the second row is
-#: a ``duplicate_of`` the first). Keys not listed (strokes, squared velocities, range ends) are
-#: the figures' and the ranges' inputs.
-ROWS = (
-    ("vz_si", "text_values/vz", "derived"), ("vx_si", "text_values/vx", "derived"),
-    ("design_speed_si", "text_values/design_speed_si", "derived"),
-    ("gear_angle", "text_values/gear_angle", "derived"),
-    ("nose_force_n", "text_values/nose_force_n", "derived"),
-    ("cg_x_si", "statements/cg_x_si", "derived"), ("cg_z_si", "statements/cg_z_si", "derived"),
-    ("test_cg_x_si", "statements/test_cg_x_si", "derived"),
-    ("test_cg_z_si", "statements/test_cg_z_si", "derived"),
-    ("elements_three_types", "statements/n_elements", "derived"),
-    ("elements_with_impact_surface", "statements/n_elements", "derived"),
-    ("cos_pitch", "statements/cos_pitch", "derived"),
-    ("diff_right", "statements/diff_right", "derived"),
-    ("diff_nose", "statements/diff_nose", "derived"),
-    ("diff_fuse", "statements/diff_fuse", "derived"),
-    ("max_timing_error", "statements/max_timing_error", "derived"),
-    ("t_right", "text_values/t_right_test", "predicted"),
-    ("t_right", "text_values/t_right_pred", "predicted"),
-    ("t_nose", "text_values/t_nose_test", "calibrated"),
-    ("t_nose", "text_values/t_nose_pred", "calibrated"),
-    ("t_fuse", "text_values/t_fuse_test", "calibrated"),
-    ("t_fuse", "text_values/t_fuse_pred", "calibrated"),
-    ("t_fuse", "statements/main_force_removed", "calibrated"),
-    ("design_share", "text_values/design_fraction", "calibrated"),
-    ("dv_crew", "text_values/dv_crew", "predicted"),
-    ("dv_troop", "text_values/dv_troop", "predicted"),
-    ("dv_upper", "text_values/dv_upper", "predicted"),
-    ("fig20_text_err_floor_max", "statements/fig20_floor_095", "predicted"),
-)
-
-#: per row id, the range ends :func:`record_values` computes beside it (issue 14: the
-#: right-gear time is a range over the assumed track, not one prediction)
-ROW_RANGES = {"t_right": ("t_right_track_low", "t_right_track_high")}
+#: the two fitted parameters' search brackets [in]: a fit outside is an error, not a value
+CALIBRATION_BRACKETS = {"nose_length": (0.0, 40.0), "keel_wl": (15.0, 80.0)}
 
 
 @dataclass(frozen=True)
 class Assumptions(AssumptionSet):
     """Inputs paper 000 does not give, each with its reason and range. Lengths [in].
 
-    ``CALIBRATED`` fields are fitted to Table 1 inside :func:`record_values`
-    (their range is the search bracket, not something to vary).
+    ``CALIBRATED`` fields are fitted to Table 1 inside :func:`simulate` in every
+    scenario (they have no range: their value follows from the others).
     """
 
     main_bs: float = 215.0
@@ -117,13 +94,15 @@ class Assumptions(AssumptionSet):
     keel_wl: float | None = 30.0
     keel_stations: tuple = (60.0, 100.0, 140.0, 180.0, 220.0)
     keel_half_width: float = 20.0
-    gyration: tuple = (0.9, 1.9, 1.8)
+    gyration_roll: float = 0.9
+    gyration_pitch: float = 1.9
+    gyration_yaw: float = 1.8
     oleo_stiffness: float = 1.6e5
     oleo_damping: float = 2.3e4
     oleo_stroke: float = 20.0
     pin_to_crush: float = 1.0
-    oleo_relief: float = math.inf
-    nose_force_reading: str = "8000 lbf"
+    relief_ratio: float = 0.0
+    nose_force_reading: int = 0
     dt: float = 1e-4
 
     CALIBRATED = ("nose_length", "keel_wl")
@@ -135,74 +114,72 @@ class Assumptions(AssumptionSet):
         "main_length": "attachment to tyre contact along the 21.8 deg axis",
         "nose_bs": "nose gear attachment station BS 55 on the centre line",
         "nose_wl": "nose gear attachment water line WL 40",
-        "nose_length": "nose gear attachment to tyre contact (calibrated from Table 1)",
+        "nose_length": "nose gear attachment to tyre contact (calibrated: nose contact at the "
+                       "test's 0.069 s, Table 1)",
         "nose_crush_stroke": "crush stroke of the honeycomb-filled nose gear tube",
-        "keel_wl": "keel water line (calibrated from Table 1; None: no fuselage points)",
+        "keel_wl": "keel water line (calibrated: fuselage contact at the test's 0.0975 s, "
+                   "Table 1; None: no fuselage points)",
         "keel_stations": "lower-surface points along the cabin keel, BS 60-220 (aft of it the "
-                         "tail cone rises)",
+                         "tail cone rises); held: the keel WL is calibrated",
         "keel_half_width": "lower-surface points at BL +-20 as well",
-        "gyration": "radii of gyration roll, pitch, yaw [m] of a 3.6 t helicopter",
+        "gyration_roll": "roll radius of gyration [m] of a 3.6 t single-rotor helicopter",
+        "gyration_pitch": "pitch radius of gyration [m]",
+        "gyration_yaw": "yaw radius of gyration [m]",
         "oleo_stiffness": "oleo stage [N/m]: 45 % of the weight at 4 in of static stroke",
-        "oleo_damping": "oleo damping [N s/m], linear: about 2 g per gear in a 3 m/s landing",
+        "oleo_damping": "oleo damping [N s/m], linear: 69 kN per gear at 3 m/s (10 ft/s)",
         "oleo_stroke": "oleo stage stroke [in], tyre deflection lumped in: set so the gear does "
                        "not bottom before the test's fuselage contact (the c.g. falls ~1 m by "
                        "0.0975 s, more than 18 in of honeycomb alone)",
         "pin_to_crush": "shear pins fail at the honeycomb crush force (no force step)",
-        "oleo_relief": "cap on the oleo damping force as a multiple of the crush force "
-                       "(inf: a linear damper at any rate, which sets the force once the "
-                       "honeycomb is crushed out)",
-        "nose_force_reading": "8000 lbf (35.6 kN); the printed 355000 N is 80000 lbf",
-        "dt": "fixed Runge-Kutta step [s]",
+        "relief_ratio": "crush force / oleo relief-valve force [-]: 0 is no relief valve (a "
+                        "linear damper at any rate, which sets the force once the honeycomb "
+                        "is crushed out), 1 a valve that holds the damping at the crush force",
+        "nose_force_reading": "index into NOSE_FORCE_READINGS: 0 is 8000 lbf (35.6 kN); the "
+                              "printed 355000 N (1) is 80000 lbf",
+        "dt": "fixed Runge-Kutta step [s] (a numerical setting: tests check dt/2)",
     }
 
     RANGES = {
-        "main_bs": (205.0, 225.0, "the gear must sit near the c.g. for the pitch balance the "
-                                  "crew-seat curves show; +-10 in"),
-        "main_bl": (30.0, 46.0, "a 5-8 ft track of a utility helicopter; sets the right-gear "
-                                "contact time (issue 14: 0.0122 s at 30 in, 0.0162 s at 46 in)"),
-        "main_wl": (45.0, 65.0, "attachment at the lower cabin frame; +-10 in"),
-        "main_length": (38.0, 50.0, "a fully deployed crashworthy main gear, 3-4 ft"),
-        "nose_bs": (40.0, 70.0, "ahead of the cockpit floor (BS 105)"),
-        "nose_wl": (30.0, 50.0, "lower nose structure"),
-        "nose_length": (5.0, 40.0, "calibrated in every scenario: the search bracket"),
-        "nose_crush_stroke": (8.0, 16.0, "a honeycomb insert in a standard nose gear tube"),
-        "keel_wl": (15.0, 80.0, "calibrated in every scenario: the search bracket"),
-        "keel_stations": ((60.0, 100.0, 140.0, 180.0, 220.0),
-                          (60.0, 100.0, 140.0, 180.0, 220.0),
-                          "the cabin floor's extent; held (the keel WL is calibrated)"),
-        "keel_half_width": (15.0, 25.0, "keel beams under the cabin floor"),
-        "gyration": ((0.75, 1.6, 1.5), (1.05, 2.2, 2.1),
-                     "+-15 % about radii of a 3.6 t single-rotor helicopter"),
-        "oleo_stiffness": (1.0e5, 2.5e5, "static stroke 6 to 2.5 in at 45 % of the weight"),
-        "oleo_damping": (5.0e3, 4.0e4, "1 g to 3.5 g per gear in a 3 m/s landing; 5,000 N s/m "
-                                       "is the value the issue found to give ~120 in/s"),
-        "oleo_stroke": (17.0, 24.0, "up to an oleo that takes tyre and gear rotation as well; "
-                                    "at 16 in and less the bottomed gear stops the fuselage "
-                                    "before 0.0975 s and no keel WL gives the test's contact"),
-        "pin_to_crush": (1.0, 1.5, "'a predetermined force': at the crush force, or a pin "
-                                   "force step of up to 50 %"),
-        "oleo_relief": (1.0, math.inf, "a relief valve that holds the oleo's damping force at "
-                                       "the crush force (1) to none (inf)"),
-        "nose_force_reading": ("8000 lbf", "355000 N", "the two printed values"),
-        "dt": (5e-5, 1e-4, "halving the step"),
+        "main_bs": Range(205.0, 225.0, "the gear must sit near the c.g. (BS 203.7) for the "
+                         "pitch balance the crew-seat curves show; +-10 in", unit="in"),
+        "main_bl": Range(30.0, 46.0, "a 5-8 ft main-gear track of a utility helicopter",
+                         unit="in"),
+        "main_wl": Range(45.0, 65.0, "attachment at the lower cabin frame; +-10 in", unit="in"),
+        "main_length": Range(38.0, 50.0, "a fully deployed crashworthy main gear, 3-4 ft",
+                             unit="in"),
+        "nose_bs": Range(40.0, 70.0, "ahead of the cockpit floor (BS 105)", unit="in"),
+        "nose_wl": Range(30.0, 50.0, "lower nose structure", unit="in"),
+        "nose_crush_stroke": Range(8.0, 16.0, "a honeycomb insert in a standard nose gear tube "
+                                   "(a nose gear strut's stroke, 8-16 in)", unit="in"),
+        "keel_half_width": Range(15.0, 25.0, "keel beams under a 5-6 ft wide cabin floor",
+                                 unit="in"),
+        "gyration_roll": Range(0.75, 1.05, "+-15 % about the nominal radius", unit="m"),
+        "gyration_pitch": Range(1.6, 2.2, "+-15 % about the nominal radius", unit="m"),
+        "gyration_yaw": Range(1.5, 2.1, "+-15 % about the nominal radius", unit="m"),
+        "oleo_stiffness": Range(1.0e5, 2.5e5, "static stroke 6 to 2.5 in at 45 % of the weight",
+                                unit="N/m"),
+        "oleo_damping": Range(5.0e3, 4.0e4, "damping force at 3 m/s (a 10 ft/s hard landing) "
+                              "of 0.4 to 3.4 times the weight per main gear: a soft oleo to one "
+                              "that alone carries a 3.4 g landing", unit="N s/m"),
+        "oleo_stroke": Range(17.0, 24.0, "up to an oleo that takes tyre and gear rotation as "
+                             "well; at 16 in and less the bottomed gear stops the fuselage "
+                             "before 0.0975 s and no keel WL gives the test's contact", unit="in"),
+        "pin_to_crush": Range(1.0, 1.5, "'a predetermined force': at the crush force, or a pin "
+                              "force step of up to 50 %"),
+        "relief_ratio": Range(0.0, 1.0, "the paper names no relief valve: none (0) to one that "
+                              "holds the oleo's damping force at the crush force (1)"),
+        "nose_force_reading": Range(0, 1, "the paper prints both values, '8000 lb (355000 N)'",
+                                    levels=(0, 1)),
     }
 
     def table(self):
-        """The assumptions as a DataFrame: value, reason, ``low``, ``high``, ``source``."""
+        """The base table (value, low, high, source, reason) with a ``calibrated`` column."""
         df = super().table()
-        ranges = [self.RANGES[name] for name in df["assumption"]]
-        df["low"] = [r[0] for r in ranges]
-        df["high"] = [r[1] for r in ranges]
-        df["source"] = [r[2] for r in ranges]
         df["calibrated"] = [name in self.CALIBRATED for name in df["assumption"]]
         return df
 
 
-def quoted() -> QuotedValues:
-    """Paper 000's quoted values."""
-    return QuotedValues.load(SEED)
-
-
+# -- quoted values -------------------------------------------------------------------------
 class _Indexed:
     """A :class:`QuotedValues` with its SI values in a dict: a DataFrame look-up per value
     cost more than the simulations of :func:`record_values` (about 2 ms, 400 times)."""
@@ -210,13 +187,39 @@ class _Indexed:
     def __init__(self, q: QuotedValues):
         f = q.frame
         self.quoted = q
-        self.values = dict(zip(f["table"] + "/" + f["key"], f["si_value"].astype(float)))
+        refs = f["table"] + "/" + f["key"]
+        self.values = dict(zip(refs, f["si_value"].astype(float)))
+        self.items = dict(zip(refs, f["item"].astype(str)))
 
     def si(self, ref: str) -> float:
         """The value of ``table/key`` in SI."""
         if ref not in self.values:
             raise KeyError(f"paper {SEED}: no quoted value {ref!r}")
         return self.values[ref]
+
+    def item(self, ref: str) -> str:
+        """Where the paper gives ``table/key``."""
+        if ref not in self.items:
+            raise KeyError(f"paper {SEED}: no quoted value {ref!r}")
+        return self.items[ref]
+
+
+_LOADED: dict = {}
+
+
+def _data_stamp() -> tuple:
+    """The data files of paper 000 with their size and modification time (the load's key)."""
+    return tuple((p.name, p.stat().st_size, p.stat().st_mtime_ns)
+                 for p in sorted((data_dir() / SEED).glob("*.csv")))
+
+
+def quoted() -> QuotedValues:
+    """Paper 000's quoted values (re-read whenever a data file changes)."""
+    key = (str(data_dir()), _data_stamp())
+    if key not in _LOADED:
+        _LOADED.clear()
+        _LOADED[key] = QuotedValues.load(SEED)
+    return _LOADED[key]
 
 
 def _indexed(q: QuotedValues | None):
@@ -225,6 +228,7 @@ def _indexed(q: QuotedValues | None):
     return _Indexed(q if q is not None else quoted())
 
 
+# -- the model ---------------------------------------------------------------------------
 def body_point(q: QuotedValues, bs: float, bl: float, wl: float) -> np.ndarray:
     """Station (BS aft, BL right, WL up) [in] -> body axes from the c.g. (x fwd, y left, z up) [m].
 
@@ -248,6 +252,34 @@ def attitude(pitch_up: float, roll_left: float) -> np.ndarray:
                          quat_from_axis_angle((1, 0, 0), -roll_left))
 
 
+def nose_force(q: QuotedValues, a: Assumptions) -> float:
+    """Nose gear crush force [N] under the chosen reading of "8000 lb (355000 N)".
+
+    Parameters
+    ----------
+    q : QuotedValues; a : Assumptions  (``nose_force_reading``: index into
+        :data:`NOSE_FORCE_READINGS`)
+    """
+    i = a.nose_force_reading
+    if isinstance(i, bool) or i not in range(len(NOSE_FORCE_READINGS)):
+        raise ValueError(f"nose_force_reading = {i!r} [-]: 0 ('8000 lbf') or 1 ('355000 N')")
+    return q.si(NOSE_FORCE_READINGS[i][1])
+
+
+def _design_energy(q: QuotedValues) -> float:
+    """The design goal [J]: 80 % of the kinetic energy of the 38 ft/s vertical drop."""
+    m = q.si("text_values/weight")          # the data file's lb converts to kg
+    return q.si("text_values/design_fraction") * 0.5 * m * q.si("text_values/design_speed") ** 2
+
+
+def _main_stroke(q: QuotedValues, a: Assumptions) -> float:
+    """One main gear's full stroke [m]: honeycomb plus oleo."""
+    stroke = q.si("text_values/crush_stroke") + a.oleo_stroke * u.inch
+    if not stroke > 0.0:
+        raise ValueError(f"oleo_stroke = {a.oleo_stroke!r} [in] leaves no main-gear stroke")
+    return stroke
+
+
 def crush_force(q: QuotedValues, a: Assumptions) -> float:
     """Main-gear honeycomb crush force [N] sized by the design goal (a calibration).
 
@@ -259,41 +291,30 @@ def crush_force(q: QuotedValues, a: Assumptions) -> float:
     ----------
     q : QuotedValues; a : Assumptions  (``oleo_stroke`` [in], ``nose_crush_stroke`` [in])
     """
-    m = q.si("text_values/weight")          # the data file's lb converts to kg
-    goal = q.si("text_values/design_fraction") * 0.5 * m * q.si("text_values/design_speed") ** 2
+    goal = _design_energy(q)
     nose = nose_force(q, a) * a.nose_crush_stroke * u.inch
-    stroke = q.si("text_values/crush_stroke") + a.oleo_stroke * u.inch
-    if not stroke > 0.0:
-        raise ValueError(f"oleo_stroke = {a.oleo_stroke!r} [in] leaves no main-gear stroke")
     if not goal > nose:
         raise ValueError(f"nose_crush_stroke = {a.nose_crush_stroke!r} [in]: the nose gear alone "
                          f"absorbs the design goal ({goal:.0f} J)")
-    return crush_force_for_energy(goal - nose, 2.0 * stroke)
-
-
-def nose_force(q: QuotedValues, a: Assumptions) -> float:
-    """Nose gear crush force [N] under the chosen reading of "8000 lb (355000 N)".
-
-    Parameters
-    ----------
-    q : QuotedValues; a : Assumptions  (``nose_force_reading``)
-    """
-    if a.nose_force_reading == "8000 lbf":
-        return q.si("text_values/nose_force_lb")
-    if a.nose_force_reading == "355000 N":
-        return q.si("text_values/nose_force_n")
-    raise ValueError(f"nose_force_reading = {a.nose_force_reading!r}: '8000 lbf' or '355000 N'")
+    return crush_force_for_energy(goal - nose, 2.0 * _main_stroke(q, a))
 
 
 def _main_gear(q: QuotedValues, a: Assumptions, side: str, sign: float, f_c: float) -> GearSpring:
     ang = q.si("text_values/gear_angle")
     # the axis leans outboard: the left gear towards +y (left), the right towards -y
     axis = (0.0, -sign * math.sin(ang), -math.cos(ang))
+    relief = f_c / a.relief_ratio if a.relief_ratio > 0.0 else math.inf
     law = TwoStageCrashGear(a.oleo_stiffness, a.oleo_damping, a.oleo_stroke * u.inch,
                             a.pin_to_crush * f_c, f_c, q.si("text_values/crush_stroke"),
-                            relief_force=a.oleo_relief * f_c)
+                            relief_force=relief)
     return GearSpring(side, tuple(body_point(q, a.main_bs, sign * a.main_bl, a.main_wl)), axis,
                       a.main_length * u.inch, law)
+
+
+def _keel_points(q: QuotedValues, a: Assumptions, wl: float) -> np.ndarray:
+    """Keel lower-surface points [m] in body axes at water line ``wl`` [in], shape (p, 3)."""
+    return np.array([body_point(q, bs, bl, wl) for bs in a.keel_stations
+                     for bl in (-a.keel_half_width, 0.0, a.keel_half_width)]).reshape(-1, 3)
 
 
 def crash(a: Assumptions = Assumptions(), q: QuotedValues | None = None,
@@ -310,16 +331,13 @@ def crash(a: Assumptions = Assumptions(), q: QuotedValues | None = None,
     """
     q = _indexed(q)
     mass = q.si("text_values/weight")       # the data file's lb converts to kg
-    kx, ky, kz = a.gyration
-    inertia = mass * np.diag([kx**2, ky**2, kz**2])
+    inertia = mass * np.diag([a.gyration_roll**2, a.gyration_pitch**2, a.gyration_yaw**2])
     f_c = crush_force(q, a)
     gears = [_main_gear(q, a, "left main", -1.0, f_c), _main_gear(q, a, "right main", 1.0, f_c),
              GearSpring("nose", tuple(body_point(q, a.nose_bs, 0.0, a.nose_wl)), (0.0, 0.0, -1.0),
                         a.nose_length * u.inch,
                         ConstantCrush(nose_force(q, a), a.nose_crush_stroke * u.inch))]
-    lower = np.array([body_point(q, bs, bl, a.keel_wl) for bs in a.keel_stations
-                      for bl in (-a.keel_half_width, 0.0, a.keel_half_width)]
-                     if a.keel_wl is not None else []).reshape(-1, 3)
+    lower = _keel_points(q, a, a.keel_wl) if a.keel_wl is not None else np.zeros((0, 3))
     pts = {k: tuple(body_point(q, *v)) for k, v in POINTS.items()}
     pitch = q.si("text_values/pitch") if pitch is None else pitch
     roll = q.si("text_values/roll") if roll is None else roll
@@ -373,6 +391,13 @@ def design_share(result: CrashResult) -> float:
 
 # -- calibration: each target solved from one run (a gear or keel point exerts nothing before it
 # touches, so the trajectory up to the target time does not depend on the fitted length) ----------
+def _in_bracket(name: str, value: float) -> float:
+    lo, hi = CALIBRATION_BRACKETS[name]
+    if not lo <= value <= hi:
+        raise ValueError(f"calibration: {name} = {value:.3f} [in] outside [{lo}, {hi}] [in]")
+    return value
+
+
 def _nose_length(q: QuotedValues, a: Assumptions) -> float:
     """Nose gear length [in] at which its contact is the test's (Table 1, row 3)."""
     t_nose = q.si("text_values/t_nose_test")
@@ -383,35 +408,51 @@ def _nose_length(q: QuotedValues, a: Assumptions) -> float:
     if res.time[-1] < t_nose or np.any(s > 0.0):
         raise ValueError(f"calibration: the nose gear axis does not reach the ground by "
                          f"{t_nose} s [s]")
-    return probe - float(np.interp(t_nose, res.time, s)) / u.inch
+    return _in_bracket("nose_length", probe - float(np.interp(t_nose, res.time, s)) / u.inch)
 
 
-def _keel_heights(res: CrashResult, q: QuotedValues, a: Assumptions, wl: float) -> np.ndarray:
-    """Heights [m] of the keel points at water line ``wl`` [in] over the run, shape (n, p)."""
-    pts = np.array([body_point(q, bs, bl, wl) for bs in a.keel_stations
-                    for bl in (-a.keel_half_width, 0.0, a.keel_half_width)])
-    w, x, y, z = res.quaternion.T
-    row = np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], axis=1)
-    return res.cg_position[:, 2:3] + row @ pts.T
+def _keel_wl(free: CrashResult, q: QuotedValues, a: Assumptions) -> float:
+    """Keel water line [in] at which the fuselage touches at the test's time (Table 1, row 4).
 
-
-def _keel_wl(q: QuotedValues, a: Assumptions) -> float:
-    """Keel water line [in] at which the fuselage touches at the test's time (Table 1, row 4)."""
+    ``free`` is the test run without fuselage points, past the test's contact time.
+    """
     t_fuse = q.si("text_values/t_fuse_test")
-    res = crash(dataclasses.replace(a, keel_wl=None), q, duration=t_fuse + 2 * a.dt).run()
     ref = 0.0
-    z = _keel_heights(res, q, a, ref)
-    z_at = np.array([np.interp(t_fuse, res.time, col) for col in z.T])
-    w, x, y, _ = res.quaternion.T
-    lever = float(np.interp(t_fuse, res.time, 1 - 2 * (x * x + y * y))) * u.inch   # dZ/dWL
+    rows = free.rotations[:, 2, :]                          # ground Z of the body axes
+    z = free.cg_position[:, 2:3] + rows @ _keel_points(q, a, ref).T
+    z_at = np.array([np.interp(t_fuse, free.time, col) for col in z.T])
+    lever = float(np.interp(t_fuse, free.time, rows[:, 2])) * u.inch      # dZ/dWL
     wl = ref + float(np.max(-z_at / lever))          # the first point to reach the plane
-    before = res.time < t_fuse - 1e-12
-    if np.any(_keel_heights(res, q, a, wl)[before] <= 0.0):
+    before = free.time < t_fuse - 1e-12
+    z_wl = free.cg_position[:, 2:3] + rows @ _keel_points(q, a, wl).T
+    if np.any(z_wl[before] <= 0.0):
         raise ValueError(f"calibration: keel_wl = {wl:.3f} [in] touches before {t_fuse} s")
-    lo, hi = Assumptions.RANGES["keel_wl"][:2]
-    if not lo <= wl <= hi:
-        raise ValueError(f"calibration: keel_wl = {wl:.3f} [in] outside [{lo}, {hi}] [in]")
-    return wl
+    return _in_bracket("keel_wl", wl)
+
+
+@dataclass(frozen=True)
+class Runs:
+    """The runs of one assumption set: its calibrated assumptions, the test and the design drop.
+
+    Parameters
+    ----------
+    assumptions : Assumptions  with ``nose_length`` and ``keel_wl`` fitted
+    test : CrashResult  the test's rigid phase to fuselage contact
+    design : CrashResult  the 38 ft/s design drop
+    """
+
+    assumptions: Assumptions
+    test: CrashResult
+    design: CrashResult
+
+
+def _calibrated_test(q: QuotedValues, a: Assumptions) -> tuple[Assumptions, CrashResult]:
+    fitted = dataclasses.replace(a, nose_length=_nose_length(q, a))
+    free = crash(dataclasses.replace(fitted, keel_wl=None), q,
+                 duration=q.si("text_values/t_fuse_test") + 2 * a.dt).run()
+    fitted = dataclasses.replace(fitted, keel_wl=_keel_wl(free, q, fitted))
+    # the keel exerts nothing before it touches: the calibration run is the test run
+    return fitted, free.with_lower_surface(_keel_points(q, fitted, fitted.keel_wl))
 
 
 def calibrate_geometry(q: QuotedValues, a: Assumptions = Assumptions()) -> Assumptions:
@@ -424,46 +465,20 @@ def calibrate_geometry(q: QuotedValues, a: Assumptions = Assumptions()) -> Assum
     ----------
     q : QuotedValues; a : Assumptions  (its ``nose_length`` and ``keel_wl`` are replaced)
     """
+    return _calibrated_test(_indexed(q), a)[0]
+
+
+def simulate(assumptions: Assumptions = Assumptions(), q: QuotedValues | None = None) -> Runs:
+    """Calibrate at ``assumptions`` and run the test and the design drop (three runs in all).
+
+    Parameters
+    ----------
+    assumptions : Assumptions  (``nose_length`` and ``keel_wl`` are re-fitted)
+    q : QuotedValues  (loaded when None)
+    """
     q = _indexed(q)
-    fitted = dataclasses.replace(a, nose_length=_nose_length(q, a))
-    return dataclasses.replace(fitted, keel_wl=_keel_wl(q, fitted))
-
-
-def right_gear_contact(q: QuotedValues, a: Assumptions, track: float | None = None) -> float:
-    """Right main gear contact time [s] with the gears at BL +-``track`` [in] (default: ``a``'s).
-
-    Parameters
-    ----------
-    q : QuotedValues; a : Assumptions; track : float [in] attachment butt line of each main gear
-    """
-    b = dataclasses.replace(a, keel_wl=None, main_bl=a.main_bl if track is None else track)
-    res = crash(b, q, duration=0.03).run()
-    t = res.touchdown_times()["right main"]
-    if t is None:
-        raise ValueError(f"the right gear does not touch within 0.03 s at track = {track!r} [in]")
-    return t
-
-
-def range_scenarios(base: Assumptions = Assumptions()) -> list[tuple[str, str, Assumptions]]:
-    """One-at-a-time scenarios: ``(assumption, "low" or "high", assumptions)`` at each range end.
-
-    Calibrated fields are left out (:func:`record_values` re-fits them in every
-    scenario), and so are ends equal to the nominal. Feed them to the sweep
-    tool (or a loop) with :func:`record_values` to find each row's
-    deciding assumption.
-
-    Parameters
-    ----------
-    base : Assumptions  the nominal set
-    """
-    out = []
-    for name, (low, high, _) in Assumptions.RANGES.items():
-        if name in Assumptions.CALIBRATED:
-            continue
-        for end, value in (("low", low), ("high", high)):
-            if value != getattr(base, name):
-                out.append((name, end, dataclasses.replace(base, **{name: value})))
-    return out
+    a, test = _calibrated_test(q, assumptions)
+    return Runs(a, test, design_drop(a, q))
 
 
 # -- what the record compares ------------------------------------------------------------------
@@ -493,32 +508,41 @@ def squared_velocities(result: CrashResult, t: float) -> dict:
     return {n: result.vertical_velocity_at(n, t) ** 2 for n in POINTS}
 
 
-def text_implied_errors(result: CrashResult, q: QuotedValues | None = None) -> dict:
-    """Fig. 20's error ``(V_test^2 - V_pred^2)/V_test^2`` [-] at fuselage contact, per location.
+def _stated_changes(q: QuotedValues) -> dict:
+    """The text's velocity change [m/s] of each location it states one for."""
+    return {n: q.si(key) for names, key in GROUPS.values() for n in names}
+
+
+def text_implied_errors(result: CrashResult, q: QuotedValues | None = None,
+                        t: float = FIG20_TIMES[1], null: bool = False) -> dict:
+    """Fig. 20's error ``(V_test^2 - V_pred^2)/V_test^2`` [-] at ``t`` [s], per location.
 
     Only for the seven locations whose velocity change the text states, with
     ``V_test = v0 + stated change`` (our ``v0``): a reading of "approximately"
     and "nearly", not the test's curves, which the paper gives only as figures.
+    ``null``: the error of a model whose velocities do not change (``V_pred = v0``).
 
     Parameters
     ----------
-    result : CrashResult; q : QuotedValues (loaded when None)
+    result : CrashResult; q : QuotedValues (loaded when None); t : float [s]
+    null : bool  the no-change naive estimate instead of the model
     """
     q = _indexed(q)
-    t_end = result.fuselage_contact or float(result.time[-1])
     out = {}
-    for names, key in GROUPS.values():
-        for n in names:
-            v_test = result.vertical_velocity_at(n, 0.0) + q.si(key)
-            out[n] = (v_test**2 - result.vertical_velocity_at(n, t_end) ** 2) / v_test**2
+    for n, dv in _stated_changes(q).items():
+        v0 = result.vertical_velocity_at(n, 0.0)
+        v_test = v0 + dv
+        v_pred = v0 if null else result.vertical_velocity_at(n, t)
+        out[n] = (v_test**2 - v_pred**2) / v_test**2
     return out
 
 
 def _arithmetic(q: QuotedValues) -> dict:
-    """Rows that are arithmetic on the paper's own values (kind ``derived``)."""
+    """Values that are arithmetic on the paper's own values (rows of kind ``derived``)."""
     s = q.si
     diffs = {k: s(f"text_values/t_{k}_test") - s(f"text_values/t_{k}_pred")
              for k in ("right", "nose", "fuse")}
+    elements = s("statements/n_beam") + s("statements/n_quad") + s("statements/n_tria")
     return {
         "vz_si": s("text_values/vz_in"), "vx_si": s("text_values/vx_in"),
         "design_speed_si": s("text_values/design_speed"),
@@ -526,13 +550,16 @@ def _arithmetic(q: QuotedValues) -> dict:
         "nose_force_n": s("text_values/nose_force_lb"),
         "cg_x_si": s("text_values/cg_x"), "cg_z_si": s("text_values/cg_z"),
         "test_cg_x_si": s("statements/test_cg_x"), "test_cg_z_si": s("statements/test_cg_z"),
-        "elements_three_types": s("statements/n_beam") + s("statements/n_quad")
-                                + s("statements/n_tria"),
-        "elements_with_impact_surface": s("statements/n_beam") + s("statements/n_quad")
-                                        + s("statements/n_tria") + s("statements/n_impact"),
+        "elements_three_types": elements,
+        "elements_with_impact_surface": elements + s("statements/n_impact"),
         "cos_pitch": math.cos(s("text_values/pitch")),
+        "cos_error_impact_pitch": 1.0 - math.cos(s("text_values/pitch")),
         "diff_right": diffs["right"], "diff_nose": diffs["nose"], "diff_fuse": diffs["fuse"],
         "max_timing_error": max(abs(v) for v in diffs.values()),
+        "fig20_count_065": s("text_values/fig20_within5_065") + s("statements/fig20_within15_065")
+                           + 1.0,                  # + the roof's 23 %, the one beyond 15 %
+        "fig20_count_095": s("statements/fig20_within15_095") + s("statements/fig20_within30_095")
+                           + s("statements/fig20_off_095"),
     }
 
 
@@ -547,31 +574,46 @@ def _crush_only_dv(q, a: Assumptions, res: CrashResult) -> float:
     return impulse / res.crash.mass - res.crash.gravity * t_end
 
 
-def record_values(assumptions: Assumptions = Assumptions(), q: QuotedValues | None = None) -> dict:
+def _free_fall_contact(res: CrashResult, gear: str) -> float:
+    """Null model [s]: the time ``gear``'s tyre takes to close its initial height gap at its
+    initial descent speed (rigid motion, no gear force, no gravity)."""
+    g = res.crash.gears[res._gear_index(gear)]
+    rot = res.rotations[0]
+    tip = np.asarray(g.attach) + g.length * np.asarray(g.axis)
+    height = res.cg_position[0, 2] + (rot @ tip)[2]
+    v = res.cg_velocity[0] + rot @ np.cross(res.body_rates[0], tip)
+    return float(height / -v[2])
+
+
+def _direction_change(res: CrashResult) -> float:
+    """Angle [rad] between the body vertical axis at left-gear contact and at fuselage contact
+    (the paper's difference between the test's and the model's acceleration directions)."""
+    z0, z1 = res.rotations[0][:, 2], res.rotations[-1][:, 2]
+    return float(np.arccos(np.clip(z0 @ z1, -1.0, 1.0)))
+
+
+def record_values(assumptions: Assumptions = Assumptions(), q: QuotedValues | None = None,
+                  runs: Runs | None = None) -> dict:
     """Every model number a record row of paper 000 compares, at one assumption set.
 
-    Calibrates first (nose gear length, keel water line; the crush force is sized
-    from the 80 % goal inside :func:`crash`), then runs the test, the design drop
-    and the right gear at both ends of the track range. Keys are stable row ids;
-    values in SI. Rows comparing the same number against the paper's predicted
-    and test columns (nose and fuselage contact) share one key (``duplicate_of``).
+    Calibrates first (:func:`simulate`, unless its ``runs`` are given). Keys are
+    the rows' ``value`` keys (see :data:`ROWS`), the naive estimates and the runs'
+    energy-audit errors; values in SI.
 
     Parameters
     ----------
     assumptions : Assumptions  (``nose_length`` and ``keel_wl`` are re-fitted)
     q : QuotedValues  (loaded when None)
+    runs : Runs, optional  the result of ``simulate(assumptions, q)``, to reuse its runs
     """
     q = _indexed(q)
-    a = calibrate_geometry(q, assumptions)
-    res = crash(a, q).run()
+    runs = simulate(assumptions, q) if runs is None else runs
+    a, res, design = runs.assumptions, runs.test, runs.design
     out = dict(_arithmetic(q))
     td = res.touchdown_times()
     out.update(nose_length=a.nose_length * u.inch, keel_wl=a.keel_wl * u.inch,
                crush_force=crush_force(q, a), t_right=td["right main"], t_nose=td["nose"],
-               t_fuse=res.fuselage_contact)
-    lo, hi = Assumptions.RANGES["main_bl"][:2]
-    out["t_right_track_low"] = right_gear_contact(q, a, lo)
-    out["t_right_track_high"] = right_gear_contact(q, a, hi)
+               t_fuse=res.fuselage_contact, t_right_null=_free_fall_contact(res, "right main"))
     for name, t in res.bottoming_times().items():
         out[f"bottoming_{name.replace(' ', '_')}"] = math.nan if t is None else t
     dv = velocity_changes(res)
@@ -580,34 +622,289 @@ def record_values(assumptions: Assumptions = Assumptions(), q: QuotedValues | No
                 for g, (names, _) in GROUPS.items()})
     out["dv_cg"] = res.cg_vertical_velocity[-1] - res.cg_vertical_velocity[0]
     out["dv_cg_crush_only"] = _crush_only_dv(q, a, res)
+    out["direction_change"] = _direction_change(res)
+    out["direction_change_null"] = float(np.linalg.norm(res.body_rates[0])) * res.fuselage_contact
+    out["cos_error_model"] = 1.0 - math.cos(out["direction_change"])
     k = len(res.time) - 1
     absorbed = sum(v[k] for v in res.audit.dissipated.values())
     out.update(energy_removed_at_contact=float(absorbed),
                energy_share_at_contact=float(absorbed / res.kinetic_energy[0]),
-               kinetic_at_contact=float(res.kinetic_energy[k]),
                peak_main_force=max(res.peaks["left main force"].value,
                                    res.peaks["right main force"].value))
-    for t in FIG20_TIMES:
-        out.update({f"v2_{t * 1e3:.0f}ms_{n}": v for n, v in squared_velocities(res, t).items()})
     err = text_implied_errors(res, q)
     out.update({f"fig20_text_err_{n}": v for n, v in err.items()})
     out["fig20_text_err_floor_max"] = max(abs(err[n]) for n in FLOOR)
-    out["design_share"] = design_share(design_drop(a, q))
+    null = text_implied_errors(res, q, null=True)
+    out["fig20_text_err_floor_null"] = max(abs(null[n]) for n in FLOOR)
+    f_c = crush_force(q, a)
+    sized = 2.0 * f_c * _main_stroke(q, a) + nose_force(q, a) * a.nose_crush_stroke * u.inch
+    out["design_share_sizing"] = sized / (_design_energy(q) / q.si("text_values/design_fraction"))
+    out["design_share"] = design_share(design)
+    out["audit_error_test"] = res.audit.rel_error
+    out["audit_error_design"] = design.audit.rel_error
     return out
 
 
+# -- the record ----------------------------------------------------------------------------
+#: how each row is judged, fixed before any run (each reason says where the tolerance comes from)
+CRITERIA = {
+    "arith": Criterion(0.01, "a unit conversion or sum of the paper's own values: 1 % (the paper "
+                             "rounds its conversions to 3 significant figures, < 0.5 %)"),
+    "count": Criterion(0.0, "a count of elements or locations: exact", absolute=True),
+    "diff": Criterion(1e-4, "Table 1's Diff column is test minus predicted, printed to 0.1 ms",
+                      absolute=True),
+    "bound": Criterion(0.0, "a bound the text states ('no more than', 'less than', 'within'): "
+                            "the value must not exceed it", check="at most"),
+    "closure": Criterion(1e-3, "a calibration target: the fit closes to 0.1 %"),
+    "time": Criterion(0.004, "an event time: within the paper's own simulation-test gap, 'no "
+                             "more than 4 ms error' (Table 1)", absolute=True),
+    "dv": Criterion(0.762, "a velocity change the text states as a round number ('approximately "
+                           "100', 'nearly 150 in/s', 50 in/s apart: each stands for +-25 in/s) "
+                           "plus the cosine error < 1 % of 462 in/s: 30 in/s", absolute=True),
+    "design_share": Criterion(0.05, "'80%' is a round design figure: read as 75-85 % (+-5 points)",
+                              absolute=True),
+    "direction": Criterion(0.0175, "'approximately 6.25 deg': within 1 deg (the paper gives "
+                                   "attitudes to 0.25 deg; four of its steps)", absolute=True),
+}
+
+
+@dataclass(frozen=True)
+class Row:
+    """One record row: what it compares, how it is judged, what it is.
+
+    Parameters
+    ----------
+    row_id : str  stable id (the robust record matches scenarios by it)
+    paper : str  the paper's value, ``table/key`` of ``data/000/``
+    kind : str  ``predicted``, ``calibrated``, ``derived``
+    criterion : str  key of :data:`CRITERIA`
+    quantity, unit : str  what it is, in SI
+    value : str or None  the :func:`record_values` key (default ``row_id``); None: no model
+        value (the row is ``not reproducible``, ``note`` says why)
+    duplicate_of : str  the row that compares the same model value with another paper value
+    null : str  the :func:`record_values` key of a naive estimate; null_note : str  what it is
+    note : str
+    """
+
+    row_id: str
+    paper: str
+    kind: str
+    criterion: str
+    quantity: str
+    unit: str
+    value: str | None = ""
+    duplicate_of: str = ""
+    null: str = ""
+    null_note: str = ""
+    note: str = ""
+
+
+_NO_TEST_NUMBERS = ("needs the test's squared velocities at the eleven locations, which the paper "
+                    "gives only as the curves of Figs. 9-19 (not tabulated, not digitised here)")
+
+ROWS = (
+    # Description of test and Crash FE model: the paper's conversions and sums
+    Row("vz_si", "text_values/vz", "derived", "arith", "vertical impact velocity from -462 in/s",
+        "m/s"),
+    Row("vx_si", "text_values/vx", "derived", "arith", "horizontal impact velocity from -384 in/s",
+        "m/s"),
+    Row("design_speed_si", "text_values/design_speed_si", "derived", "arith",
+        "design drop speed from 38 ft/s", "m/s"),
+    Row("cg_x_si", "statements/cg_x_si", "derived", "arith", "model c.g. x from 203.7 in", "m"),
+    Row("cg_z_si", "statements/cg_z_si", "derived", "arith", "model c.g. z from 87.0 in", "m"),
+    Row("test_cg_x_si", "statements/test_cg_x_si", "derived", "arith",
+        "test article c.g. x from 198 in", "m"),
+    Row("test_cg_z_si", "statements/test_cg_z_si", "derived", "arith",
+        "test article c.g. z from 100 in", "m"),
+    Row("elements_three_types", "statements/n_elements", "derived", "count",
+        "elements: 3118 beam/rod + 3283 quad + 695 tria", "1",
+        note="7096, not the quoted 7346: the three listed types miss 250 elements"),
+    Row("elements_with_impact_surface", "statements/n_elements", "derived", "count",
+        "elements: the three types + the 250 impact-surface hexahedra", "1",
+        note="the quoted total counts the impact surface"),
+    # Landing gear
+    Row("gear_angle", "text_values/gear_angle", "derived", "arith",
+        "main gear model angle, 11.8 + 0.5 x 20 deg", "rad"),
+    Row("nose_force_n", "text_values/nose_force_n", "derived", "arith",
+        "nose gear crush force: 8000 lbf in newtons", "N",
+        note="355000 N is 80000 lbf: a factor-of-ten slip; the nominal reading is 8000 lbf"),
+    # Table 1
+    Row("t_right", "text_values/t_right_test", "predicted", "time",
+        "right gear contact time (test 0.012 s)", "s",
+        null="t_right_null", null_note="the right tyre's initial height gap at its initial "
+        "descent speed (rigid motion, no gear force)",
+        note="set by the assumed track and the 3.5 deg roll; the range is over main_bl"),
+    Row("t_right_pred", "text_values/t_right_pred", "predicted", "time",
+        "right gear contact time (the paper's prediction 0.016 s)", "s", value="t_right",
+        duplicate_of="t_right"),
+    Row("t_nose", "text_values/t_nose_test", "calibrated", "closure",
+        "nose gear contact time (test)", "s", note="nose gear length fitted in every scenario"),
+    Row("t_nose_pred", "text_values/t_nose_pred", "calibrated", "time",
+        "nose gear contact time (the paper's prediction 0.068 s)", "s", value="t_nose",
+        duplicate_of="t_nose"),
+    Row("t_fuse", "text_values/t_fuse_test", "calibrated", "closure",
+        "fuselage contact time (test)", "s", note="keel water line fitted in every scenario"),
+    Row("t_fuse_pred", "text_values/t_fuse_pred", "calibrated", "time",
+        "fuselage contact time (the paper's prediction 0.095 s)", "s", value="t_fuse",
+        duplicate_of="t_fuse"),
+    Row("main_force_removed", "statements/main_force_removed", "calibrated", "time",
+        "main gear force removed at fuselage impact (Fig. 7, 0.095 s)", "s", value="t_fuse",
+        duplicate_of="t_fuse"),
+    Row("diff_right", "statements/diff_right", "derived", "diff",
+        "Table 1 Diff, right gear: test - predicted", "s"),
+    Row("diff_nose", "statements/diff_nose", "derived", "diff",
+        "Table 1 Diff, nose gear: test - predicted", "s"),
+    Row("diff_fuse", "statements/diff_fuse", "derived", "diff",
+        "Table 1 Diff, fuselage: test - predicted", "s"),
+    Row("max_timing_error", "statements/max_timing_error", "derived", "bound",
+        "largest |Diff| of Table 1 ('no more than 4 ms')", "s"),
+    # Description of test: the design goal
+    Row("design_share_sizing", "text_values/design_fraction", "derived", "arith",
+        "share of the design-drop energy the sized gears absorb over their full strokes", "1",
+        note="the crush force is sized by this balance: it closes by construction"),
+    Row("design_share", "text_values/design_fraction", "calibrated", "design_share",
+        "share of the 38 ft/s design-drop energy the gears removed when the c.g. stops", "1",
+        null="design_share_sizing", null_note="the sizing's energy balance (the calibration "
+        "point itself)",
+        note="the crush force was sized from this statement; the simulated drop checks it"),
+    # Figs. 9-15, text
+    Row("dv_crew", "text_values/dv_crew", "predicted", "dv",
+        "vertical velocity change at the crew seats ('nearly constant')", "m/s",
+        null="dv_cg_crush_only", null_note="the c.g.'s change with every gear at its crush "
+        "force from its contact on"),
+    Row("dv_troop", "text_values/dv_troop", "predicted", "dv",
+        "vertical velocity decrease at the troop seats", "m/s",
+        null="dv_cg_crush_only", null_note="the c.g.'s change with every gear at its crush "
+        "force from its contact on"),
+    Row("dv_upper", "text_values/dv_upper", "predicted", "dv",
+        "vertical velocity decrease above the troop seats and at the rotor head", "m/s",
+        null="dv_cg_crush_only", null_note="the c.g.'s change with every gear at its crush "
+        "force from its contact on"),
+    # Correlation, text: the direction of the vertical
+    Row("cos_pitch", "statements/cos_pitch", "derived", "arith", "cosine of 6.25 deg", "1"),
+    Row("cos_error_impact_pitch", "statements/cos_error_max", "derived", "bound",
+        "1 - cos 6.25 deg ('the induced error is less than 1%')", "1"),
+    Row("direction_change", "statements/direction_change", "predicted", "direction",
+        "rotation of the body vertical from left-gear to fuselage contact", "rad",
+        null="direction_change_null", null_note="the initial pitch rate times the contact time"),
+    Row("cos_error_model", "statements/cos_error_max", "predicted", "bound",
+        "1 - cos of the model's rotation ('less than 1%')", "1"),
+    # Fig. 20, text
+    Row("fig20_count_065", "statements/n_locations", "derived", "count",
+        "Fig. 20 at 0.065 s: 7 within 5 % + 3 within 15 % + the roof", "1"),
+    Row("fig20_count_095", "statements/n_locations", "derived", "count",
+        "Fig. 20 at 0.095 s: 5 within 15 % + 3 within 30 % + 3 far off", "1"),
+    Row("fig20_within5_065", "text_values/fig20_within5_065", "predicted", "count",
+        "locations within 5 % of the test's squared velocity at 0.065 s", "1", value=None,
+        note=_NO_TEST_NUMBERS),
+    Row("fig20_within15_065", "statements/fig20_within15_065", "predicted", "count",
+        "additional locations within 15 % at 0.065 s", "1", value=None, note=_NO_TEST_NUMBERS),
+    Row("fig20_max_065", "statements/fig20_max_065", "predicted", "arith",
+        "largest squared-velocity error at 0.065 s (roof BS255)", "1", value=None,
+        note=_NO_TEST_NUMBERS),
+    Row("fig20_within15_095", "statements/fig20_within15_095", "predicted", "count",
+        "locations within 15 % at 0.095 s", "1", value=None, note=_NO_TEST_NUMBERS),
+    Row("fig20_within30_095", "statements/fig20_within30_095", "predicted", "count",
+        "additional locations within 30 % at 0.095 s", "1", value=None, note=_NO_TEST_NUMBERS),
+    Row("fig20_off_095", "statements/fig20_off_095", "predicted", "count",
+        "locations varying substantially at 0.095 s", "1", value=None, note=_NO_TEST_NUMBERS),
+    Row("fig20_floor_095", "statements/fig20_floor_095", "predicted", "bound",
+        "largest |squared-velocity error| of the floor locations at 0.095 s", "1",
+        value="fig20_text_err_floor_max",
+        null="fig20_text_err_floor_null", null_note="velocities that do not change",
+        note="test velocity read as v0 + the text's stated change (crew 0, troop 100 in/s): a "
+             "reading of 'nearly constant' and 'approximately', not the test curves"),
+)
+
+#: the paper's sections and the rows each one's notebook section shows
+SECTIONS = {
+    "Description of test; Crash finite element model": (
+        "vz_si", "vx_si", "design_speed_si", "cg_x_si", "cg_z_si", "test_cg_x_si",
+        "test_cg_z_si", "elements_three_types", "elements_with_impact_surface"),
+    "Landing gear": ("gear_angle", "nose_force_n"),
+    "Table 1": ("t_right", "t_right_pred", "t_nose", "t_nose_pred", "t_fuse", "t_fuse_pred",
+                "main_force_removed", "diff_right", "diff_nose", "diff_fuse", "max_timing_error"),
+    "Design goal": ("design_share_sizing", "design_share"),
+    "Figs. 9-19": ("dv_crew", "dv_troop", "dv_upper", "cos_pitch", "cos_error_impact_pitch",
+                   "direction_change", "cos_error_model"),
+    "Fig. 20": ("fig20_count_065", "fig20_count_095", "fig20_within5_065", "fig20_within15_065",
+                "fig20_max_065", "fig20_within15_095", "fig20_within30_095", "fig20_off_095",
+                "fig20_floor_095"),
+}
+
+
+def build_record(assumptions: Assumptions = Assumptions(), runs: Runs | None = None,
+                 q: QuotedValues | None = None) -> ReproductionRecord:
+    """Paper 000's reproduction record at one assumption set (calibrations re-done inside).
+
+    Cost: three rigid runs (nose calibration to 0.069 s, the test run that also
+    fits the keel, the design drop): about 0.3 s on an idle core.
+
+    Parameters
+    ----------
+    assumptions : Assumptions
+    runs : Runs, optional  ``simulate(assumptions)``, to reuse runs already made
+    q : QuotedValues  (loaded when None)
+    """
+    q = _indexed(q)
+    values = record_values(assumptions, q, runs)
+    rec = ReproductionRecord(SEED)
+    for r in ROWS:
+        key = r.row_id if r.value == "" else r.value
+        rec.add(q.item(r.paper), r.quantity, r.unit, q.si(r.paper),
+                None if key is None else values[key], CRITERIA[r.criterion], r.kind, r.note,
+                row_id=r.row_id, null_model=values[r.null] if r.null else None,
+                null_note=r.null_note, duplicate_of=r.duplicate_of)
+    return rec
+
+
 # -- figures (matplotlib imported where they are drawn) --------------------------------------------
-def plot_fig8(result: CrashResult, locations=("pilot seat floor", "right engine")):
+def plot_fig7(result: CrashResult, q: QuotedValues | None = None):
+    """Fig. 7 analogue: the gear spring forces over time, Table 1's event times marked.
+
+    Parameters
+    ----------
+    result : CrashResult of the test; q : QuotedValues (loaded when None)
+    """
+    import matplotlib.pyplot as plt
+
+    from lgmodels.plotting import mark_paper_value
+
+    q = _indexed(q)
+    fig, ax = plt.subplots(figsize=(8, 4), constrained_layout=True)
+    for i, g in enumerate(result.crash.gears):
+        ax.plot(result.time, result.gear_force[:, i] / u.kN, label=f"model: {g.name}")
+    for key, style in (("t_right_test", "--"), ("t_nose_test", "-."), ("t_fuse_test", ":")):
+        mark_paper_value(ax, x=q.si(f"text_values/{key}"), ls=style,
+                         label=f"test, Table 1: {q.si(f'text_values/{key}'):.4g} s")
+    mark_paper_value(ax, x=q.si("statements/main_force_removed"), color="k", ls="--",
+                     label=f"main gear force removed (paper): "
+                           f"{q.si('statements/main_force_removed'):.3g} s")
+    ax.set(xlabel="time [s]", ylabel="gear force [kN]",
+           title="Fig. 7 analogue: gear spring forces")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    return fig
+
+
+def plot_fig8(result: CrashResult, locations=("pilot seat floor", "right engine"),
+              q: QuotedValues | None = None):
     """Fig. 8 analogue: vertical accelerations, raw and as the paper filters them (60 Hz, 3rd order).
+
+    The rigid phase ends at fuselage contact: the paper's peaks come after it
+    (its text), so only the gear-stroking part can be drawn.
 
     Parameters
     ----------
     result : CrashResult; locations : tuple of str  names in :data:`POINTS`
+    q : QuotedValues (loaded when None)
     """
     import matplotlib.pyplot as plt
 
+    from lgmodels.plotting import mark_paper_value
     from lgmodels.signal import butterworth_filtfilt
 
+    q = _indexed(q)
     fig, axs = plt.subplots(1, len(locations), figsize=(5 * len(locations), 3.6),
                             constrained_layout=True, squeeze=False)
     fs = 1.0 / result.crash.dt
@@ -615,11 +912,12 @@ def plot_fig8(result: CrashResult, locations=("pilot seat floor", "right engine"
         acc = result.point_acceleration(name)[:, 2] / u.g0
         ax.plot(result.time, acc, lw=0.8, alpha=0.6, label="model, raw")
         ax.plot(result.time, butterworth_filtfilt(acc, fs, 60.0, 3), label="60 Hz filtfilt")
+        mark_paper_value(ax, x=q.si("text_values/t_fuse_pred"),
+                         label="fuselage impact (paper); its peaks come after")
         ax.set(xlabel="time [s]", ylabel="vertical acceleration [g]", title=name)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
-    fig.suptitle("Fig. 8 analogue: accelerations up to fuselage contact (the paper's peaks "
-                 "come after it)", fontsize=9)
+    fig.suptitle("Fig. 8 analogue: accelerations up to fuselage contact", fontsize=9)
     return fig
 
 
@@ -632,17 +930,20 @@ def plot_velocities(result: CrashResult, q: QuotedValues | None = None):
     """
     import matplotlib.pyplot as plt
 
+    from lgmodels.plotting import mark_paper_value
+
     q = _indexed(q)
-    stated = {n: (g, q.si(key)) for g, (names, key) in GROUPS.items() for n in names}
+    stated = _stated_changes(q)
     fig, axs = plt.subplots(3, 4, figsize=(13, 8), sharex=True, constrained_layout=True)
     t_end = result.fuselage_contact or float(result.time[-1])
     for ax, (fig_no, name) in zip(axs.ravel(), enumerate(POINTS, start=9)):
         vz = result.point_velocity(name)[:, 2]
         ax.plot(result.time, vz / u.inch, label="model")
         if name in stated:
-            g, dv = stated[name]
-            ax.hlines((vz[0] + dv) / u.inch, 0.0, t_end, colors="k", linestyles="--",
-                      label=f"v0 + {dv / u.inch:.0f} in/s (text, {g})")
+            mark_paper_value(ax, x=t_end, y=vz[0] + stated[name], scale=1 / u.inch,
+                             label=f"v0 + {stated[name] / u.inch:.0f} in/s (text)")
+            ax.plot([0.0, t_end], [vz[0] / u.inch, (vz[0] + stated[name]) / u.inch], ":",
+                    color="crimson", lw=0.8)
         for t in FIG20_TIMES:
             ax.axvline(t, color="0.6", lw=0.8)
         ax.set(title=f"Fig. {fig_no}: {name}", xlabel="time [s]", ylabel="vz [in/s]")
@@ -653,15 +954,12 @@ def plot_velocities(result: CrashResult, q: QuotedValues | None = None):
 
 
 def plot_fig20(result: CrashResult, q: QuotedValues | None = None):
-    """Fig. 20 analogue: our squared velocities with the paper's statements marked.
+    """Fig. 20 analogue: the per-cent error of the squared velocity, as the paper draws it.
 
-    The test velocities exist only as the curves of Figs. 9-19, so the paper's
-    per-cent error cannot be formed for all eleven locations. Left: our
-    ``vz^2`` at 0.065 and 0.095 s. Right: the paper's error measure
-    ``(V_test^2 - V_pred^2)/V_test^2`` at fuselage contact for the seven
-    locations whose change the text states, with ``V_test = v0 + stated change``
-    (a reading of "approximately", not a test value), and the text's 5/15/30 %
-    bands.
+    ``100 (V_test^2 - V_pred^2)/V_test^2`` at 0.095 s for the seven locations whose
+    velocity change the text states (``V_test = v0 +`` that change: a reading, not
+    the test's curves); the other four have no test number in the text. The
+    text's 5/15/30 % bands and its 23 % at the roof (0.065 s) are marked.
 
     Parameters
     ----------
@@ -669,33 +967,27 @@ def plot_fig20(result: CrashResult, q: QuotedValues | None = None):
     """
     import matplotlib.pyplot as plt
 
+    from lgmodels.plotting import mark_paper_value
+
     q = _indexed(q)
-    fig, axs = plt.subplots(1, 2, figsize=(13, 4.2), constrained_layout=True)
-    x = np.arange(len(POINTS))
-    for j, t in enumerate(FIG20_TIMES):
-        v2 = squared_velocities(result, t)
-        axs[0].bar(x + 0.4 * j, [v2[n] / u.inch**2 for n in POINTS], width=0.4,
-                   label=f"t = {min(t, result.time[-1]):.3f} s")
-    axs[0].set_xticks(x + 0.2, list(POINTS), rotation=45, ha="right", fontsize=8)
-    axs[0].set(ylabel="vz^2 [in^2/s^2]", title="our squared vertical velocities")
-    axs[0].legend(fontsize=7)
-    t_end = result.fuselage_contact or float(result.time[-1])
+    names = list(POINTS)
     err = text_implied_errors(result, q)
-    names, errs = list(err), [100 * v for v in err.values()]
-    axs[1].bar(np.arange(len(names)), errs)
-    for band in (5, 15, 30):
-        axs[1].axhspan(-band, band, color="g", alpha=0.07)
-        axs[1].text(len(names) - 0.5, band, f"{band} %", fontsize=7, va="bottom", ha="right")
-    axs[1].set_xticks(np.arange(len(names)), names, rotation=45, ha="right", fontsize=8)
-    axs[1].set(ylabel="% error", title=f"% error at {t_end:.4f} s against v0 + the text's change")
-    for ax in axs:
-        ax.grid(alpha=0.3, axis="y")
-    s = q.si
-    fig.suptitle(f"Fig. 20 analogue. The paper: at 0.065 s {s('text_values/fig20_within5_065'):.0f}"
-                 f" of 11 within 5 %, {s('statements/fig20_within15_065'):.0f} more within 15 %, "
-                 f"largest {100 * s('statements/fig20_max_065'):.0f} % (roof BS255); at 0.095 s "
-                 f"{s('statements/fig20_within15_095'):.0f} within 15 %, "
-                 f"{s('statements/fig20_within30_095'):.0f} more within 30 %, "
-                 f"{s('statements/fig20_off_095'):.0f} far off, every floor location within "
-                 f"{100 * s('statements/fig20_floor_095'):.0f} %", fontsize=8)
+    fig, ax = plt.subplots(figsize=(10, 4.2), constrained_layout=True)
+    x = np.arange(len(names))
+    ax.bar([i for i, n in enumerate(names) if n in err], [100 * err[n] for n in names if n in err],
+           label=f"model at {FIG20_TIMES[1]} s against v0 + the text's change")
+    for i, n in enumerate(names):
+        if n not in err:
+            ax.text(i, 0.0, "no test\nnumber", ha="center", va="bottom", fontsize=6)
+    for band, alpha in ((0.05, 0.10), (0.15, 0.07), (0.30, 0.04)):
+        ax.axhspan(-100 * band, 100 * band, color="g", alpha=alpha)
+    floor = q.si("statements/fig20_floor_095")
+    mark_paper_value(ax, y=floor, scale=100, label="floor locations within 30 % (text, 0.095 s)")
+    mark_paper_value(ax, y=-floor, scale=100, label=None)
+    mark_paper_value(ax, x=names.index("roof BS255"), y=q.si("statements/fig20_max_065"),
+                     scale=100, label="roof BS255: 23 % at 0.065 s (text)")
+    ax.set_xticks(x, names, rotation=45, ha="right", fontsize=8)
+    ax.set(ylabel="% error", title="Fig. 20 analogue: % error = (V_test^2 - V_pred^2)/V_test^2 x 100")
+    ax.grid(alpha=0.3, axis="y")
+    ax.legend(fontsize=7)
     return fig

@@ -22,6 +22,7 @@ scalar expression). It is tested equal to the numpy rotation laws
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -370,6 +371,39 @@ class CrashResult:
     def vertical_velocity_at(self, name: str, t: float) -> float:
         """Vertical velocity [m/s] of point ``name`` at time ``t`` [s], interpolated."""
         return float(np.interp(t, self.time, self.point_velocity(name)[:, 2]))
+
+    def with_lower_surface(self, lower_surface) -> "CrashResult":
+        """This run as if it had had the fuselage points ``lower_surface``, ended at their contact.
+
+        For a run made without lower-surface points: a point exerts no force, so
+        the run with it is this run up to the point's first contact (the same
+        steps, the same floats). A calibration of the points' height can so reuse
+        its own run instead of running again.
+
+        Parameters
+        ----------
+        lower_surface : (p, 3) array [m] fuselage lower-surface points in body axes
+        """
+        if len(self.crash._surface()):
+            raise ValueError("with_lower_surface: this run already had lower-surface points")
+        crash = dataclasses.replace(self.crash, lower_surface=np.asarray(lower_surface, float))
+        pts = crash._surface()
+        z = self.cg_position[:, 2:3] + self.rotations[:, 2, :] @ pts.T      # (n, p) heights
+        z_low = z.min(axis=1)
+        hit = np.nonzero(z_low <= 0.0)[0]
+        k = int(hit[0]) if hit.size else len(self.time) - 1
+        states = []
+        for i, g in enumerate(crash.gears):        # replay the shear pins up to step k
+            state = g.law.initial_state()
+            for f in self.gear_force[:k + 1, i]:
+                state = g.law.after_step(float(f), state)
+            states.append(state)
+        time = self.time[:k + 1]
+        pins = tuple(t if t is not None and t <= time[-1] else None for t in self.pin_times)
+        return CrashResult(crash, time, self.states[:k + 1], self.gear_force[:k + 1],
+                           self.gear_stroke[:k + 1],
+                           _crossing(time, -z_low[:k + 1]) if hit.size else None,
+                           int(np.argmin(z[k])) if hit.size else None, tuple(states), pins)
 
     def touchdown_times(self) -> dict:
         """First time each gear carries load [s], interpolated to zero stroke (None if never)."""

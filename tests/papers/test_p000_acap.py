@@ -8,6 +8,7 @@ import pytest
 from lgmodels import units as u
 from lgmodels.laws.rotation import quat_to_matrix
 from lgmodels.papers import p000_acap as p
+from lgmodels.record import KINDS
 
 
 @pytest.fixture(scope="module")
@@ -16,13 +17,18 @@ def q():
 
 
 @pytest.fixture(scope="module")
-def nominal(q):
-    return p.record_values(p.Assumptions(), q)
+def runs(q):
+    return p.simulate(p.Assumptions(), q)
 
 
 @pytest.fixture(scope="module")
-def test_run(q):
-    return p.crash(p.calibrate_geometry(q), q).run()
+def nominal(q, runs):
+    return p.record_values(p.Assumptions(), q, runs)
+
+
+@pytest.fixture(scope="module")
+def record(q, runs):
+    return p.build_record(p.Assumptions(), runs, q)
 
 
 def test_attitude_is_nose_up_and_left_down():
@@ -33,72 +39,156 @@ def test_attitude_is_nose_up_and_left_down():
     assert left[2] < 0
 
 
-def test_crush_force_energy_balance(q):
+def test_crush_force_energy_balance(q, nominal):
     a = p.Assumptions()
     f = p.crush_force(q, a)
     m = 7998 * u.lb
     work = 2 * f * (18 + a.oleo_stroke) * u.inch + 8000 * u.lbf * a.nose_crush_stroke * u.inch
     assert work == pytest.approx(0.8 * 0.5 * m * (38 * u.ft) ** 2)
+    # the derived row of that balance closes by construction
+    assert nominal["design_share_sizing"] == pytest.approx(0.8, rel=1e-12)
 
 
-def test_left_gear_touches_first_and_the_energy_closes(test_run):
-    td = test_run.touchdown_times()
+def test_left_gear_touches_first_and_the_energy_closes(runs):
+    td = runs.test.touchdown_times()
     assert td["left main"] < td["right main"]
-    assert test_run.audit.rel_error < 1e-5
+    assert runs.test.audit.rel_error < 1e-5
+    assert runs.design.audit.rel_error < 1e-5
 
 
 def test_nose_force_readings(q):
     assert p.nose_force(q, p.Assumptions()) == pytest.approx(8000 * u.lbf)
-    assert p.nose_force(q, dataclasses.replace(p.Assumptions(), nose_force_reading="355000 N")) == 355000
-    with pytest.raises(ValueError, match="nose_force_reading"):
-        p.nose_force(q, dataclasses.replace(p.Assumptions(), nose_force_reading="lots"))
+    assert p.nose_force(q, p.Assumptions(nose_force_reading=1)) == 355000
+    for bad in (2, -1, True, "8000 lbf"):
+        with pytest.raises(ValueError, match="nose_force_reading"):
+            p.nose_force(q, p.Assumptions(nose_force_reading=bad))
 
 
-def test_every_assumption_has_a_reason_and_a_range_around_its_nominal():
+def test_the_ranges_are_valid_and_the_calibrated_fields_have_none():
+    ranges = p.Assumptions.ranges()          # checks names, low <= high, nominal inside, source
     a = p.Assumptions()
     for f in dataclasses.fields(a):
-        assert f.name in p.Assumptions.REASONS
-        low, high, why = p.Assumptions.RANGES[f.name]
-        assert why
-        value = getattr(a, f.name)
-        if isinstance(value, float) and f.name not in p.Assumptions.CALIBRATED:
-            assert low <= value <= high, f.name
-    assert set(p.Assumptions.CALIBRATED) <= set(p.Assumptions.RANGES)
+        assert p.Assumptions.REASONS[f.name], f.name
+    assert not set(p.Assumptions.CALIBRATED) & set(ranges)
+    for name, rng in ranges.items():
+        assert rng.low < rng.high and rng.source, name
+        assert rng.low <= getattr(a, name) <= rng.high, name
+    assert ranges["nose_force_reading"].levels == (0, 1)
     table = a.table()
-    assert {"low", "high", "source", "calibrated"} <= set(table.columns)
+    assert {"low", "high", "source", "reason", "calibrated"} <= set(table.columns)
+    assert table.set_index("assumption").loc["keel_wl", "calibrated"]
     assert len(table) == len(dataclasses.fields(a))
 
 
-def test_calibration_closes_on_the_test_times(q, nominal):
-    # the two fitted parameters reproduce their targets; the fit is re-done per scenario
-    assert nominal["t_nose"] == pytest.approx(q.si("text_values/t_nose_test"), abs=1e-7)
-    assert nominal["t_fuse"] == pytest.approx(q.si("text_values/t_fuse_test"), abs=1e-7)
-    other = p.record_values(dataclasses.replace(p.Assumptions(), main_length=40.0), q)
-    assert other["t_fuse"] == pytest.approx(q.si("text_values/t_fuse_test"), abs=1e-7)
-    assert other["nose_length"] != pytest.approx(nominal["nose_length"], rel=1e-3)
+def test_relief_ratio_reads_as_a_relief_force(q):
+    f_c = p.crush_force(q, p.Assumptions())
+    law = p._main_gear(q, p.Assumptions(), "left main", -1.0, f_c).law
+    assert law.relief_force == math.inf                    # 0: no relief valve
+    law = p._main_gear(q, p.Assumptions(relief_ratio=0.5), "left main", -1.0, f_c).law
+    assert law.relief_force == pytest.approx(2.0 * f_c)
 
 
-def test_the_papers_own_arithmetic(nominal):
-    assert nominal["elements_three_types"] == 7096          # 3118 + 3283 + 695 is not 7346 ...
-    assert nominal["elements_with_impact_surface"] == 7346  # ... until the 250 impact elements
-    assert nominal["cos_pitch"] == pytest.approx(0.99406, abs=1e-5)
+def test_build_record_gives_every_row_a_finite_value_or_a_reason(record):
+    df = record.to_dataframe()
+    assert list(df["row_id"]) == [r.row_id for r in p.ROWS]
+    assert df["row_id"].is_unique
+    computed = df[df["status"] != "not reproducible"]
+    assert np.isfinite(computed["model"].to_numpy(float)).all()
+    missing = df[df["status"] == "not reproducible"]
+    assert len(missing) == 6 and (missing["note"].str.len() > 20).all()
+    assert set(df["kind"]) <= set(KINDS)
+    # every section row is a record row, and every record row is in one section
+    shown = [r for ids in p.SECTIONS.values() for r in ids]
+    assert sorted(shown) == sorted(df["row_id"]) and len(shown) == len(set(shown))
+
+
+def test_duplicates_compare_the_same_model_value(record):
+    for r in p.ROWS:
+        if r.duplicate_of:
+            first = record.row(r.duplicate_of)
+            assert record.row(r.row_id)["model"] == first["model"]
+            assert r.value == r.duplicate_of
+    counts = record.counts()
+    assert counts["duplicates"] == 4            # t_right, t_nose, t_fuse (twice) counted once
+    assert counts["rows"] == len(p.ROWS) - 4
+
+
+def test_the_papers_own_arithmetic(record):
+    assert record.row("elements_three_types")["model"] == 7096      # 3118 + 3283 + 695 ...
+    assert record.row("elements_three_types")["status"] == "differs"  # ... is not 7346
+    assert record.row("elements_with_impact_surface")["model"] == 7346  # + the 250 impact hexes
+    assert record.row("cos_pitch")["model"] == pytest.approx(0.99406, abs=1e-5)
+    assert record.row("cos_error_impact_pitch")["model"] == pytest.approx(0.00594, abs=1e-5)
     # Table 1's Diff column is test minus predicted
-    assert nominal["diff_right"] == pytest.approx(-0.004)
-    assert nominal["diff_fuse"] == pytest.approx(0.0025)
-    assert nominal["max_timing_error"] == pytest.approx(0.004)
-    assert nominal["test_cg_x_si"] == pytest.approx(198 * u.inch)
+    assert record.row("diff_right")["model"] == pytest.approx(-0.004)
+    assert record.row("diff_fuse")["model"] == pytest.approx(0.0025)
+    assert record.row("max_timing_error")["model"] == pytest.approx(0.004)
+    # Fig. 20's statements add up to its eleven locations at both instants
+    assert record.row("fig20_count_065")["model"] == 11 == record.row("fig20_count_095")["model"]
+    assert record.row("test_cg_x_si")["model"] == pytest.approx(198 * u.inch)
+    assert record.row("nose_force_n")["status"] == "differs"       # 8000 lbf is 35.6 kN
 
 
-def test_right_gear_time_follows_the_track(nominal):
-    assert nominal["t_right_track_low"] < nominal["t_right"] < nominal["t_right_track_high"]
+def test_a_calibrated_row_recalibrates_in_each_scenario(q, record):
+    # the two fitted parameters reproduce their targets in another scenario too
+    other = p.build_record(p.Assumptions(main_length=40.0, oleo_damping=1e4))
+    for row in ("t_nose", "t_fuse"):
+        assert other.row(row)["model"] == pytest.approx(record.row(row)["paper"], abs=1e-7)
+    a0 = p.calibrate_geometry(q, p.Assumptions())
+    a1 = p.calibrate_geometry(q, p.Assumptions(main_length=40.0, oleo_damping=1e4))
+    assert a1.nose_length != pytest.approx(a0.nose_length, rel=1e-3)
+    assert a1.keel_wl != pytest.approx(a0.keel_wl, rel=1e-3)
+    # and the crush force is re-sized from the 80 % goal with the scenario's strokes
+    assert p.crush_force(q, p.Assumptions(oleo_stroke=24.0)) == pytest.approx(
+        p.crush_force(q, p.Assumptions()) * (18 + 20) / (18 + 24))
 
 
-def test_lower_oleo_damping_slows_the_fuselage_less(q, nominal):
+def test_the_calibration_run_is_the_test_run(q, runs):
+    # the keel exerts nothing before it touches: reusing the fit's run changes nothing
+    ref = p.crash(runs.assumptions, q).run()
+    np.testing.assert_array_equal(ref.states, runs.test.states)
+    assert ref.fuselage_contact == runs.test.fuselage_contact
+    assert ref.gear_states == runs.test.gear_states
+
+
+def test_right_gear_naive_estimate_by_hand(q):
+    # level pitch, no pitch rate: the right tyre's gap is the tyre spacing times sin(roll),
+    # closed at the vertical impact speed
+    a = p.calibrate_geometry(q)
+    res = p.crash(a, q, pitch=0.0, pitch_rate=0.0, duration=2e-4).run()
+    ang, roll = q.si("text_values/gear_angle"), q.si("text_values/roll")
+    spacing = 2 * (a.main_bl + a.main_length * math.sin(ang)) * u.inch
+    gap = spacing * math.sin(roll)
+    assert p._free_fall_contact(res, "right main") == pytest.approx(
+        gap / -q.si("text_values/vz"), rel=1e-9)
+
+
+def test_direction_change_and_its_naive_estimate(q, runs, nominal):
+    # the naive estimate is the initial pitch rate times the contact time
+    rate = q.si("text_values/pitch_rate")
+    assert nominal["direction_change_null"] == pytest.approx(rate * nominal["t_fuse"], rel=1e-9)
+    # the rotation between the body verticals: identity gives zero
+    assert 0.0 < nominal["direction_change"] < q.si("text_values/pitch")
+    assert nominal["cos_error_model"] == pytest.approx(1 - math.cos(nominal["direction_change"]))
+
+
+def test_text_implied_errors_by_hand(q, runs):
+    res = runs.test
+    err = p.text_implied_errors(res, q)
+    null = p.text_implied_errors(res, q, null=True)
+    assert set(err) == {n for names, _ in p.GROUPS.values() for n in names}
+    # the crew seats' stated change is zero: the no-change estimate has no error there
+    assert null["pilot seat floor"] == pytest.approx(0.0, abs=1e-12)
+    v0 = res.vertical_velocity_at("BS182", 0.0)
+    v_test = v0 + 100 * u.inch
+    v_pred = res.vertical_velocity_at("BS182", p.FIG20_TIMES[1])
+    assert err["BS182"] == pytest.approx((v_test**2 - v_pred**2) / v_test**2)
+
+
+def test_lower_oleo_force_after_bottoming_slows_the_fuselage_less(q, nominal):
     # the decisive assumption of the velocity-drop rows (issue 14): the oleo stage's force
     # once the honeycomb has crushed out
-    soft = p.record_values(dataclasses.replace(p.Assumptions(), oleo_damping=5e3), q)
-    relieved = p.record_values(dataclasses.replace(p.Assumptions(), oleo_relief=1.0), q)
-    assert soft["dv_troop"] < nominal["dv_troop"]
+    relieved = p.record_values(p.Assumptions(relief_ratio=1.0), q)
     assert relieved["dv_troop"] < 0.9 * nominal["dv_troop"]
     # the honeycomb is crushed out long before fuselage contact: stage 3 decides
     assert nominal["bottoming_left_main"] < 0.65 * q.si("text_values/t_fuse_test")
@@ -106,38 +196,30 @@ def test_lower_oleo_damping_slows_the_fuselage_less(q, nominal):
     assert 0.0 < nominal["dv_cg_crush_only"] < nominal["dv_cg"]
 
 
-def test_record_values_are_finite_numbers(nominal):
-    for key, value in nominal.items():
-        assert isinstance(value, float | int), key
-        assert math.isfinite(value) or key.startswith("bottoming_"), key
-    for g in p.GROUPS:
-        assert f"dv_{g}" in nominal
-    assert 0.0 < nominal["energy_share_at_contact"] < 1.0
-    assert nominal["design_share"] == pytest.approx(0.888, abs=0.005)
+@pytest.mark.slow
+def test_halving_the_step_leaves_the_record_unchanged(q, record):
+    # the fixed step's error (first order at contacts and the shear pins) moves no row by more
+    # than a tenth of its tolerance (a bound's: of the bound) (measured: 8 % at most, the velocity drops)
+    fine = p.build_record(p.Assumptions(dt=5e-5), q=q)
+    for r in record.rows:
+        if math.isfinite(r["model"]):
+            crit = record.criteria[r["row_id"]]
+            allowed = crit.tolerance if crit.absolute else crit.tolerance * abs(r["paper"])
+            allowed = allowed or abs(r["paper"])       # a bound: its scale is the bound itself
+            assert abs(fine.row(r["row_id"])["model"] - r["model"]) <= 0.1 * allowed, r["row_id"]
 
 
-def test_plot_helpers_draw_every_figure(q, test_run):
-    for fig, n_axes in ((p.plot_fig8(test_run), 2), (p.plot_velocities(test_run, q), 12),
-                        (p.plot_fig20(test_run, q), 2)):
+def test_plot_helpers_draw_every_figure(q, runs):
+    for fig, n_axes in ((p.plot_fig7(runs.test, q), 1), (p.plot_fig8(runs.test, q=q), 2),
+                        (p.plot_velocities(runs.test, q), 12), (p.plot_fig20(runs.test, q), 1)):
         assert len(fig.axes) == n_axes
         plt.close(fig)
 
 
-def test_every_row_has_its_model_value_and_its_paper_value(q, nominal):
-    for row, ref, kind in p.ROWS:
-        assert row in nominal, row
-        assert math.isfinite(q.si(ref)), ref
-        assert kind in ("predicted", "calibrated", "derived", "assumed")
-    for row, ends in p.ROW_RANGES.items():
-        assert all(e in nominal for e in ends), row
-
-
-def test_range_scenarios_move_one_assumption_each():
-    base = p.Assumptions()
-    scenarios = p.range_scenarios(base)
-    names = {name for name, _, _ in scenarios}
-    assert "oleo_damping" in names and not names & set(p.Assumptions.CALIBRATED)
-    for name, end, a in scenarios:
-        changed = [f.name for f in dataclasses.fields(a) if getattr(a, f.name) != getattr(base, f.name)]
-        assert changed == [name]
-        assert getattr(a, name) == p.Assumptions.RANGES[name][0 if end == "low" else 1]
+def test_every_row_names_a_paper_value_and_a_criterion(q, nominal):
+    for r in p.ROWS:
+        assert math.isfinite(q.si(r.paper)), r.paper
+        assert r.criterion in p.CRITERIA and r.kind in KINDS
+        key = r.row_id if r.value == "" else r.value
+        assert key is None or key in nominal, r.row_id
+        assert not r.null or r.null in nominal

@@ -183,3 +183,21 @@ def test_bad_inputs():
         crash((centre_crush(),), height=0.3)
     with pytest.raises(ValueError, match="not a GearSpring"):
         crash(("a gear",))
+
+
+def test_a_run_without_fuselage_points_ends_at_their_contact_when_they_are_added():
+    # a point exerts no force: the run with it is the run without it, cut at its contact
+    pts = np.array([[0.0, 0.0, -0.45], [1.0, 0.3, -0.5]])
+    gear = GearSpring("centre", (0.0, 0.0, -0.2), (0.0, 0.0, -1.0), 0.8,
+                      TwoStageCrashGear(1e5, 2e3, 0.2, 25e3, 30e3, 0.4))
+    ref = crash((gear,), lower_surface=pts).run()
+    free = crash((gear,), lower_surface=np.zeros((0, 3))).run()
+    cut = free.with_lower_surface(pts)
+    assert ref.reached_fuselage_contact and len(cut.time) < len(free.time)
+    np.testing.assert_array_equal(cut.states, ref.states)
+    np.testing.assert_array_equal(cut.gear_force, ref.gear_force)
+    assert cut.fuselage_contact == ref.fuselage_contact
+    assert cut.contact_point == ref.contact_point
+    assert cut.gear_states == ref.gear_states and cut.pin_times == ref.pin_times
+    with pytest.raises(ValueError, match="already had lower-surface points"):
+        ref.with_lower_surface(pts)
