@@ -35,8 +35,9 @@ from lgmodels.record import Criterion, ReproductionRecord
 from lgmodels.sim.crash import CrashResult, RigidCrash
 
 __all__ = ["SEED", "POINTS", "GROUPS", "FLOOR", "FIG20_TIMES", "NOSE_FORCE_READINGS",
+           "MASS_PROPERTIES",
            "CALIBRATION_BRACKETS", "CRITERIA", "ROWS", "SECTIONS", "Row", "Runs", "Assumptions",
-           "quoted", "body_point", "attitude", "crush_force", "nose_force", "crash",
+           "quoted", "mass_properties", "body_point", "attitude", "crush_force", "nose_force", "crash",
            "design_drop", "design_share", "calibrate_geometry", "simulate", "velocity_changes",
            "squared_velocities", "text_implied_errors", "record_values", "build_record",
            "plot_fig7", "plot_fig8", "plot_velocities", "plot_fig20"]
@@ -71,6 +72,13 @@ FIG20_TIMES = (0.065, 0.095)
 NOSE_FORCE_READINGS = (("8000 lbf", "text_values/nose_force_lb"),
                        ("355000 N", "text_values/nose_force_n"))
 
+#: the two mass properties the paper prints (Crash finite element model): the rigid fuselage
+#: model's and the test article's (weight, c.g. station, c.g. water line), data keys;
+#: ``Assumptions.mass_properties`` is the index of the one used
+MASS_PROPERTIES = (("FE model", ("text_values/weight", "text_values/cg_x", "text_values/cg_z")),
+                   ("test article", ("statements/test_weight", "statements/test_cg_x",
+                                     "statements/test_cg_z")))
+
 #: the two fitted parameters' search brackets [in]: a fit outside is an error, not a value
 CALIBRATION_BRACKETS = {"nose_length": (0.0, 40.0), "keel_wl": (15.0, 80.0)}
 
@@ -103,6 +111,7 @@ class Assumptions(AssumptionSet):
     pin_to_crush: float = 1.0
     relief_ratio: float = 0.0
     nose_force_reading: int = 0
+    mass_properties: int = 0
     dt: float = 1e-4
 
     CALIBRATED = ("nose_length", "keel_wl")
@@ -136,6 +145,9 @@ class Assumptions(AssumptionSet):
                         "is crushed out), 1 a valve that holds the damping at the crush force",
         "nose_force_reading": "index into NOSE_FORCE_READINGS: 0 is 8000 lbf (35.6 kN); the "
                               "printed 355000 N (1) is 80000 lbf",
+        "mass_properties": "index into MASS_PROPERTIES: 0 is the paper's rigid model (7998 lb, "
+                           "c.g. BS 203.7, WL 87), which its simulation used; the stations of "
+                           "the points are fixed to the airframe, the c.g. moves",
         "dt": "fixed Runge-Kutta step [s] (a numerical setting: tests check dt/2)",
     }
 
@@ -170,6 +182,9 @@ class Assumptions(AssumptionSet):
                               "holds the oleo's damping force at the crush force (1)"),
         "nose_force_reading": Range(0, 1, "the paper prints both values, '8000 lb (355000 N)'",
                                     levels=(0, 1)),
+        "mass_properties": Range(0, 1, "the paper prints both, the model's 7998 lb at WL 87 and "
+                                 "the test article's 7832 lb at WL 100 ('approximate')",
+                                 levels=(0, 1)),
     }
 
     def table(self):
@@ -229,16 +244,31 @@ def _indexed(q: QuotedValues | None):
 
 
 # -- the model ---------------------------------------------------------------------------
-def body_point(q: QuotedValues, bs: float, bl: float, wl: float) -> np.ndarray:
+def mass_properties(q: QuotedValues, a: Assumptions) -> tuple[float, float, float]:
+    """Mass [kg], c.g. station [m] and c.g. water line [m] under ``a.mass_properties``.
+
+    Parameters
+    ----------
+    q : QuotedValues; a : Assumptions  (``mass_properties``: index into :data:`MASS_PROPERTIES`)
+    """
+    i = a.mass_properties
+    if isinstance(i, bool) or i not in range(len(MASS_PROPERTIES)):
+        raise ValueError(f"mass_properties = {i!r} [-]: 0 (FE model) or 1 (test article)")
+    return tuple(q.si(key) for key in MASS_PROPERTIES[i][1])
+
+
+def body_point(q: QuotedValues, bs: float, bl: float, wl: float,
+               a: Assumptions | None = None) -> np.ndarray:
     """Station (BS aft, BL right, WL up) [in] -> body axes from the c.g. (x fwd, y left, z up) [m].
 
     Parameters
     ----------
     q : QuotedValues  paper 000's values (the c.g. station and water line)
     bs : float [in] body station; bl : float [in] butt line (right +); wl : float [in] water line
+    a : Assumptions, optional  whose ``mass_properties`` give the c.g. (default: the FE model's)
     """
-    return np.array([(q.si("text_values/cg_x") / u.inch - bs) * u.inch, -bl * u.inch,
-                     (wl - q.si("text_values/cg_z") / u.inch) * u.inch])
+    _, cg_x, cg_z = mass_properties(q, a if a is not None else Assumptions())
+    return np.array([cg_x - bs * u.inch, -bl * u.inch, wl * u.inch - cg_z])
 
 
 def attitude(pitch_up: float, roll_left: float) -> np.ndarray:
@@ -266,9 +296,9 @@ def nose_force(q: QuotedValues, a: Assumptions) -> float:
     return q.si(NOSE_FORCE_READINGS[i][1])
 
 
-def _design_energy(q: QuotedValues) -> float:
+def _design_energy(q: QuotedValues, a: Assumptions) -> float:
     """The design goal [J]: 80 % of the kinetic energy of the 38 ft/s vertical drop."""
-    m = q.si("text_values/weight")          # the data file's lb converts to kg
+    m = mass_properties(q, a)[0]            # the data file's lb converts to kg
     return q.si("text_values/design_fraction") * 0.5 * m * q.si("text_values/design_speed") ** 2
 
 
@@ -291,7 +321,7 @@ def crush_force(q: QuotedValues, a: Assumptions) -> float:
     ----------
     q : QuotedValues; a : Assumptions  (``oleo_stroke`` [in], ``nose_crush_stroke`` [in])
     """
-    goal = _design_energy(q)
+    goal = _design_energy(q, a)
     nose = nose_force(q, a) * a.nose_crush_stroke * u.inch
     if not goal > nose:
         raise ValueError(f"nose_crush_stroke = {a.nose_crush_stroke!r} [in]: the nose gear alone "
@@ -307,13 +337,13 @@ def _main_gear(q: QuotedValues, a: Assumptions, side: str, sign: float, f_c: flo
     law = TwoStageCrashGear(a.oleo_stiffness, a.oleo_damping, a.oleo_stroke * u.inch,
                             a.pin_to_crush * f_c, f_c, q.si("text_values/crush_stroke"),
                             relief_force=relief)
-    return GearSpring(side, tuple(body_point(q, a.main_bs, sign * a.main_bl, a.main_wl)), axis,
+    return GearSpring(side, tuple(body_point(q, a.main_bs, sign * a.main_bl, a.main_wl, a)), axis,
                       a.main_length * u.inch, law)
 
 
 def _keel_points(q: QuotedValues, a: Assumptions, wl: float) -> np.ndarray:
     """Keel lower-surface points [m] in body axes at water line ``wl`` [in], shape (p, 3)."""
-    return np.array([body_point(q, bs, bl, wl) for bs in a.keel_stations
+    return np.array([body_point(q, bs, bl, wl, a) for bs in a.keel_stations
                      for bl in (-a.keel_half_width, 0.0, a.keel_half_width)]).reshape(-1, 3)
 
 
@@ -330,15 +360,15 @@ def crash(a: Assumptions = Assumptions(), q: QuotedValues | None = None,
     pitch_rate : float [rad/s] nose-up pitch rate; duration : float [s] longest run
     """
     q = _indexed(q)
-    mass = q.si("text_values/weight")       # the data file's lb converts to kg
+    mass = mass_properties(q, a)[0]
     inertia = mass * np.diag([a.gyration_roll**2, a.gyration_pitch**2, a.gyration_yaw**2])
     f_c = crush_force(q, a)
     gears = [_main_gear(q, a, "left main", -1.0, f_c), _main_gear(q, a, "right main", 1.0, f_c),
-             GearSpring("nose", tuple(body_point(q, a.nose_bs, 0.0, a.nose_wl)), (0.0, 0.0, -1.0),
+             GearSpring("nose", tuple(body_point(q, a.nose_bs, 0.0, a.nose_wl, a)), (0.0, 0.0, -1.0),
                         a.nose_length * u.inch,
                         ConstantCrush(nose_force(q, a), a.nose_crush_stroke * u.inch))]
     lower = _keel_points(q, a, a.keel_wl) if a.keel_wl is not None else np.zeros((0, 3))
-    pts = {k: tuple(body_point(q, *v)) for k, v in POINTS.items()}
+    pts = {k: tuple(body_point(q, *v, a)) for k, v in POINTS.items()}
     pitch = q.si("text_values/pitch") if pitch is None else pitch
     roll = q.si("text_values/roll") if roll is None else roll
     quat = attitude(pitch, roll)
@@ -398,8 +428,9 @@ def _in_bracket(name: str, value: float) -> float:
     return value
 
 
-def _nose_length(q: QuotedValues, a: Assumptions) -> float:
-    """Nose gear length [in] at which its contact is the test's (Table 1, row 3)."""
+def _nose_length(q: QuotedValues, a: Assumptions) -> tuple[float, CrashResult]:
+    """Nose gear length [in] at which its contact is the test's (Table 1, row 3), and the run
+    (without the nose gear's load) it was read from."""
     t_nose = q.si("text_values/t_nose_test")
     probe = 1e-3                                     # [in]: a nose gear that never touches
     res = crash(dataclasses.replace(a, keel_wl=None, nose_length=probe), q,
@@ -408,7 +439,7 @@ def _nose_length(q: QuotedValues, a: Assumptions) -> float:
     if res.time[-1] < t_nose or np.any(s > 0.0):
         raise ValueError(f"calibration: the nose gear axis does not reach the ground by "
                          f"{t_nose} s [s]")
-    return _in_bracket("nose_length", probe - float(np.interp(t_nose, res.time, s)) / u.inch)
+    return _in_bracket("nose_length", probe - float(np.interp(t_nose, res.time, s)) / u.inch), res
 
 
 def _keel_wl(free: CrashResult, q: QuotedValues, a: Assumptions) -> float:
@@ -447,9 +478,12 @@ class Runs:
 
 
 def _calibrated_test(q: QuotedValues, a: Assumptions) -> tuple[Assumptions, CrashResult]:
-    fitted = dataclasses.replace(a, nose_length=_nose_length(q, a))
+    length, probe = _nose_length(q, a)
+    fitted = dataclasses.replace(a, nose_length=length)
+    # up to a step before the nose contact the fitted model is the probe's: its steps are taken
     free = crash(dataclasses.replace(fitted, keel_wl=None), q,
-                 duration=q.si("text_values/t_fuse_test") + 2 * a.dt).run()
+                 duration=q.si("text_values/t_fuse_test") + 2 * a.dt).run(
+        start=probe, until=q.si("text_values/t_nose_test") - a.dt)
     fitted = dataclasses.replace(fitted, keel_wl=_keel_wl(free, q, fitted))
     # the keel exerts nothing before it touches: the calibration run is the test run
     return fitted, free.with_lower_surface(_keel_points(q, fitted, fitted.keel_wl))
@@ -638,7 +672,7 @@ def record_values(assumptions: Assumptions = Assumptions(), q: QuotedValues | No
     out["fig20_text_err_floor_null"] = max(abs(null[n]) for n in FLOOR)
     f_c = crush_force(q, a)
     sized = 2.0 * f_c * _main_stroke(q, a) + nose_force(q, a) * a.nose_crush_stroke * u.inch
-    out["design_share_sizing"] = sized / (_design_energy(q) / q.si("text_values/design_fraction"))
+    out["design_share_sizing"] = sized / (_design_energy(q, a) / q.si("text_values/design_fraction"))
     out["design_share"] = design_share(design)
     out["audit_error_test"] = res.audit.rel_error
     out["audit_error_design"] = design.audit.rel_error
@@ -837,8 +871,8 @@ def build_record(assumptions: Assumptions = Assumptions(), runs: Runs | None = N
                  q: QuotedValues | None = None) -> ReproductionRecord:
     """Paper 000's reproduction record at one assumption set (calibrations re-done inside).
 
-    Cost: three rigid runs (nose calibration to 0.069 s, the test run that also
-    fits the keel, the design drop): about 0.3 s on an idle core.
+    Cost: the nose calibration run (to 0.069 s), the test run from there (it also
+    fits the keel) and the design drop: about 2000 fixed steps, 0.2-0.3 s on one core.
 
     Parameters
     ----------

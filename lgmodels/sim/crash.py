@@ -126,17 +126,35 @@ class RigidCrash:
         return [_gear_stroke(g, y, rot)[:2] for g in self.gears]
 
     # -- integrate ---------------------------------------------------------------------
-    def run(self) -> "CrashResult":
-        """Integrate until fuselage contact (or ``duration``); returns a :class:`CrashResult`."""
+    def run(self, start: "CrashResult | None" = None, until: float = 0.0) -> "CrashResult":
+        """Integrate until fuselage contact (or ``duration``); returns a :class:`CrashResult`.
+
+        ``start``, ``until``: take the steps up to ``until`` [s] from the run
+        ``start`` instead of integrating them again. For a model that differs from
+        ``start``'s only in gears that carry no load before ``until`` (a calibration
+        that fits a gear length re-uses its own run): the taken steps are the steps
+        this model would integrate, and each one's gear forces are checked equal to
+        ``start``'s (``ValueError`` if not). Keep ``until`` a step before the first
+        new contact: a contact inside the next step is not checked.
+
+        Parameters
+        ----------
+        start : CrashResult, optional  a run of the same body from the same initial state
+        until : float [s] last time whose step is taken from ``start``
+        """
         n_g, h = len(self.gears), self.dt
         steps = int(round(self.duration / self.dt))
         pts = self._surface()
+        taken = self._taken(start, until)
         y = self.initial_state().tolist()
         states = [g.law.initial_state() for g in self.gears]
         out, forces, strokes, z_low = [], [], [], []
         pin_steps = [None] * n_g
         for k in range(steps + 1):
-            y[3:7] = _normalised(y[3:7])
+            if k < taken:
+                y = start.states[k].tolist()        # recorded after normalising, as below
+            else:
+                y[3:7] = _normalised(y[3:7])
             out.append(y)
             rot = _rotation(*y[3:7])
             f_k, s_k = [], []
@@ -149,13 +167,29 @@ class RigidCrash:
                 states[i] = new
                 f_k.append(f)
                 s_k.append(s)
+            if k < taken and f_k != start.gear_force[k].tolist():
+                raise ValueError(f"run(start=...): gear forces differ from the start run at "
+                                 f"t = {k * h:.4g} s [s], before until = {until!r} [s]")
             forces.append(f_k)
             strokes.append(s_k)
             z_low.append(_lowest(y, rot, pts))
             if z_low[-1] <= 0.0 or k == steps:
                 break
-            y = _rk4_step(self, y, states, h)
+            if k + 1 >= taken:
+                y = _rk4_step(self, y, states, h)
         return _record(self, out, forces, strokes, z_low, states, pin_steps)
+
+    def _taken(self, start, until: float) -> int:
+        """Number of leading steps of ``start`` this run takes over (0 without ``start``)."""
+        if start is None:
+            return 0
+        if start.crash.dt != self.dt or len(start.crash.gears) != len(self.gears):
+            raise ValueError("run(start=...): the start run has another step or gear count")
+        y0 = self.initial_state().tolist()
+        y0[3:7] = _normalised(y0[3:7])
+        if not np.array_equal(start.states[0], y0):
+            raise ValueError("run(start=...): the start run has another initial state")
+        return min(int(math.floor(until / self.dt + 1e-9)) + 1, len(start.time))
 
 
 def _normalised(q):

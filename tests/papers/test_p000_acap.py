@@ -223,3 +223,14 @@ def test_every_row_names_a_paper_value_and_a_criterion(q, nominal):
         key = r.row_id if r.value == "" else r.value
         assert key is None or key in nominal, r.row_id
         assert not r.null or r.null in nominal
+
+
+def test_mass_properties_readings_move_the_cg_not_the_stations(q):
+    model, test = p.Assumptions(), p.Assumptions(mass_properties=1)
+    assert p.mass_properties(q, model) == pytest.approx((7998 * u.lb, 203.7 * u.inch, 87 * u.inch))
+    assert p.mass_properties(q, test) == pytest.approx((7832 * u.lb, 198 * u.inch, 100 * u.inch))
+    # a station fixed to the airframe: its offset from the c.g. changes by the c.g. shift
+    shift = p.body_point(q, 215, 38, 55, test) - p.body_point(q, 215, 38, 55, model)
+    assert shift == pytest.approx([(198 - 203.7) * u.inch, 0.0, (87 - 100) * u.inch])
+    with pytest.raises(ValueError, match="mass_properties"):
+        p.mass_properties(q, p.Assumptions(mass_properties=2))
