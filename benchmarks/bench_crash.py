@@ -3,8 +3,8 @@
 Median wall times in one process: the calibrated test run (~0.0975 s
 simulated, dt 1e-4 s, RK4), the same case on the previous integrator (the
 numpy right-hand side of ``lgmodels/sim/rigid_crash.py`` at ``PREVIOUS``, read
-from git) as a ratio, and :func:`lgmodels.papers.p000_acap.record_values` (two
-calibration runs, the test, two track runs and the design drop). Run:
+from git) as a ratio, and :func:`lgmodels.papers.p000_acap.build_record` (the nose
+calibration run, the test run that also fits the keel, and the design drop). Run:
 ``make bench`` (or ``PYTHONPATH=. python benchmarks/bench_crash.py``).
 """
 
@@ -77,8 +77,8 @@ def main() -> None:
         old = timed(old_case.run, 7)
         print(f"  previous integrator ({PREVIOUS}): median {statistics.median(old) * 1e3:.1f} ms; "
               f"ratio previous/now {statistics.median(old) / statistics.median(now):.1f}")
-    rec = timed(lambda: p000.record_values(p000.Assumptions(), q), 5)
-    print(f"record_values (calibrations, test, track ends, design drop): median "
+    rec = timed(lambda: p000.build_record(p000.Assumptions(), q=q), 5)
+    print(f"build_record (nose calibration, the test run that fits the keel, design drop): median "
           f"{statistics.median(rec) * 1e3:.0f} ms wall")
 
 
