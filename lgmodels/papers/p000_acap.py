@@ -586,6 +586,7 @@ def _arithmetic(q: QuotedValues) -> dict:
         "test_cg_x_si": s("statements/test_cg_x"), "test_cg_z_si": s("statements/test_cg_z"),
         "elements_three_types": elements,
         "elements_with_impact_surface": elements + s("statements/n_impact"),
+        "dv_troop_si": s("text_values/dv_troop"), "dv_upper_si": s("text_values/dv_upper"),
         "cos_pitch": math.cos(s("text_values/pitch")),
         "cos_error_impact_pitch": 1.0 - math.cos(s("text_values/pitch")),
         "diff_right": diffs["right"], "diff_nose": diffs["nose"], "diff_fuse": diffs["fuse"],
@@ -814,6 +815,14 @@ ROWS = (
         "vertical velocity decrease above the troop seats and at the rotor head", "m/s",
         null="dv_cg_crush_only", null_note="the c.g.'s change with every gear at its crush "
         "force from its contact on"),
+    Row("dv_troop_si", "statements/dv_troop_si", "derived", "arith",
+        "troop-seat velocity decrease from 100 in/s", "m/s"),
+    Row("dv_upper_si", "statements/dv_upper_si", "derived", "arith",
+        "upper velocity decrease from 150 in/s", "m/s"),
+    Row("engine_correlation_end", "statements/engine_correlation_end", "predicted", "time",
+        "time up to which the engine velocities correlate (Figs. 17-18)", "s", value=None,
+        note="needs the test's engine velocity curves (Figs. 17-18), which the paper does not "
+             "tabulate"),
     # Correlation, text: the direction of the vertical
     Row("cos_pitch", "statements/cos_pitch", "derived", "arith", "cosine of 6.25 deg", "1"),
     Row("cos_error_impact_pitch", "statements/cos_error_max", "derived", "bound",
@@ -859,7 +868,8 @@ SECTIONS = {
     "Table 1": ("t_right", "t_right_pred", "t_nose", "t_nose_pred", "t_fuse", "t_fuse_pred",
                 "main_force_removed", "diff_right", "diff_nose", "diff_fuse", "max_timing_error"),
     "Design goal": ("design_share_sizing", "design_share"),
-    "Figs. 9-19": ("dv_crew", "dv_troop", "dv_upper", "cos_pitch", "cos_error_impact_pitch",
+    "Figs. 9-19": ("dv_crew", "dv_troop", "dv_upper", "dv_troop_si", "dv_upper_si",
+                   "engine_correlation_end", "cos_pitch", "cos_error_impact_pitch",
                    "direction_change", "cos_error_model"),
     "Fig. 20": ("fig20_count_065", "fig20_count_095", "fig20_within5_065", "fig20_within15_065",
                 "fig20_max_065", "fig20_within15_095", "fig20_within30_095", "fig20_off_095",

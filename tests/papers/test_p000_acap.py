@@ -95,7 +95,7 @@ def test_build_record_gives_every_row_a_finite_value_or_a_reason(record):
     computed = df[df["status"] != "not reproducible"]
     assert np.isfinite(computed["model"].to_numpy(float)).all()
     missing = df[df["status"] == "not reproducible"]
-    assert len(missing) == 6 and (missing["note"].str.len() > 20).all()
+    assert len(missing) == 7 and (missing["note"].str.len() > 20).all()
     assert set(df["kind"]) <= set(KINDS)
     # every section row is a record row, and every record row is in one section
     shown = [r for ids in p.SECTIONS.values() for r in ids]
