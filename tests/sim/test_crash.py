@@ -201,3 +201,25 @@ def test_a_run_without_fuselage_points_ends_at_their_contact_when_they_are_added
     assert cut.gear_states == ref.gear_states and cut.pin_times == ref.pin_times
     with pytest.raises(ValueError, match="already had lower-surface points"):
         ref.with_lower_surface(pts)
+
+
+def test_a_run_takes_over_the_steps_of_a_run_whose_extra_gear_was_not_yet_loaded():
+    # a calibration's run (the second gear too short to touch) re-used up to its contact
+    main = centre_crush(stroke=0.7)
+    def side(length):
+        return GearSpring("side", (1.0, 0.0, -0.2), (0.0, 0.0, -1.0), length,
+                          ConstantCrush(10e3, 0.3))
+    probe = crash((main, side(1e-3)), duration=0.05).run()
+    model = crash((main, side(0.7)))
+    ref = model.run()
+    t_touch = ref.touchdown_times()["side"]
+    assert 0.01 < t_touch < 0.05
+    taken = model.run(start=probe, until=t_touch - model.dt)
+    np.testing.assert_array_equal(taken.states, ref.states)
+    np.testing.assert_array_equal(taken.gear_force, ref.gear_force)
+    assert taken.fuselage_contact == ref.fuselage_contact
+    # taking steps past the new gear's contact is caught
+    with pytest.raises(ValueError, match="gear forces differ"):
+        model.run(start=probe, until=t_touch + 10 * model.dt)
+    with pytest.raises(ValueError, match="another initial state"):
+        crash((main, side(0.7)), velocity=(0.0, 0.0, -4.0)).run(start=probe, until=0.01)
