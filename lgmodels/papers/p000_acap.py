@@ -1,4 +1,4 @@
-"""Paper 000: full-scale crash of the ACAP composite helicopter, gears as springs on a rigid fuselage.
+"""Paper 000: the ACAP composite helicopter crash, gears as springs on a rigid fuselage.
 
 Quoted values are in ``data/000/``. The paper gives no gear or point
 locations, inertias or force levels beyond the nose gear's 8000 lb: those
@@ -37,7 +37,8 @@ from lgmodels.sim.crash import CrashResult, RigidCrash
 __all__ = ["SEED", "POINTS", "GROUPS", "FLOOR", "FIG20_TIMES", "NOSE_FORCE_READINGS",
            "MASS_PROPERTIES",
            "CALIBRATION_BRACKETS", "CRITERIA", "ROWS", "SECTIONS", "Row", "Runs", "Assumptions",
-           "quoted", "mass_properties", "body_point", "attitude", "crush_force", "nose_force", "crash",
+           "quoted", "mass_properties", "body_point", "attitude", "crush_force", "nose_force",
+           "crash",
            "design_drop", "design_share", "calibrate_geometry", "simulate", "velocity_changes",
            "squared_velocities", "text_implied_errors", "record_values", "build_record",
            "plot_fig7", "plot_fig8", "plot_velocities", "plot_fig20"]
@@ -364,7 +365,8 @@ def crash(a: Assumptions = Assumptions(), q: QuotedValues | None = None,
     inertia = mass * np.diag([a.gyration_roll**2, a.gyration_pitch**2, a.gyration_yaw**2])
     f_c = crush_force(q, a)
     gears = [_main_gear(q, a, "left main", -1.0, f_c), _main_gear(q, a, "right main", 1.0, f_c),
-             GearSpring("nose", tuple(body_point(q, a.nose_bs, 0.0, a.nose_wl, a)), (0.0, 0.0, -1.0),
+             GearSpring("nose", tuple(body_point(q, a.nose_bs, 0.0, a.nose_wl, a)),
+                        (0.0, 0.0, -1.0),
                         a.nose_length * u.inch,
                         ConstantCrush(nose_force(q, a), a.nose_crush_stroke * u.inch))]
     lower = _keel_points(q, a, a.keel_wl) if a.keel_wl is not None else np.zeros((0, 3))
@@ -612,7 +614,7 @@ def _crush_only_dv(q, a: Assumptions, res: CrashResult) -> float:
 def _free_fall_contact(res: CrashResult, gear: str) -> float:
     """Null model [s]: the time ``gear``'s tyre takes to close its initial height gap at its
     initial descent speed (rigid motion, no gear force, no gravity)."""
-    g = res.crash.gears[res._gear_index(gear)]
+    g = {g.name: g for g in res.crash.gears}[gear]
     rot = res.rotations[0]
     tip = np.asarray(g.attach) + g.length * np.asarray(g.axis)
     height = res.cg_position[0, 2] + (rot @ tip)[2]
@@ -673,7 +675,8 @@ def record_values(assumptions: Assumptions = Assumptions(), q: QuotedValues | No
     out["fig20_text_err_floor_null"] = max(abs(null[n]) for n in FLOOR)
     f_c = crush_force(q, a)
     sized = 2.0 * f_c * _main_stroke(q, a) + nose_force(q, a) * a.nose_crush_stroke * u.inch
-    out["design_share_sizing"] = sized / (_design_energy(q, a) / q.si("text_values/design_fraction"))
+    kinetic = _design_energy(q, a) / q.si("text_values/design_fraction")
+    out["design_share_sizing"] = sized / kinetic
     out["design_share"] = design_share(design)
     out["audit_error_test"] = res.audit.rel_error
     out["audit_error_design"] = design.audit.rel_error
@@ -933,7 +936,7 @@ def plot_fig7(result: CrashResult, q: QuotedValues | None = None):
 
 def plot_fig8(result: CrashResult, locations=("pilot seat floor", "right engine"),
               q: QuotedValues | None = None):
-    """Fig. 8 analogue: vertical accelerations, raw and as the paper filters them (60 Hz, 3rd order).
+    """Fig. 8 analogue: vertical accelerations, raw and filtered the paper's way (60 Hz, 3rd order).
 
     The rigid phase ends at fuselage contact: the paper's peaks come after it
     (its text), so only the gear-stroking part can be drawn.
@@ -1031,7 +1034,8 @@ def plot_fig20(result: CrashResult, q: QuotedValues | None = None):
     mark_paper_value(ax, x=names.index("roof BS255"), y=q.si("statements/fig20_max_065"),
                      scale=100, label="roof BS255: 23 % at 0.065 s (text)")
     ax.set_xticks(x, names, rotation=45, ha="right", fontsize=8)
-    ax.set(ylabel="% error", title="Fig. 20 analogue: % error = (V_test^2 - V_pred^2)/V_test^2 x 100")
+    ax.set(ylabel="% error",
+           title="Fig. 20 analogue: % error = (V_test^2 - V_pred^2)/V_test^2 x 100")
     ax.grid(alpha=0.3, axis="y")
     ax.legend(fontsize=7)
     return fig

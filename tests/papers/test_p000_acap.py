@@ -199,7 +199,7 @@ def test_lower_oleo_force_after_bottoming_slows_the_fuselage_less(q, nominal):
 @pytest.mark.slow
 def test_halving_the_step_leaves_the_record_unchanged(q, record):
     # the fixed step's error (first order at contacts and the shear pins) moves no row by more
-    # than a tenth of its tolerance (a bound's: of the bound) (measured: 8 % at most, the velocity drops)
+    # than a tenth of its tolerance (a bound: of the bound); measured: 8 % at most (velocity drops)
     fine = p.build_record(p.Assumptions(dt=5e-5), q=q)
     for r in record.rows:
         if math.isfinite(r["model"]):
