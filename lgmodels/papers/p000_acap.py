@@ -34,7 +34,7 @@ from lgmodels.paths import data_dir
 from lgmodels.record import Criterion, ReproductionRecord
 from lgmodels.sim.crash import CrashResult, RigidCrash
 
-__all__ = ["SEED", "POINTS", "GROUPS", "FLOOR", "FIG20_TIMES", "NOSE_FORCE_READINGS",
+__all__ = ["SEED", "POINTS", "GROUPS", "FLOOR", "AFT", "FIG20_TIMES", "NOSE_FORCE_READINGS",
            "MASS_PROPERTIES",
            "CALIBRATION_BRACKETS", "CRITERIA", "ROWS", "SECTIONS", "Row", "Runs", "Assumptions",
            "quoted", "mass_properties", "body_point", "attitude", "crush_force", "nose_force",
@@ -64,6 +64,10 @@ GROUPS = {
 #: the floor locations of Fig. 20 ("all of the floor locations ... are within 30 %")
 FLOOR = ("pilot seat floor", "copilot seat floor", "left troop seat floor",
          "right troop seat floor", "BS182")
+
+#: the locations aft of the c.g. (Figs. 16-19): the engines and the roof correlate "up to nearly
+#: 0.070 s" (Figs. 17-19), the tail fails at 0.075 s
+AFT = ("top of right gear", "right engine", "left engine", "roof BS255")
 
 #: the two instants of Fig. 20 [s]
 FIG20_TIMES = (0.065, 0.095)
@@ -589,6 +593,9 @@ def _arithmetic(q: QuotedValues) -> dict:
         "elements_three_types": elements,
         "elements_with_impact_surface": elements + s("statements/n_impact"),
         "dv_troop_si": s("text_values/dv_troop"), "dv_upper_si": s("text_values/dv_upper"),
+        # the share of the vertical kinetic energy gone when the troop seats have slowed by the
+        # text's 100 in/s from the 462 in/s impact: 1 - ((v0 - dv)/v0)^2
+        "text_energy_share": 1.0 - (1.0 - s("text_values/dv_troop") / -s("text_values/vz_in")) ** 2,
         "cos_pitch": math.cos(s("text_values/pitch")),
         "cos_error_impact_pitch": 1.0 - math.cos(s("text_values/pitch")),
         "diff_right": diffs["right"], "diff_nose": diffs["nose"], "diff_fuse": diffs["fuse"],
@@ -805,6 +812,11 @@ ROWS = (
         null="design_share_sizing", null_note="the sizing's energy balance (the calibration "
         "point itself)",
         note="the crush force was sized from this statement; the simulated drop checks it"),
+    Row("text_energy_share", "text_values/design_fraction", "derived", "design_share",
+        "share of the vertical kinetic energy gone by fuselage contact, from 100 of 462 in/s",
+        "1", note="the test's velocity drop removed about half the design goal's share: no "
+        "contradiction by itself (the goal is for the gears' full stroke at 10 deg pitch and "
+        "roll), but a gear sized to the goal cannot give the test's drop (the dv rows)"),
     # Figs. 9-15, text
     Row("dv_crew", "text_values/dv_crew", "predicted", "dv",
         "vertical velocity change at the crew seats ('nearly constant')", "m/s",
@@ -870,7 +882,7 @@ SECTIONS = {
     "Landing gear": ("gear_angle", "nose_force_n"),
     "Table 1": ("t_right", "t_right_pred", "t_nose", "t_nose_pred", "t_fuse", "t_fuse_pred",
                 "main_force_removed", "diff_right", "diff_nose", "diff_fuse", "max_timing_error"),
-    "Design goal": ("design_share_sizing", "design_share"),
+    "Design goal": ("design_share_sizing", "design_share", "text_energy_share"),
     "Figs. 9-19": ("dv_crew", "dv_troop", "dv_upper", "dv_troop_si", "dv_upper_si",
                    "engine_correlation_end", "cos_pitch", "cos_error_impact_pitch",
                    "direction_change", "cos_error_model"),
@@ -969,7 +981,10 @@ def plot_fig8(result: CrashResult, locations=("pilot seat floor", "right engine"
 
 
 def plot_velocities(result: CrashResult, q: QuotedValues | None = None):
-    """Figs. 9-19 analogues: vertical velocity [in/s] at each location, the text's changes marked.
+    """Figs. 9-19 analogues: vertical velocity [in/s] at each location, the text's numbers marked.
+
+    The stated velocity changes (Figs. 9-15), and aft of the c.g. the tail failure
+    (0.075 s) and the end of the excellent correlation (0.070 s, Figs. 17-19).
 
     Parameters
     ----------
@@ -991,6 +1006,13 @@ def plot_velocities(result: CrashResult, q: QuotedValues | None = None):
                              label=f"v0 + {stated[name] / u.inch:.0f} in/s (text)")
             ax.plot([0.0, t_end], [vz[0] / u.inch, (vz[0] + stated[name]) / u.inch], ":",
                     color="crimson", lw=0.8)
+        if name in AFT:
+            mark_paper_value(ax, x=q.si("statements/t_tail_failure"), color="k", ls=":",
+                             label=f"tail fails (text): {q.si('statements/t_tail_failure')} s")
+        if name in AFT[1:]:
+            mark_paper_value(ax, x=q.si("statements/engine_correlation_end"), ls="-.",
+                             label="correlation excellent up to (text): "
+                                   f"{q.si('statements/engine_correlation_end')} s")
         for t in FIG20_TIMES:
             ax.axvline(t, color="0.6", lw=0.8)
         ax.set(title=f"Fig. {fig_no}: {name}", xlabel="time [s]", ylabel="vz [in/s]")

@@ -127,6 +127,8 @@ def test_the_papers_own_arithmetic(record):
     assert record.row("fig20_count_065")["model"] == 11 == record.row("fig20_count_095")["model"]
     assert record.row("test_cg_x_si")["model"] == pytest.approx(198 * u.inch)
     assert record.row("nose_force_n")["status"] == "differs"       # 8000 lbf is 35.6 kN
+    # 100 of 462 in/s: 1 - (362/462)^2 of the vertical kinetic energy
+    assert record.row("text_energy_share")["model"] == pytest.approx(1 - (362 / 462) ** 2)
 
 
 def test_a_calibrated_row_recalibrates_in_each_scenario(q, record):
