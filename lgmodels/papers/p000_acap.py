@@ -844,7 +844,9 @@ ROWS = (
         "1 - cos 6.25 deg ('the induced error is less than 1%')", "1"),
     Row("direction_change", "statements/direction_change", "predicted", "direction",
         "rotation of the body vertical from left-gear to fuselage contact", "rad",
-        null="direction_change_null", null_note="the initial pitch rate times the contact time"),
+        null="direction_change_null", null_note="the initial pitch rate times the contact time",
+        note="reading: the accelerometers turned with the fuselage through about its 6.25 deg "
+             "impact pitch by fuselage impact (the text's cosine argument)"),
     Row("cos_error_model", "statements/cos_error_max", "predicted", "bound",
         "1 - cos of the model's rotation ('less than 1%')", "1"),
     # Fig. 20, text
