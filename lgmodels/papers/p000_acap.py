@@ -35,11 +35,10 @@ from lgmodels.record import Criterion, ReproductionRecord
 from lgmodels.sim.crash import CrashResult, RigidCrash
 
 __all__ = ["SEED", "POINTS", "GROUPS", "FLOOR", "AFT", "FIG20_TIMES", "NOSE_FORCE_READINGS",
-           "MASS_PROPERTIES",
-           "CALIBRATION_BRACKETS", "CRITERIA", "ROWS", "SECTIONS", "Row", "Runs", "Assumptions",
-           "quoted", "mass_properties", "body_point", "attitude", "crush_force", "nose_force",
-           "crash",
-           "design_drop", "design_share", "calibrate_geometry", "simulate", "velocity_changes",
+           "MASS_PROPERTIES", "CALIBRATION_BRACKETS", "CRITERIA", "ROWS", "SECTIONS",
+           "TORNADO_ROWS", "Row", "Runs", "Assumptions", "quoted", "mass_properties",
+           "body_point", "attitude", "crush_force", "nose_force", "crash", "design_drop",
+           "design_share", "calibrate_geometry", "simulate", "velocity_changes",
            "squared_velocities", "text_implied_errors", "record_values", "build_record",
            "plot_fig7", "plot_fig8", "plot_velocities", "plot_fig20"]
 
@@ -892,6 +891,12 @@ SECTIONS = {
                 "fig20_max_065", "fig20_within15_095", "fig20_within30_095", "fig20_off_095",
                 "fig20_floor_095"),
 }
+
+
+#: the rows the tornado chart shows: every predicted row with a model value, and the design share
+#: (calibrated, but its simulated value moves); the nose and fuselage times close by construction
+TORNADO_ROWS = ("t_right", "design_share", "dv_crew", "dv_troop", "dv_upper", "direction_change",
+                "cos_error_model", "fig20_floor_095")
 
 
 def build_record(assumptions: Assumptions = Assumptions(), runs: Runs | None = None,

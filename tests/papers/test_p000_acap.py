@@ -98,6 +98,10 @@ def test_build_record_gives_every_row_a_finite_value_or_a_reason(record):
     assert len(missing) == 7 and (missing["note"].str.len() > 20).all()
     assert set(df["kind"]) <= set(KINDS)
     # every section row is a record row, and every record row is in one section
+    kinds = df.set_index("row_id")["kind"]
+    assert all(kinds[r] in ("predicted", "calibrated") for r in p.TORNADO_ROWS)
+    assert set(p.TORNADO_ROWS) >= {r.row_id for r in p.ROWS if r.kind == "predicted"
+                                   and r.value is not None and not r.duplicate_of}
     shown = [r for ids in p.SECTIONS.values() for r in ids]
     assert sorted(shown) == sorted(df["row_id"]) and len(shown) == len(set(shown))
 
