@@ -22,6 +22,7 @@ scalar expression). It is tested equal to the numpy rotation laws
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -125,17 +126,35 @@ class RigidCrash:
         return [_gear_stroke(g, y, rot)[:2] for g in self.gears]
 
     # -- integrate ---------------------------------------------------------------------
-    def run(self) -> "CrashResult":
-        """Integrate until fuselage contact (or ``duration``); returns a :class:`CrashResult`."""
+    def run(self, start: "CrashResult | None" = None, until: float = 0.0) -> "CrashResult":
+        """Integrate until fuselage contact (or ``duration``); returns a :class:`CrashResult`.
+
+        ``start``, ``until``: take the steps up to ``until`` [s] from the run
+        ``start`` instead of integrating them again. For a model that differs from
+        ``start``'s only in gears that carry no load before ``until`` (a calibration
+        that fits a gear length re-uses its own run): the taken steps are the steps
+        this model would integrate, and each one's gear forces are checked equal to
+        ``start``'s (``ValueError`` if not). Keep ``until`` a step before the first
+        new contact: a contact inside the next step is not checked.
+
+        Parameters
+        ----------
+        start : CrashResult, optional  a run of the same body from the same initial state
+        until : float [s] last time whose step is taken from ``start``
+        """
         n_g, h = len(self.gears), self.dt
         steps = int(round(self.duration / self.dt))
         pts = self._surface()
+        taken = self._taken(start, until)
         y = self.initial_state().tolist()
         states = [g.law.initial_state() for g in self.gears]
         out, forces, strokes, z_low = [], [], [], []
         pin_steps = [None] * n_g
         for k in range(steps + 1):
-            y[3:7] = _normalised(y[3:7])
+            if k < taken:
+                y = start.states[k].tolist()        # recorded after normalising, as below
+            else:
+                y[3:7] = _normalised(y[3:7])
             out.append(y)
             rot = _rotation(*y[3:7])
             f_k, s_k = [], []
@@ -148,13 +167,29 @@ class RigidCrash:
                 states[i] = new
                 f_k.append(f)
                 s_k.append(s)
+            if k < taken and f_k != start.gear_force[k].tolist():
+                raise ValueError(f"run(start=...): gear forces differ from the start run at "
+                                 f"t = {k * h:.4g} s [s], before until = {until!r} [s]")
             forces.append(f_k)
             strokes.append(s_k)
             z_low.append(_lowest(y, rot, pts))
             if z_low[-1] <= 0.0 or k == steps:
                 break
-            y = _rk4_step(self, y, states, h)
+            if k + 1 >= taken:
+                y = _rk4_step(self, y, states, h)
         return _record(self, out, forces, strokes, z_low, states, pin_steps)
+
+    def _taken(self, start, until: float) -> int:
+        """Number of leading steps of ``start`` this run takes over (0 without ``start``)."""
+        if start is None:
+            return 0
+        if start.crash.dt != self.dt or len(start.crash.gears) != len(self.gears):
+            raise ValueError("run(start=...): the start run has another step or gear count")
+        y0 = self.initial_state().tolist()
+        y0[3:7] = _normalised(y0[3:7])
+        if not np.array_equal(start.states[0], y0):
+            raise ValueError("run(start=...): the start run has another initial state")
+        return min(int(math.floor(until / self.dt + 1e-9)) + 1, len(start.time))
 
 
 def _normalised(q):
@@ -370,6 +405,39 @@ class CrashResult:
     def vertical_velocity_at(self, name: str, t: float) -> float:
         """Vertical velocity [m/s] of point ``name`` at time ``t`` [s], interpolated."""
         return float(np.interp(t, self.time, self.point_velocity(name)[:, 2]))
+
+    def with_lower_surface(self, lower_surface) -> "CrashResult":
+        """This run as if it had had the fuselage points ``lower_surface``, ended at their contact.
+
+        For a run made without lower-surface points: a point exerts no force, so
+        the run with it is this run up to the point's first contact (the same
+        steps, the same floats). A calibration of the points' height can so reuse
+        its own run instead of running again.
+
+        Parameters
+        ----------
+        lower_surface : (p, 3) array [m] fuselage lower-surface points in body axes
+        """
+        if len(self.crash._surface()):
+            raise ValueError("with_lower_surface: this run already had lower-surface points")
+        crash = dataclasses.replace(self.crash, lower_surface=np.asarray(lower_surface, float))
+        pts = crash._surface()
+        z = self.cg_position[:, 2:3] + self.rotations[:, 2, :] @ pts.T      # (n, p) heights
+        z_low = z.min(axis=1)
+        hit = np.nonzero(z_low <= 0.0)[0]
+        k = int(hit[0]) if hit.size else len(self.time) - 1
+        states = []
+        for i, g in enumerate(crash.gears):        # replay the shear pins up to step k
+            state = g.law.initial_state()
+            for f in self.gear_force[:k + 1, i]:
+                state = g.law.after_step(float(f), state)
+            states.append(state)
+        time = self.time[:k + 1]
+        pins = tuple(t if t is not None and t <= time[-1] else None for t in self.pin_times)
+        return CrashResult(crash, time, self.states[:k + 1], self.gear_force[:k + 1],
+                           self.gear_stroke[:k + 1],
+                           _crossing(time, -z_low[:k + 1]) if hit.size else None,
+                           int(np.argmin(z[k])) if hit.size else None, tuple(states), pins)
 
     def touchdown_times(self) -> dict:
         """First time each gear carries load [s], interpolated to zero stroke (None if never)."""
