@@ -120,13 +120,16 @@ def plot_tornado(robust, row_ids: list, *, top: int = 6):
         ax.set_yticks(range(len(oat)), [f"{a}" for a in oat["assumption"]], fontsize=7)
         paper = row["paper"] * scale
         allowed = (crit.tolerance if crit.absolute else crit.tolerance * abs(row["paper"])) * scale
-        band = {"within": (paper - allowed, paper + allowed),
-                "at most": (ax.get_xlim()[0], paper + allowed),
-                "at least": (paper - allowed, ax.get_xlim()[1]),
-                "beyond": (paper + allowed, ax.get_xlim()[1])}[crit.check]
-        ax.axvspan(*band, color="green", alpha=0.12, label="passes")
+        # the lines first, so that the limits a one-sided band runs to include the paper value
         ax.axvline(paper, color="crimson", ls="--", label="paper")
         ax.axvline(nominal, color="k", lw=0.8, label="model (nominal)")
+        lo, hi = ax.get_xlim()
+        band = {"within": (paper - allowed, paper + allowed),
+                "at most": (lo, paper + allowed),
+                "at least": (paper - allowed, hi),
+                "beyond": (paper + allowed, hi)}[crit.check]
+        ax.axvspan(*band, color="green", alpha=0.12, label="passes")
+        ax.set_xlim(lo, hi)
         ax.set_title(f"{row['quantity'][:60]} [{row['status']}]", fontsize=8)
         ax.set_xlabel(f"[{unit}]  blue: assumption low, orange: high", fontsize=7)
         ax.tick_params(labelsize=7)

@@ -23,6 +23,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
+import os
 from dataclasses import dataclass
 
 import numpy as np
@@ -106,8 +107,11 @@ def evaluate(build, assumptions, *, lhs: int, seed: int, scheduler: str | None =
 
     record = build(assumptions)
     design = scenario_design(assumptions, lhs=lhs, seed=seed)
+    # one batch per worker: the default batch of 25 leaves a worker idle for 26-49 scenarios
+    workers = os.cpu_count() or 1
     sweep = run_sweep(functools.partial(_run_scenario, build, assumptions), design,
-                      scheduler=scheduler, progress=progress)
+                      scheduler=scheduler, progress=progress,
+                      batch_size=max(1, math.ceil(len(design) / workers)))
     robust = RobustRecord(record, sweep.table, type(assumptions).ranges(), assumptions)
     robust.judge()
     return robust
@@ -223,7 +227,8 @@ class RobustRecord:
 
     def _deciding(self, row: dict, oat: pd.DataFrame, status: str) -> str:
         top = oat.iloc[0] if len(oat) else None
-        if top is None or top["span"] == 0.0:
+        # a span at rounding level (a closure solved in every scenario) moves nothing
+        if top is None or top["span"] <= 1e-12 * max(1.0, abs(row["model"])):
             return ""
         text = str(top["assumption"])
         if status != "depends":

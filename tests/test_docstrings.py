@@ -53,8 +53,7 @@ PENDING = {
     # laws.strut documents every parameter and has a complete __all__; it stays here only
     # because lgmodels.laws withholds its ``end_stop_force`` (laws.crush defines another)
     "lgmodels.laws.strut",
-    "lgmodels.papers.p000_acap",
-    "lgmodels.papers.p003_uav", "lgmodels.papers.p004_parsifal",
+    "lgmodels.papers.p000_acap", "lgmodels.papers.p003_uav", "lgmodels.papers.p004_parsifal",
     "lgmodels.sim.crash", "lgmodels.sim.landing",
 }
 
