@@ -45,14 +45,10 @@ from lgmodels import units
 # yet (parameters without [unit], no __all__, incomplete package exports; the hygiene
 # branch's report gives the count per module). They are not checked; a package listed
 # here is not checked for its exports, nor is a listed submodule's part in its package's
-# exports (laws.crush and laws.strut both define an ``end_stop_force``). THE LEAD EMPTIES
+# exports. THE LEAD EMPTIES
 # THIS SET once those branches are merged and fixed.
 PENDING = {
     "lgmodels.components.crash_gear",
-    "lgmodels.laws.crush",
-    # laws.strut documents every parameter and has a complete __all__; it stays here only
-    # because lgmodels.laws withholds its ``end_stop_force`` (laws.crush defines another)
-    "lgmodels.laws.strut",
     "lgmodels.papers.p000_acap", "lgmodels.papers.p003_uav", "lgmodels.papers.p004_parsifal",
     "lgmodels.sim.crash", "lgmodels.sim.landing",
 }

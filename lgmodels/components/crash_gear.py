@@ -20,7 +20,7 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-from lgmodels.laws.crush import (crush_column_force, end_stop_force, linear_oleo_force,
+from lgmodels.laws.crush import (crush_column_force, solid_stop_force, linear_oleo_force,
                                  series_oleo_rate)
 from lgmodels.validation import require_positive
 
@@ -165,7 +165,7 @@ class TwoStageCrashGear:
                 self.bottom_stiffness)
         if oleo <= 0.0 and rate < 0.0:
             return 0.0, 0.0                          # extended: the tyre leaves the ground
-        solid = end_stop_force(crushed, self.crush_stroke, self.bottom_stiffness)
+        solid = solid_stop_force(crushed, self.crush_stroke, self.bottom_stiffness)
         return max(f_all, 0.0) + solid, rate
 
     def after_step(self, force, state):

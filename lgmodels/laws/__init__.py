@@ -4,9 +4,8 @@ Each docstring gives the equation and its source. Laws import numpy only and
 never validate: the components that call them check their parameters once.
 
 The package exports every law of its submodules (``from lgmodels.laws import
-polytropic_pressure``), except ``end_stop_force``: ``crush`` and ``strut`` each
-define a different law of that name (a linear penalty; a spring-damper stop),
-so import it from its module until one is renamed.
+polytropic_pressure``); a name two submodules defined differently would be
+listed in ``AMBIGUOUS`` and left to its modules (none today).
 """
 
 from lgmodels.laws import (beam, crush, energy, gas, hydraulics, lift, regulations, rotation,
@@ -27,7 +26,7 @@ from lgmodels.laws.systems import *  # noqa: F401,F403
 from lgmodels.laws.tyre import *  # noqa: F401,F403
 
 #: names two submodules define differently: not exported here (see the module docstring)
-AMBIGUOUS = ("end_stop_force",)
+AMBIGUOUS: tuple[str, ...] = ()
 for _name in AMBIGUOUS:        # bound by the star imports (the last one wins): unbind it
     globals().pop(_name, None)
 

@@ -14,11 +14,11 @@ from __future__ import annotations
 
 import math
 
-__all__ = ["end_stop_force", "crush_column_force", "linear_oleo_force", "series_oleo_rate",
+__all__ = ["solid_stop_force", "crush_column_force", "linear_oleo_force", "series_oleo_rate",
            "crush_stop_stroke", "crush_force_for_energy"]
 
 
-def end_stop_force(stroke: float, limit: float, stiffness: float) -> float:
+def solid_stop_force(stroke: float, limit: float, stiffness: float) -> float:
     """Penalty force of a solid end stop, ``F = k (s - s_max)`` beyond ``s_max``, else 0 [N].
 
     A smooth-enough penalty (not a rate clamp) so that a fixed-step integrator does
@@ -51,7 +51,7 @@ def crush_column_force(stroke: float, rate: float, force: float, crush_stroke: f
     """
     if stroke <= 0.0:
         return 0.0
-    solid = end_stop_force(stroke, crush_stroke, bottom_stiffness)
+    solid = solid_stop_force(stroke, crush_stroke, bottom_stiffness)
     return (force if rate > 0.0 else 0.0) + solid
 
 
@@ -76,7 +76,7 @@ def linear_oleo_force(stroke: float, rate: float, stiffness: float, damping: flo
     damp = damping * rate
     if damp > relief_force:
         damp = relief_force
-    return stiffness * stroke + damp + end_stop_force(stroke, oleo_stroke, bottom_stiffness)
+    return stiffness * stroke + damp + solid_stop_force(stroke, oleo_stroke, bottom_stiffness)
 
 
 def series_oleo_rate(force: float, stroke: float, stiffness: float, damping: float,
@@ -94,7 +94,7 @@ def series_oleo_rate(force: float, stroke: float, stiffness: float, damping: flo
     oleo_stroke : float [m] bottoming stroke; bottom_stiffness : float [N/m]
     """
     return (force - stiffness * stroke
-            - end_stop_force(stroke, oleo_stroke, bottom_stiffness)) / damping
+            - solid_stop_force(stroke, oleo_stroke, bottom_stiffness)) / damping
 
 
 def crush_stop_stroke(mass: float, speed: float, force: float, gravity: float = 0.0) -> float:

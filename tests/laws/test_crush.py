@@ -4,12 +4,12 @@ import pytest
 
 from lgmodels import units as u
 from lgmodels.laws.crush import (crush_column_force, crush_force_for_energy, crush_stop_stroke,
-                                 end_stop_force, linear_oleo_force, series_oleo_rate)
+                                 solid_stop_force, linear_oleo_force, series_oleo_rate)
 
 
 def test_end_stop_is_zero_inside_and_linear_beyond():
-    assert end_stop_force(0.2, 0.3, 1e6) == 0.0
-    assert end_stop_force(0.31, 0.3, 1e6) == pytest.approx(1e4)
+    assert solid_stop_force(0.2, 0.3, 1e6) == 0.0
+    assert solid_stop_force(0.31, 0.3, 1e6) == pytest.approx(1e4)
 
 
 def test_series_rate_inverts_the_oleo_law():
