@@ -48,13 +48,33 @@ class CrashGearLaw(Protocol):
 
     def force_rate(self, stroke: float, rate: float, oleo: float,
                    state: GearState) -> tuple[float, float]:
-        """Force [N] and oleo stroke rate [m/s] at total ``stroke`` [m] and ``rate`` [m/s]."""
+        """Force [N] and oleo stroke rate [m/s] at total ``stroke`` [m] and ``rate`` [m/s].
+
+        Parameters
+        ----------
+        stroke : float [m] total gear stroke
+        rate : float [m/s] total stroke rate
+        oleo : float [m] the oleo's share of ``stroke``
+        state : GearState  the gear's history (shear pins)
+        """
 
     def after_step(self, force: float, state: GearState) -> GearState:
-        """State after a step that ended with ``force`` [N] in the gear."""
+        """State after a step that ended with ``force`` [N] in the gear.
+
+        Parameters
+        ----------
+        force : float [N] gear force at the end of the step
+        state : GearState  the gear's history before the step
+        """
 
     def crushed_out(self, stroke, oleo):
-        """True where the crushing column is used up at ``stroke``, ``oleo`` [m] (arrays)."""
+        """True where the crushing column is used up at ``stroke``, ``oleo`` [m] (arrays).
+
+        Parameters
+        ----------
+        stroke : float or ndarray [m] total gear stroke
+        oleo : float or ndarray [m] the oleo's share of ``stroke``
+        """
 
 
 @dataclass(frozen=True)
@@ -82,16 +102,36 @@ class ConstantCrush:
         return GearState()
 
     def force_rate(self, stroke, rate, oleo, state):
-        """Force [N] at ``stroke`` [m], ``rate`` [m/s]; no internal stroke (rate 0 [m/s])."""
+        """Force [N] at ``stroke`` [m], ``rate`` [m/s]; no internal stroke (rate 0 [m/s]).
+
+        Parameters
+        ----------
+        stroke : float [m] total gear stroke
+        rate : float [m/s] total stroke rate
+        oleo : float [m] the oleo's share of ``stroke``
+        state : GearState  the gear's history (shear pins)
+        """
         return crush_column_force(stroke, rate, self.force, self.stroke,
                                   self.bottom_stiffness), 0.0
 
     def after_step(self, force, state):
-        """Unchanged: a column has no discrete history."""
+        """Unchanged: a column has no discrete history.
+
+        Parameters
+        ----------
+        force : float [N] gear force at the end of the step
+        state : GearState  the gear's history before the step
+        """
         return state
 
     def crushed_out(self, stroke, oleo):
-        """True where ``stroke`` [m] has used up the crush stroke (``oleo`` [m] unused)."""
+        """True where ``stroke`` [m] has used up the crush stroke (``oleo`` [m] unused).
+
+        Parameters
+        ----------
+        stroke : float or ndarray [m] total gear stroke
+        oleo : float or ndarray [m] the oleo's share of ``stroke``
+        """
         return np.asarray(stroke) >= self.stroke
 
 
@@ -145,7 +185,13 @@ class TwoStageCrashGear:
         return GearState(pins_sheared=False)
 
     def oleo_force(self, oleo: float, rate: float) -> float:
-        """Oleo stage force [N] at oleo stroke ``oleo`` [m] and rate ``rate`` [m/s]."""
+        """Oleo stage force [N] at oleo stroke ``oleo`` [m] and rate ``rate`` [m/s].
+
+        Parameters
+        ----------
+        oleo : float [m] oleo stroke
+        rate : float [m/s] oleo stroke rate
+        """
         return linear_oleo_force(oleo, rate, self.stiffness, self.damping, self.relief_force,
                                  self.oleo_stroke, self.bottom_stiffness)
 
@@ -153,6 +199,13 @@ class TwoStageCrashGear:
         """Force [N] and oleo stroke rate [m/s] at total ``stroke`` [m], ``rate`` [m/s].
 
         ``oleo`` [m] is the oleo's share of ``stroke``; the rest is crushed honeycomb.
+
+        Parameters
+        ----------
+        stroke : float [m] total gear stroke
+        rate : float [m/s] total stroke rate
+        oleo : float [m] the oleo's share of ``stroke``
+        state : GearState  the gear's history (shear pins)
         """
         if stroke <= 0.0 and oleo <= 0.0:
             return 0.0, 0.0
@@ -169,13 +222,25 @@ class TwoStageCrashGear:
         return max(f_all, 0.0) + solid, rate
 
     def after_step(self, force, state):
-        """The pins shear once the gear force reaches ``pin_force`` [N]."""
+        """The pins shear once the gear force reaches ``pin_force`` [N].
+
+        Parameters
+        ----------
+        force : float [N] gear force at the end of the step
+        state : GearState  the gear's history before the step
+        """
         if not state.pins_sheared and force >= self.pin_force:
             return GearState(pins_sheared=True)
         return state
 
     def crushed_out(self, stroke, oleo):
-        """True where the honeycomb (``stroke - oleo`` [m]) is crushed solid."""
+        """True where the honeycomb (``stroke - oleo`` [m]) is crushed solid.
+
+        Parameters
+        ----------
+        stroke : float or ndarray [m] total gear stroke
+        oleo : float or ndarray [m] the oleo's share of ``stroke``
+        """
         return np.asarray(stroke) - np.asarray(oleo) >= self.crush_stroke
 
 

@@ -21,7 +21,7 @@ from lgmodels.components.wheel import SpinUp
 from lgmodels.sim.cantilever import cantilever, cantilever_reference
 from lgmodels.sim.crash import STATE_COLUMNS, CrashResult, RigidCrash
 from lgmodels.sim.drop import DropResult, DropTest, drop_motion, drop_rhs, drop_series
-from lgmodels.sim.landing import LandingResult, LegSeries, PlanarLanding
+from lgmodels.sim.landing import LandingResult, LegSeries, PlanarLanding, landing_rhs
 from lgmodels.sim.skid import SkidGear, SkidResult
 from lgmodels.sim.trailing_arm import LinkageResult, TrailingArmGear
 from lgmodels.sim.result import (EnergyAudit, Event, Peak, SimulationResult, TouchdownReport,
@@ -36,7 +36,7 @@ __all__ = [
     "DropTest", "DropResult", "TouchdownReport", "Lift", "SpinUp", "drop_rhs", "drop_motion",
     "drop_series",
     # planar landing
-    "PlanarLanding", "LandingResult", "LegSeries",
+    "PlanarLanding", "LandingResult", "LegSeries", "landing_rhs",
     # rigid crash
     "RigidCrash", "CrashResult", "STATE_COLUMNS",
     # pymunk linkages

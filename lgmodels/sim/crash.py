@@ -55,8 +55,8 @@ class RigidCrash:
     lower_surface : (n, 3) array [m] fuselage lower-surface points in body axes
     points : dict of str to (x, y, z) [m] body points whose velocities are reported
     attitude : (4,) array [-] unit quaternion body -> ground at t = 0
-    velocity : (3,) tuple [m/s] c.g. velocity, ground axes
-    omega : (3,) tuple [rad/s] angular velocity, body axes
+    velocity : tuple of 3 float [m/s] c.g. velocity, ground axes
+    omega : tuple of 3 float [rad/s] angular velocity, body axes
     height : float [m] c.g. height at t = 0
     duration : float [s] end of the run if no fuselage point touches
     dt : float [s] fixed Runge-Kutta step
@@ -116,11 +116,24 @@ class RigidCrash:
 
     # -- forces ------------------------------------------------------------------------
     def derivatives(self, y, gear_states) -> np.ndarray:
-        """State derivative at ``y`` (see :meth:`initial_state`) with the gears' states."""
+        """State derivative at ``y`` (see :meth:`initial_state`) with the gears' states.
+
+        Parameters
+        ----------
+        y : ndarray  state vector (:meth:`initial_state`): c.g. position [m] and velocity [m/s] in ground axes,
+            quaternion body -> ground [-], body rates [rad/s], then per-gear work [J] and oleo stroke [m]
+        gear_states : GearState, one per gear (a list in the order of ``gears``): its history
+        """
         return np.array(_derivatives(self, list(map(float, y)), gear_states))
 
     def gear_kinematics(self, y) -> list[tuple[float, float]]:
-        """(stroke [m], stroke rate [m/s]) of every gear at state ``y``."""
+        """(stroke [m], stroke rate [m/s]) of every gear at state ``y``.
+
+        Parameters
+        ----------
+        y : ndarray  state vector (:meth:`initial_state`): c.g. position [m] and velocity [m/s] in ground axes,
+            quaternion body -> ground [-], body rates [rad/s], then per-gear work [J] and oleo stroke [m]
+        """
         y = list(map(float, y))
         rot = _rotation(*y[3:7])
         return [_gear_stroke(g, y, rot)[:2] for g in self.gears]
@@ -129,7 +142,7 @@ class RigidCrash:
     def run(self, start: "CrashResult | None" = None, until: float = 0.0) -> "CrashResult":
         """Integrate until fuselage contact (or ``duration``); returns a :class:`CrashResult`.
 
-        ``start``, ``until``: take the steps up to ``until`` [s] from the run
+        ``start`` and ``until``: take the steps up to ``until`` [s] from the run
         ``start`` instead of integrating them again. For a model that differs from
         ``start``'s only in gears that carry no load before ``until`` (a calibration
         that fits a gear length re-uses its own run): the taken steps are the steps
@@ -325,7 +338,7 @@ class CrashResult:
     states : (n, 13 + 2 g) array  body states (:data:`STATE_COLUMNS`), gear work [J], oleo [m]
     gear_force : (n, g) array [N]; gear_stroke : (n, g) array [m]
     fuselage_contact : float or None [s] first fuselage contact, interpolated between steps
-    contact_point : int or None  index of the lower-surface point that touched
+    contact_point : int or None [-] index of the lower-surface point that touched
     gear_states : tuple of GearState  each gear's state at the end
     pin_times : tuple of float or None [s] step at which each gear's pins sheared
     """
@@ -378,15 +391,20 @@ class CrashResult:
         return self.states[:, 10:13]
 
     def gear_work(self, name: str) -> np.ndarray:
-        """Work [J] done on gear ``name`` so far (what it absorbed), shape (n,)."""
+        """Work [J] done on gear ``name`` so far (what it absorbed), shape (n,); name : str"""
         return self.states[:, _N_BODY + self._gear_index(name)]
 
     def oleo_stroke(self, name: str) -> np.ndarray:
-        """Oleo (internal) stroke [m] of gear ``name``, shape (n,)."""
+        """Oleo (internal) stroke [m] of gear ``name``, shape (n,); name : str"""
         return self.states[:, _N_BODY + len(self.crash.gears) + self._gear_index(name)]
 
     def point_velocity(self, name: str) -> np.ndarray:
-        """Ground-axis velocity [m/s] of the named body point over time, shape (n, 3)."""
+        """Ground-axis velocity [m/s] of the named body point over time, shape (n, 3).
+
+        Parameters
+        ----------
+        name : str  a key of the model's ``points``
+        """
         r = np.asarray(self.crash.points[name], float)
         w = self.body_rates
         w_cross_r = np.stack([w[:, 1] * r[2] - w[:, 2] * r[1], w[:, 2] * r[0] - w[:, 0] * r[2],
@@ -399,11 +417,22 @@ class CrashResult:
         return quat_to_matrix(self.quaternion.T).transpose(2, 0, 1)
 
     def point_acceleration(self, name: str) -> np.ndarray:
-        """Ground-axis acceleration [m/s^2] of a named point (differentiated velocity)."""
+        """Ground-axis acceleration [m/s^2] of a named point (differentiated velocity).
+
+        Parameters
+        ----------
+        name : str  a key of the model's ``points``
+        """
         return np.gradient(self.point_velocity(name), self.time, axis=0)
 
     def vertical_velocity_at(self, name: str, t: float) -> float:
-        """Vertical velocity [m/s] of point ``name`` at time ``t`` [s], interpolated."""
+        """Vertical velocity [m/s] of point ``name`` at time ``t`` [s], interpolated.
+
+        Parameters
+        ----------
+        name : str  a key of the model's ``points``
+        t : float [s] time
+        """
         return float(np.interp(t, self.time, self.point_velocity(name)[:, 2]))
 
     def with_lower_surface(self, lower_surface) -> "CrashResult":

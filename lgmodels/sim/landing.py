@@ -27,7 +27,7 @@ from lgmodels.laws.lift import angle_of_attack, linear_lift
 from lgmodels.sim.result import EnergyAudit, Event, Peak, first_crossing, refined_peak
 from lgmodels.validation import require_in_range, require_positive
 
-__all__ = ["PlanarLanding", "LandingResult", "LegSeries"]
+__all__ = ["PlanarLanding", "LandingResult", "LegSeries", "landing_rhs"]
 
 #: state rows before the per-leg strokes and wheel speeds: x, z, θ, vx, vz, q
 _BODY = 6
@@ -41,10 +41,16 @@ def landing_rhs(t, y, p, legs, dy):
 
     Parameters
     ----------
-    t : float [s]; y : sequence of floats [SI]; p : ``(mass [kg], gravity [m/s^2], lift [N],
-    pitch inertia [kg m^2], lift law [-] (0: constant, 1: linear in the angle of attack),
-    touchdown angle of attack [rad], zero-lift angle of attack [rad])``;
-    legs : one ``GearLeg.kernel_params()`` per leg; dy : written
+    t : float [s] time (the landing is autonomous: unused)
+    y : sequence of float  the state: x, z [m], pitch θ [rad], vx, vz [m/s], pitch rate q [rad/s],
+        then per leg the strokes [m], then per leg the wheel speeds [rad/s], then damper and tyre-slip
+        energy and lift work [J]
+    p : ``(mass [kg], gravity [m/s^2], lift [N],
+        pitch inertia [kg m^2], lift law [-] (0: constant, 1: linear in the angle of attack),
+        touchdown angle of attack [rad], zero-lift angle of attack [rad])``
+    legs : sequence of float tuples [``GearLeg.kernel_params``], one ``GearLeg.kernel_params()``
+        per leg (SI floats, as that method lists them)
+    dy : list or ndarray [``y``/s] written in place: the time derivative of each row of ``y``
     """
     m, g, lift, inertia = p[0], p[1], p[2], p[3]
     n = len(legs)
@@ -195,7 +201,10 @@ class PlanarLanding:
 
         Parameters
         ----------
-        y0 : sequence of floats [SI]; t : array [s]
+        y0 : sequence of float  the state at ``t[0]``: x, z [m], pitch θ [rad], vx, vz [m/s], pitch rate q [rad/s],
+            then per leg the strokes [m], then per leg the wheel speeds [rad/s], then damper and tyre-slip
+            energy and lift work [J]
+        t : array [s] output times
         """
         n = len(self.legs)
         # absolute tolerances at rtol 1e-6: 1 µm, 1 µm/s, 1 µrad, 1 mrad/s, 1 mJ
@@ -224,8 +233,8 @@ class LegSeries:
     time : array [s]; stroke : array [m]; axial_force, cross_force, tyre_force, drag : array [N]
     exposed_length : array [m]   attachment to axle
     tyre_deflection : array [m]  (negative in the air)
-    window : callable or None    ``(lo, hi) -> LegSeries`` of this leg re-integrated between
-                                 samples ``lo`` and ``hi`` (peaks from the solution)
+    window : callable or None, ``(lo [-], hi [-]) -> LegSeries`` of this leg re-integrated
+        between sample indices ``lo`` and ``hi`` (peaks from the solution)
     """
 
     time: np.ndarray
@@ -240,7 +249,14 @@ class LegSeries:
                                                              compare=False)
 
     def peak(self, name: str, series, unit: str) -> Peak:
-        """Peak of ``series(leg_series)`` [unit], resolved between samples when a window is set."""
+        """Peak of ``series(leg_series)`` [unit], resolved between samples when a window is set.
+
+        Parameters
+        ----------
+        name : str  the peak's name
+        series : callable, ``LegSeries -> array`` [``unit``] the series whose peak is taken
+        unit : str  the series' unit (a pint spelling)
+        """
         if self.window is None:
             return refined_peak(name, self.time, series(self), unit,
                                 lambda lo, hi: (self.time[lo:hi + 1], series(self)[lo:hi + 1]))
@@ -293,6 +309,9 @@ class LandingResult:
     ----------
     landing : PlanarLanding; time : array [s]; x, z : array [m]; pitch : array [rad];
     vz : array [m/s]; legs : dict of str to LegSeries; audit : EnergyAudit
+    states : ndarray  state history, one column per time, rows: x, z [m], pitch θ [rad], vx, vz [m/s], pitch rate q [rad/s],
+        then per leg the strokes [m], then per leg the wheel speeds [rad/s], then damper and tyre-slip
+        energy and lift work [J]
     """
 
     landing: PlanarLanding
@@ -311,7 +330,16 @@ class LandingResult:
     def from_states(cls, landing: PlanarLanding, t, y, fine: bool = True) -> "LandingResult":
         """The result of the state history ``y`` (rows as the state) at times ``t`` [s].
 
-        ``fine``: give the legs' series a window that re-integrates between samples.
+        With ``fine``, give the legs' series a window that re-integrates between samples.
+
+        Parameters
+        ----------
+        landing : PlanarLanding  the model that ran
+        t : array [s] sample times
+        y : ndarray  state history, one column per time, rows: x, z [m], pitch θ [rad], vx, vz [m/s], pitch rate q [rad/s],
+            then per leg the strokes [m], then per leg the wheel speeds [rad/s], then damper and tyre-slip
+            energy and lift work [J]
+        fine : bool  give the legs a re-integrating window
         """
         n = len(landing.legs)
         res_box: list = []
@@ -351,7 +379,12 @@ class LandingResult:
 
     # -- peaks and events -------------------------------------------------------------
     def touchdown_time(self, name: str) -> float | None:
-        """First time the tyre of leg ``name`` touches the ground [s], or None if it never does."""
+        """First time the tyre of leg ``name`` touches the ground [s], or None if it never does.
+
+        Parameters
+        ----------
+        name : str  a leg name of the landing's ``legs``
+        """
         return self.legs[name].touchdown_time
 
     @cached_property
