@@ -93,6 +93,34 @@ class Assumptions(AssumptionSet):
 
     ``CALIBRATED`` fields are fitted to Table 1 inside :func:`simulate` in every
     scenario (they have no range: their value follows from the others).
+
+    The lengths are in inches, not SI (the paper's station system; each is
+    converted with :data:`lgmodels.units.inch` where it is used): their entries
+    name that constant as their unit.
+
+    Parameters
+    ----------
+    main_bs, main_bl, main_wl : float [``units.inch``] main gear attachment station, butt line,
+        water line (inches)
+    main_length : float [``units.inch``] main gear attachment to tyre contact along its axis
+        (inches)
+    nose_bs, nose_wl : float [``units.inch``] nose gear attachment station and water line (inches)
+    nose_length : float [``units.inch``] nose gear attachment to tyre contact (inches; calibrated)
+    nose_crush_stroke : float [``units.inch``] nose gear honeycomb crush stroke (inches)
+    keel_wl : float or None [``units.inch``] keel water line (inches; calibrated; None: no fuselage
+        points)
+    keel_stations : tuple of float [``units.inch``] body stations of the lower-surface points
+        (inches)
+    keel_half_width : float [``units.inch``] butt line of the outer lower-surface points (inches)
+    gyration_roll, gyration_pitch, gyration_yaw : float [m] radii of gyration
+    oleo_stiffness : float [N/m] oleo stage spring rate
+    oleo_damping : float [N s/m] oleo stage damping coefficient
+    oleo_stroke : float [``units.inch``] oleo stage stroke (inches)
+    pin_to_crush : float [-] shear-pin force over the honeycomb crush force
+    relief_ratio : float [-] crush force over the oleo relief-valve force (0: no valve)
+    nose_force_reading : int [-] index into :data:`NOSE_FORCE_READINGS`
+    mass_properties : int [-] index into :data:`MASS_PROPERTIES`
+    dt : float [s] fixed Runge-Kutta step
     """
 
     main_bs: float = 215.0
@@ -268,7 +296,9 @@ def body_point(q: QuotedValues, bs: float, bl: float, wl: float,
     Parameters
     ----------
     q : QuotedValues  paper 000's values (the c.g. station and water line)
-    bs : float [in] body station; bl : float [in] butt line (right +); wl : float [in] water line
+    bs : float [``units.inch``] body station (inches, not SI)
+    bl : float [``units.inch``] butt line, right positive (inches, not SI)
+    wl : float [``units.inch``] water line (inches, not SI)
     a : Assumptions, optional  whose ``mass_properties`` give the c.g. (default: the FE model's)
     """
     _, cg_x, cg_z = mass_properties(q, a if a is not None else Assumptions())
@@ -559,7 +589,7 @@ def text_implied_errors(result: CrashResult, q: QuotedValues | None = None,
     Only for the seven locations whose velocity change the text states, with
     ``V_test = v0 + stated change`` (our ``v0``): a reading of "approximately"
     and "nearly", not the test's curves, which the paper gives only as figures.
-    ``null``: the error of a model whose velocities do not change (``V_pred = v0``).
+    With ``null``, the error of a model whose velocities do not change (``V_pred = v0``).
 
     Parameters
     ----------
@@ -962,7 +992,7 @@ def plot_fig8(result: CrashResult, locations=("pilot seat floor", "right engine"
 
     Parameters
     ----------
-    result : CrashResult; locations : tuple of str  names in :data:`POINTS`
+    result : CrashResult; locations : list[str] or tuple of str  names in :data:`POINTS`
     q : QuotedValues (loaded when None)
     """
     import matplotlib.pyplot as plt

@@ -120,8 +120,9 @@ class RigidCrash:
 
         Parameters
         ----------
-        y : ndarray  state vector (:meth:`initial_state`): c.g. position [m] and velocity [m/s] in ground axes,
-            quaternion body -> ground [-], body rates [rad/s], then per-gear work [J] and oleo stroke [m]
+        y : ndarray  state vector (:meth:`initial_state`): c.g. position [m] (ground axes),
+            quaternion body -> ground [-], c.g. velocity [m/s] (ground axes), body rates
+            [rad/s], then per-gear work [J] and oleo stroke [m]
         gear_states : GearState, one per gear (a list in the order of ``gears``): its history
         """
         return np.array(_derivatives(self, list(map(float, y)), gear_states))
@@ -131,8 +132,9 @@ class RigidCrash:
 
         Parameters
         ----------
-        y : ndarray  state vector (:meth:`initial_state`): c.g. position [m] and velocity [m/s] in ground axes,
-            quaternion body -> ground [-], body rates [rad/s], then per-gear work [J] and oleo stroke [m]
+        y : ndarray  state vector (:meth:`initial_state`): c.g. position [m] (ground axes),
+            quaternion body -> ground [-], c.g. velocity [m/s] (ground axes), body rates
+            [rad/s], then per-gear work [J] and oleo stroke [m]
         """
         y = list(map(float, y))
         rot = _rotation(*y[3:7])

@@ -43,8 +43,8 @@ def landing_rhs(t, y, p, legs, dy):
     ----------
     t : float [s] time (the landing is autonomous: unused)
     y : sequence of float  the state: x, z [m], pitch θ [rad], vx, vz [m/s], pitch rate q [rad/s],
-        then per leg the strokes [m], then per leg the wheel speeds [rad/s], then damper and tyre-slip
-        energy and lift work [J]
+        then per leg the strokes [m], then per leg the wheel speeds [rad/s],
+        then damper and tyre-slip energy and lift work [J]
     p : ``(mass [kg], gravity [m/s^2], lift [N],
         pitch inertia [kg m^2], lift law [-] (0: constant, 1: linear in the angle of attack),
         touchdown angle of attack [rad], zero-lift angle of attack [rad])``
@@ -201,8 +201,9 @@ class PlanarLanding:
 
         Parameters
         ----------
-        y0 : sequence of float  the state at ``t[0]``: x, z [m], pitch θ [rad], vx, vz [m/s], pitch rate q [rad/s],
-            then per leg the strokes [m], then per leg the wheel speeds [rad/s], then damper and tyre-slip
+        y0 : sequence of float  the state at ``t[0]`` [m], [m/s], [rad], [J]; rows:
+            x, z [m], pitch θ [rad], vx, vz [m/s], pitch rate q [rad/s], then per leg the
+            strokes [m], then per leg the wheel speeds [rad/s], then damper and tyre-slip
             energy and lift work [J]
         t : array [s] output times
         """
@@ -309,8 +310,9 @@ class LandingResult:
     ----------
     landing : PlanarLanding; time : array [s]; x, z : array [m]; pitch : array [rad];
     vz : array [m/s]; legs : dict of str to LegSeries; audit : EnergyAudit
-    states : ndarray  state history, one column per time, rows: x, z [m], pitch θ [rad], vx, vz [m/s], pitch rate q [rad/s],
-        then per leg the strokes [m], then per leg the wheel speeds [rad/s], then damper and tyre-slip
+    states : ndarray  state history [m], [m/s], [rad], [J]; one column per time, rows:
+        x, z [m], pitch θ [rad], vx, vz [m/s], pitch rate q [rad/s], then per leg the
+        strokes [m], then per leg the wheel speeds [rad/s], then damper and tyre-slip
         energy and lift work [J]
     """
 
@@ -336,8 +338,9 @@ class LandingResult:
         ----------
         landing : PlanarLanding  the model that ran
         t : array [s] sample times
-        y : ndarray  state history, one column per time, rows: x, z [m], pitch θ [rad], vx, vz [m/s], pitch rate q [rad/s],
-            then per leg the strokes [m], then per leg the wheel speeds [rad/s], then damper and tyre-slip
+        y : ndarray  state history [m], [m/s], [rad], [J]; one column per time, rows:
+            x, z [m], pitch θ [rad], vx, vz [m/s], pitch rate q [rad/s], then per leg the
+            strokes [m], then per leg the wheel speeds [rad/s], then damper and tyre-slip
             energy and lift work [J]
         fine : bool  give the legs a re-integrating window
         """
