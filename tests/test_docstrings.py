@@ -48,7 +48,7 @@ from lgmodels import units
 # exports. THE LEAD EMPTIES
 # THIS SET once those branches are merged and fixed.
 PENDING = {
-    "lgmodels.papers.p003_uav", "lgmodels.papers.p004_parsifal",
+    "lgmodels.papers.p004_parsifal",
 }
 
 #: packages that re-export everything their public submodules export

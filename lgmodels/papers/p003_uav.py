@@ -40,6 +40,14 @@ from lgmodels.rsm import ResponseSurface, _matrix, _scale
 from lgmodels.sim.landing import LegSeries, PlanarLanding
 from lgmodels.validation import require_positive
 
+__all__ = ["SEED", "VARIABLES", "VARIABLE_UNITS", "ROW_PREFIX", "EQ18_READINGS", "EQ18_SLUGS",
+           "CALIBRATION_KEY", "CRITERIA", "Assumptions", "PaperValues", "paper", "eq19_bounds",
+           "table4_design", "printed_optimum", "table3", "fit_additive", "estimable",
+           "null_space_spread", "BoxMinimum", "quadratic_box_minimum", "surface_minimum", "eq18",
+           "eq18_minimum", "refits", "table3_at", "landing", "landing_summary",
+           "landing_variants", "tube_section", "NoseLoads", "nose_loads", "nose_over_time",
+           "calibrate_diameter", "nose_response", "model_table3", "build_record"]
+
 SEED = "003"
 VARIABLES = ("stiffness", "damping", "angle")
 #: SI unit of each design variable
@@ -53,7 +61,32 @@ _T3_SOURCE = ("the paper's own design space, bounds (19): a Table 3 row's fixed 
 
 @dataclass(frozen=True)
 class Assumptions(AssumptionSet):
-    """Inputs paper 003 does not give, with reasons (``REASONS``) and ranges (``RANGES``)."""
+    """Inputs paper 003 does not give, with reasons (``REASONS``) and ranges (``RANGES``).
+
+    Parameters
+    ----------
+    t3_damping_row_stiffness : float [N/m] stiffness held in Table 3's damping row
+    t3_damping_row_angle : float [rad] strut angle held in the damping row
+    t3_stiffness_row_damping : float [N s/m] damping held in the stiffness row
+    t3_stiffness_row_angle : float [rad] strut angle held in the stiffness row
+    t3_angle_row_stiffness : float [N/m]; t3_angle_row_damping : float [N s/m] held in the angle row
+    t3_last_damping : float [N s/m] the damping row's last value (as printed or continued)
+    conclusion_gap_reading : int [-] reading of the conclusion's 'within 0.5 %' (0 or 1)
+    wheelbase : float [m] main-to-nose gear distance
+    gear_ratio_inverted : int [-] 1: sec. 3.1's 2:1 ratio inverted, 0: as printed
+    attach_height : float [m] strut attachments' height above the c.g. (negative: below)
+    strut_length : float [m] attachment to axle at full extension
+    main_stiffness : float [N/m]; main_damping : float [N s/m] both main legs together
+    stroke_max : float [m] stroke of every leg
+    nose_tyre_radius, main_tyre_radius : float [m] tyre radii
+    nose_tyre_stiffness, main_tyre_stiffness : float [N/m] tyre vertical stiffness (each tyre)
+    tyre_mu_peak : float [-] peak tyre-runway friction coefficient
+    pitch_radius_of_gyration : float [m] pitch inertia over mass, square-rooted
+    tube_wall_ratio : float [-] nose strut tube wall over outer diameter
+    use_quoted_lift : bool  lift = sec. 3.3's 2350 N (True) or the weight (False)
+    lift_zero_aoa : float [rad] zero-lift angle of attack
+    duration : float [s] simulated time after main-gear touchdown
+    """
 
     # -- Part 1: readings of Table 3 -----------------------------------------------------------
     t3_damping_row_stiffness: float = 40e3
@@ -181,7 +214,13 @@ class Assumptions(AssumptionSet):
 
 @dataclass(frozen=True)
 class PaperValues:
-    """The quoted values of ``data/003/`` looked up once: ``si[ref]`` and ``item[ref]``."""
+    """The quoted values of ``data/003/`` looked up once: ``si[ref]`` and ``item[ref]``.
+
+    Parameters
+    ----------
+    si : dict, ``{ref: value}`` every quoted value in SI (its row's unit)
+    item : dict, ``{ref: item}`` where the paper gives each value (``Table 3, row 2``)
+    """
 
     si: dict
     item: dict
@@ -208,6 +247,10 @@ def eq19_bounds(q=None) -> dict:
 
     The bounds are printed without units; they are read in Table 4's units (N/m, N s/m) and
     degrees, the only reading that matches Table 3's ranges. ``q`` is accepted for old callers.
+
+    Parameters
+    ----------
+    q : QuotedValues or None, optional  ignored (old callers passed the quoted values)
     """
     p = paper()
     scale = {"stiffness": 1.0, "damping": 1.0, "angle": u.deg}
@@ -216,7 +259,13 @@ def eq19_bounds(q=None) -> dict:
 
 
 def table4_design(which: str, p: PaperValues | None = None) -> tuple[float, float, float]:
-    """Table 4's ``pre`` or ``post`` design: stiffness [N/m], damping [N s/m], angle [rad]."""
+    """Table 4's ``pre`` or ``post`` design: stiffness [N/m], damping [N s/m], angle [rad].
+
+    Parameters
+    ----------
+    which : str  ``"pre"`` or ``"post"`` (optimisation)
+    p : PaperValues, optional  the quoted values (default: :func:`paper`)
+    """
     if which not in ("pre", "post"):
         raise ValueError(f"which = {which!r}: use 'pre' or 'post'")
     p = p or paper()
@@ -224,7 +273,12 @@ def table4_design(which: str, p: PaperValues | None = None) -> tuple[float, floa
 
 
 def printed_optimum(p: PaperValues | None = None) -> tuple[float, float, float]:
-    """The optimum of sec. 4.2 (25 N/mm, 1.5 N s/mm, 10 deg) in SI."""
+    """The optimum of sec. 4.2 (25 N/mm, 1.5 N s/mm, 10 deg) in SI.
+
+    Parameters
+    ----------
+    p : PaperValues, optional  the quoted values (default: :func:`paper`)
+    """
     p = p or paper()
     return tuple(p[f"text_values/opt_{v}"] for v in VARIABLES)
 
@@ -235,7 +289,13 @@ def table3(assumptions: Assumptions = Assumptions(), q=None) -> pd.DataFrame:
     """Table 3's 30 one-factor-at-a-time points in SI with each row's fixed factors.
 
     The two factors a row does not vary are not printed; they are the ``t3_*``
-    assumptions (nominal: Table 4's pre-optimisation design). ``q`` is ignored (old callers).
+    assumptions (nominal: Table 4's pre-optimisation design).
+    ``q`` is ignored (old callers).
+
+    Parameters
+    ----------
+    assumptions : Assumptions  the ``t3_*`` readings
+    q : QuotedValues or None, optional  ignored (old callers passed the quoted values)
 
     Returns
     -------
@@ -267,7 +327,9 @@ def fit_additive(x, y, bounds: dict) -> ResponseSurface:
 
     Parameters
     ----------
-    x : (n, 3) array [SI]  points; y : (n,) array [any unit]; bounds : {name: (low, high)} [SI]
+    x : ndarray (n, 3) [N/m], [N s/m], [rad]  points: stiffness, damping, strut angle (SI)
+    y : ndarray (n,) [``y``] the response at each point, in its own unit
+    bounds : dict, ``{name: (low, high)}`` of each column of ``x``, in its SI unit
 
     Returns
     -------
@@ -294,7 +356,9 @@ def estimable(surface: ResponseSurface, x_fit, x, tol: float = 1e-8) -> bool:
 
     Parameters
     ----------
-    surface : ResponseSurface  (its terms and bounds); x_fit : (n, k) [SI]; x : (k,) [SI]
+    surface : ResponseSurface  (its terms and bounds)
+    x_fit : ndarray (n, k) [``surface.bounds``] fit points, each column in its variable's SI unit
+    x : ndarray (k,) [``surface.bounds``] the point, in the same units
     tol : float [-]  relative size of the null-space component counted as zero
     """
     design = _matrix(_scale(np.asarray(x_fit, dtype=float), surface.bounds), surface.terms)
@@ -311,6 +375,14 @@ def null_space_spread(surface: ResponseSurface, x_fit, x, coefficient_size: floa
     Returns ``coefficient_size * |P_null phi(x)|`` [unit of y]: zero for an estimable
     prediction; for a non-estimable one, the change a coefficient vector as large as
     the fitted one can make without changing a single residual.
+
+    Parameters
+    ----------
+    surface : ResponseSurface  (its terms and bounds)
+    x_fit : ndarray (n, k) [``surface.bounds``] fit points, each column in its variable's SI unit
+    x : ndarray (k,) [``surface.bounds``] the point, in the same units
+    coefficient_size : float [``surface.coefficients``] norm of a coefficient vector (the unit
+        of the fitted response: the coefficients act on scaled, dimensionless variables)
     """
     design = _matrix(_scale(np.asarray(x_fit, dtype=float), surface.bounds), surface.terms)
     phi = _matrix(_scale(np.atleast_2d(np.asarray(x, dtype=float)), surface.bounds),
@@ -322,7 +394,14 @@ def null_space_spread(surface: ResponseSurface, x_fit, x, coefficient_size: floa
 
 @dataclass(frozen=True)
 class BoxMinimum:
-    """Global minimum of a quadratic over a box: point [SI] and value."""
+    """Global minimum of a quadratic over a box: point [SI] and value.
+
+    Parameters
+    ----------
+    x : tuple, the minimising point, in the unit of each variable (SI here)
+    value : float [``constant``] the minimum, in the objective's unit (as
+        :func:`quadratic_box_minimum`'s ``constant``)
+    """
 
     x: tuple
     value: float
@@ -339,8 +418,11 @@ def quadratic_box_minimum(hessian, gradient, constant: float, low, high) -> BoxM
 
     Parameters
     ----------
-    hessian : (n, n) array; gradient : (n,) array; constant : float  [unit of the objective]
-    low, high : (n,) arrays  [unit of z]
+    hessian : ndarray (n, n) [``constant``] per unit of ``z`` squared
+    gradient : ndarray (n,) [``constant``] per unit of ``z``
+    constant : float [``value``] the objective's constant term, in the objective's unit
+        (:attr:`BoxMinimum.value` is in it)
+    low, high : ndarray (n,) [``x``] the box, in the unit of each variable (:attr:`BoxMinimum.x`)
 
     Returns
     -------
@@ -385,7 +467,12 @@ def _quadratic_form(terms, coefficients, n: int):
 
 
 def surface_minimum(surface: ResponseSurface) -> BoxMinimum:
-    """Global minimum of a second-order :class:`ResponseSurface` over its bounds (point in SI)."""
+    """Global minimum of a second-order :class:`ResponseSurface` over its bounds (point in SI).
+
+    Parameters
+    ----------
+    surface : ResponseSurface  a second-order surface with bounds
+    """
     n = len(surface.bounds)
     h, g, c = _quadratic_form(surface.terms, surface.coefficients, n)
     m = quadratic_box_minimum(h, g, c, -np.ones(n), np.ones(n))
@@ -434,7 +521,7 @@ def eq18(x1, x2, x3, q=None, reading: str = "as printed"):
     Parameters
     ----------
     x1 : stiffness [N/m]; x2 : damping [N s/m]; x3 : strut angle [rad] (floats or arrays)
-    q : ignored (old callers)
+    q : QuotedValues or None, optional  ignored (old callers passed the quoted values)
     reading : str  ``as printed``: x in the units of bounds (19) (N/m, N s/m, deg), the
         constant ``62.85e6`` read as Pa; ``per mm, MPa``: stiffness in N/mm, damping in
         N s/mm, every term in MPa; ``coded [-1, 1], MPa``: each variable scaled to
@@ -453,7 +540,12 @@ def eq18(x1, x2, x3, q=None, reading: str = "as printed"):
 
 
 def eq18_minimum(reading: str) -> BoxMinimum:
-    """Global minimum of eq. (18) under ``reading`` within bounds (19): point [SI], value [Pa]."""
+    """Global minimum of eq. (18) under ``reading`` within bounds (19): point [SI], value [Pa].
+
+    Parameters
+    ----------
+    reading : str  one of :data:`EQ18_READINGS` (see :func:`eq18`)
+    """
     terms, coefs, scale, shift, (zlo, zhi), to_pa = _eq18_reading(reading)
     h, g, c = _quadratic_form(terms, coefs, 3)
     m = quadratic_box_minimum(h, g, c, zlo, zhi)
@@ -462,6 +554,10 @@ def eq18_minimum(reading: str) -> BoxMinimum:
 
 def refits(assumptions: Assumptions = Assumptions()) -> dict:
     """Fits of Table 3 at the assumed row positions: first order, second order, additive second order.
+
+    Parameters
+    ----------
+    assumptions : Assumptions  the ``t3_*`` readings
 
     Returns
     -------
@@ -481,6 +577,11 @@ def table3_at(sweep: str, value: float) -> float:
     """Table 3's stress [Pa] along row ``sweep`` linearly interpolated at ``value`` [SI].
 
     The repeated last damping value is left out (it breaks the ordering).
+
+    Parameters
+    ----------
+    sweep : str  the row: ``"stiffness"``, ``"damping"`` or ``"angle"``
+    value : float [``sweep``] the swept factor in its SI unit ([N/m], [N s/m] or [rad])
     """
     t3 = table3()
     row = t3[(t3["sweep"] == sweep) & (t3["key"] != "d10")].sort_values(sweep)
@@ -534,6 +635,10 @@ def landing_summary(result) -> dict:
     ``cg_rise_m``: highest c.g. above its touchdown height (a landing settles, it does not
     climb); ``min_pitch_rad`` and ``final_pitch_rad``; ``pitch_rate_at_nose_touchdown_rad_s``
     (the nose slap) from the sampled pitch history.
+
+    Parameters
+    ----------
+    result : LandingResult  a landing with a leg named ``"nose"``
     """
     rate = np.gradient(result.pitch, result.time)
     td = result.touchdown_time("nose")
@@ -551,6 +656,11 @@ def landing_variants(assumptions: Assumptions = Assumptions(), which: str = "pre
     ``constant lift, printed 2:1`` is the model before the fix (touchdown lift held constant,
     the aft gear 1.0 m behind the c.g.); ``lift with angle of attack, printed 2:1`` sheds lift
     as the nose drops; ``lift with angle of attack, inverted 2:1`` is the nominal model.
+
+    Parameters
+    ----------
+    assumptions : Assumptions  the landing model's inputs
+    which : str  ``"pre"`` or ``"post"`` (Table 4's design)
 
     Returns
     -------
@@ -626,6 +736,7 @@ def nose_loads(stiffness: float, damping: float, angle: float,
     Parameters
     ----------
     stiffness : [N/m]; damping : [N s/m]; angle : [rad]
+    assumptions : Assumptions  the landing model's inputs
 
     Raises
     ------
@@ -649,6 +760,10 @@ def nose_over_time(result) -> float | None:
     Past that point gravity and the forward speed rotate the airframe further over its
     nose wheel: the tipping criterion of a tricycle (Currey, Aircraft Landing Gear Design,
     ch. 3, turnover), here checked on the simulated motion.
+
+    Parameters
+    ----------
+    result : LandingResult  a landing with a leg named ``"nose"``
     """
     leg = dict(result.landing.legs)["nose"]
     ahead, _, _, _ = leg.axle(result.pitch, result.legs["nose"].stroke)
@@ -661,6 +776,12 @@ def calibrate_diameter(loads: NoseLoads, target_stress: float, wall_ratio: float
 
     The stress falls monotonically with the diameter at a fixed wall ratio, so the
     root is unique (Brent's method between 5 mm and 0.5 m).
+
+    Parameters
+    ----------
+    loads : NoseLoads  the nose strut's loads of one landing
+    target_stress : float [Pa] the peak stress to match
+    wall_ratio : float [-] tube wall over outer diameter
     """
     require_positive("target_stress", target_stress, "Pa")
     return brentq(lambda d: loads.peak_stress(d, wall_ratio) - target_stress, 0.005, 0.5,
@@ -675,6 +796,7 @@ def nose_response(stiffness: float, damping: float, angle: float,
     ----------
     stiffness : [N/m]; damping : [N s/m]; angle : [rad]; diameter : [m] tube (calibrated value
     from :func:`calibrate_diameter` for the record's stresses)
+    assumptions : Assumptions  the landing model's inputs
 
     Returns
     -------
@@ -694,6 +816,10 @@ def model_table3(assumptions: Assumptions = Assumptions()) -> dict:
     The tube diameter is calibrated so that our stress at the stiffness row's 40 N/mm point
     equals Table 3's there (the row's fixed factors are the assumptions, so the calibration
     is redone in every scenario).
+
+    Parameters
+    ----------
+    assumptions : Assumptions  the ``t3_*`` readings and the landing model's inputs
 
     Returns
     -------
