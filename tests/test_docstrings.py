@@ -47,9 +47,7 @@ from lgmodels import units
 # here is not checked for its exports, nor is a listed submodule's part in its package's
 # exports. THE LEAD EMPTIES
 # THIS SET once those branches are merged and fixed.
-PENDING = {
-    "lgmodels.papers.p004_parsifal",
-}
+PENDING: set[str] = set()
 
 #: packages that re-export everything their public submodules export
 AGGREGATES = ("lgmodels.sim", "lgmodels.components", "lgmodels.laws")

@@ -35,6 +35,16 @@ from lgmodels.record import Criterion, ReproductionRecord
 from lgmodels.sim.drop import DropResult, DropTest
 from lgmodels.validation import require_in_range, require_positive
 
+__all__ = ["SEED", "G", "ORIFICE_BOUNDS", "ORIFICE_POINTS", "ORIFICE_START", "ORIFICE_XTOL",
+           "TRAVEL_TOL", "FIRST_COMPRESSION", "SETTLED_DROP", "CRITERIA", "Assumptions", "Gear",
+           "equivalent_mass_drop", "with_main_orifice", "calibrate_main_orifice",
+           "tyres_per_gear", "static_load", "main_tyre_static_mass", "nose_tyre_static_mass",
+           "unsprung_mass", "table6_total", "actuator", "brake", "heat_pack_curve",
+           "implied_v_ref", "energy_method_reaction_factor", "ideal_reaction_factor",
+           "tyre_deflection", "drop_height_and_mass", "final_stroke", "final_ground_load",
+           "settled", "end_state", "gas_stroke", "peak_load_bound", "reaction_factor_bound",
+           "Study", "run_study", "build_record", "record"]
+
 SEED = "004"
 G = u.g0
 #: main-orifice areas the calibration scans [m^2] and the scan's points (numerical settings,
@@ -78,7 +88,8 @@ class Assumptions(AssumptionSet):
     wheel_gyration : [m]         radius of gyration of tyre+rim+rotors
     rotor_share : [-]            share of the brake heat pack that rotates with the wheel
     tyre_mu_peak, tyre_friction_shape, tyre_slip_stiffness : [-]  Magic-Formula D, C, B
-    lift_dump_ratio [-], lift_dump_delay [s], lift_dump_time [s]: lift dumping
+    lift_dump_ratio : [-]; lift_dump_delay : [s]; lift_dump_time : [s]  lift dumping: lift left
+        by the spoilers, their delay after touchdown and their ramp time
     ground_deceleration : [m/s^2]  deceleration of the landing run (the lift falls as V^2)
     final_time : [s]             time after touchdown at which the 'final equilibrium' is read
     strut_efficiency, tyre_efficiency : [-]  energy-method efficiencies
@@ -260,7 +271,16 @@ CRITERIA = {
 
 @dataclass(frozen=True)
 class Gear:
-    """One main gear of paper 004 built from its quoted values and the assumptions."""
+    """One main gear of paper 004 built from its quoted values and the assumptions.
+
+    Parameters
+    ----------
+    quoted : QuotedValues  paper 004's quoted values
+    assumptions : Assumptions  the study's assumptions
+    gas : TwoStageGasSpring  the gas spring sized from Table 3
+    tyre : Tyre  one main tyre (Table 2)
+    mass_unsprung : float [kg] mass below the strut (Table 6)
+    """
 
     quoted: QuotedValues
     assumptions: Assumptions
@@ -271,7 +291,13 @@ class Gear:
     @classmethod
     def build(cls, assumptions: Assumptions = Assumptions(),
               quoted: QuotedValues | None = None) -> "Gear":
-        """Size the gas spring from Table 3, the tyres from Table 2, the unsprung mass from Table 6."""
+        """Size the gas spring from Table 3, the tyres from Table 2, the unsprung mass from Table 6.
+
+        Parameters
+        ----------
+        assumptions : Assumptions  the study's assumptions
+        quoted : QuotedValues, optional  paper 004's quoted values (loaded when None)
+        """
         q = quoted or QuotedValues.load(SEED)
         a = assumptions
         stroke_max = q.si("table3_shock_absorber/stroke_max")
@@ -302,7 +328,12 @@ class Gear:
         return dataclasses.replace(self.gas, n=self.assumptions.n_static)
 
     def strut(self, orifice_area: float) -> OleoStrut:
-        """The strut with a main orifice of ``orifice_area`` [m^2]."""
+        """The strut with a main orifice of ``orifice_area`` [m^2].
+
+        Parameters
+        ----------
+        orifice_area : float [m^2] main orifice area
+        """
         a = self.assumptions
         area_e = a.recoil_area_ratio * self.gas.area
         return OleoStrut(
@@ -313,7 +344,12 @@ class Gear:
             oil_density=a.oil_density, stroke_max=self.stroke_max)
 
     def aircraft_mass(self, weight: str) -> float:
-        """Aircraft mass carried by one main gear at ``"mtow"`` or ``"mlw"`` [kg]."""
+        """Aircraft mass carried by one main gear at ``"mtow"`` or ``"mlw"`` [kg].
+
+        Parameters
+        ----------
+        weight : str  ``"mtow"`` or ``"mlw"``
+        """
         return static_load(self.quoted, self.assumptions, weight) / G
 
     def spin_up(self) -> SpinUp:
@@ -334,7 +370,7 @@ class Gear:
 
         Parameters
         ----------
-        orifice_area : float [m^2]; weight : ``"mtow"`` or ``"mlw"``; sink_speed : float [m/s]
+        orifice_area : float [m^2]; weight : str  ``"mtow"`` or ``"mlw"``; sink_speed : float [m/s]
         spin_up : bool  spin the wheels up at touchdown
         duration : float [s]  simulated time (default: the first compression)
         """
@@ -344,13 +380,26 @@ class Gear:
 
     def drop_test(self, orifice_area: float, weight: str, sink_speed: float,
                   spin_up: bool = False) -> tuple[DropTest, DropResult]:
-        """``(result.test, result)`` of :meth:`drop`."""
+        """``(result.test, result)`` of :meth:`drop`.
+
+        Parameters
+        ----------
+        orifice_area : float [m^2] main orifice area
+        weight : str  ``"mtow"`` or ``"mlw"``
+        sink_speed : float [m/s]
+        spin_up : bool  spin the wheels up at touchdown
+        """
         res = self.drop(orifice_area, weight, sink_speed, spin_up)
         return res.test, res
 
     def lift(self, lift_dumping: bool) -> Lift:
         """Lift ``L = W`` at touchdown, falling as ``(V/V_0)^2`` on the decelerating run and,
-        with lift dumping, by the spoilers' ramp (sec. 6.5)."""
+        with lift dumping, by the spoilers' ramp (sec. 6.5).
+
+        Parameters
+        ----------
+        lift_dumping : bool  the spoilers dump lift (sec. 6.5)
+        """
         a = self.assumptions
         ground_roll = {"touchdown_speed": a.v_ref, "deceleration": a.ground_deceleration}
         if lift_dumping:
@@ -359,7 +408,15 @@ class Gear:
 
     def landing(self, orifice_area: float, weight: str, sink_speed: float,
                 lift_dumping: bool) -> DropResult:
-        """Vertical landing of the full aircraft share to the assumed ``final_time``."""
+        """Vertical landing of the full aircraft share to the assumed ``final_time``.
+
+        Parameters
+        ----------
+        orifice_area : float [m^2] main orifice area
+        weight : str  ``"mtow"`` or ``"mlw"``
+        sink_speed : float [m/s]
+        lift_dumping : bool  the spoilers dump lift (sec. 6.5)
+        """
         m = self.aircraft_mass(weight)
         return DropTest(self.strut(orifice_area), self.tyre, m - self.mass_unsprung,
                         self.mass_unsprung, sink_speed, lift=self.lift(lift_dumping),
@@ -373,6 +430,11 @@ class Gear:
         the returned calibration is the closest approach, flagged unreachable.
         The calibration is memoised in-process on its full inputs (see
         :func:`calibrate_main_orifice`).
+
+        Parameters
+        ----------
+        target_n : float [-] the reaction factor to reach
+        sink_speed : float [m/s] the MLW drop's sink speed
         """
         return calibrate_main_orifice(self.strut(ORIFICE_BOUNDS[0]), self.tyre,
                                       self.aircraft_mass("mlw"), self.mass_unsprung,
@@ -413,7 +475,13 @@ def equivalent_mass_drop(strut: OleoStrut, tyre: Tyre, aircraft_mass: float,
 
 
 def with_main_orifice(strut: OleoStrut, area: float) -> OleoStrut:
-    """``strut`` with its main orifice area set to ``area`` [m^2] (same law, same Cd)."""
+    """``strut`` with its main orifice area set to ``area`` [m^2] (same law, same Cd).
+
+    Parameters
+    ----------
+    strut : OleoStrut  the strut to copy
+    area : float [m^2] the new main orifice area
+    """
     return dataclasses.replace(strut, main_orifice=dataclasses.replace(
         strut.main_orifice, area_compression=area))
 
@@ -472,28 +540,59 @@ def calibrate_main_orifice(strut: OleoStrut, tyre: Tyre, aircraft_mass: float,
 
 
 def tyres_per_gear(q: QuotedValues, a: Assumptions) -> int:
-    """Main-gear tyres on one gear (Table 2's count over the number of main gears) [-]."""
+    """Main-gear tyres on one gear (Table 2's count over the number of main gears) [-].
+
+    Parameters
+    ----------
+    q : QuotedValues  paper 004's quoted values
+    a : Assumptions  the study's assumptions
+    """
     return int(q.si("table2_tyres/main_tyre_count")) // a.main_gears
 
 
 def static_load(q: QuotedValues, a: Assumptions, weight: str) -> float:
-    """Static load on one main gear at ``"mtow"`` or ``"mlw"`` [N]."""
+    """Static load on one main gear at ``"mtow"`` or ``"mlw"`` [N].
+
+    Parameters
+    ----------
+    q : QuotedValues  paper 004's quoted values
+    a : Assumptions  the study's assumptions
+    weight : str  ``"mtow"`` or ``"mlw"``
+    """
     return q.si(f"table1_aircraft/{weight}") * G * a.main_gear_share / a.main_gears
 
 
 def main_tyre_static_mass(q: QuotedValues, a: Assumptions) -> float:
-    """Static load of one main tyre at MTOW, as a mass [kg] (Table 2's rating is a mass)."""
+    """Static load of one main tyre at MTOW, as a mass [kg] (Table 2's rating is a mass).
+
+    Parameters
+    ----------
+    q : QuotedValues  paper 004's quoted values
+    a : Assumptions  the study's assumptions
+    """
     return static_load(q, a, "mtow") / tyres_per_gear(q, a) / G
 
 
 def nose_tyre_static_mass(q: QuotedValues, a: Assumptions) -> float:
-    """Static load of one nose tyre at MTOW, as a mass [kg]: ``(1 - share) MTOW / n_nose``."""
+    """Static load of one nose tyre at MTOW, as a mass [kg]: ``(1 - share) MTOW / n_nose``.
+
+    Parameters
+    ----------
+    q : QuotedValues  paper 004's quoted values
+    a : Assumptions  the study's assumptions
+    """
     return (1.0 - a.main_gear_share) * q.si("table1_aircraft/mtow") \
         / q.si("table2_tyres/nose_tyre_count")
 
 
 def unsprung_mass(q: QuotedValues, a: Assumptions) -> float:
-    """Mass below the strut from Table 6 [kg]: wheels, brakes, rods, bogie, sliding tube."""
+    """Mass below the strut from Table 6 [kg]: wheels, brakes, rods, bogie, sliding tube.
+
+    Parameters
+    ----------
+    q : QuotedValues  paper 004's quoted values
+    a : Assumptions  the study's assumptions
+    """
     t6 = q.frame[q.frame["table"] == "table6_weights"].set_index("key")
     below = ["tyre", "rim", "brake", "brake_rods", "bogie"]
     total = float((t6.loc[below, "si_value"] * t6.loc[below, "count"]).sum())
@@ -501,13 +600,23 @@ def unsprung_mass(q: QuotedValues, a: Assumptions) -> float:
 
 
 def table6_total(q: QuotedValues) -> float:
-    """Sum of the Table 6 breakdown (without its total row) [kg]."""
+    """Sum of the Table 6 breakdown (without its total row) [kg].
+
+    Parameters
+    ----------
+    q : QuotedValues  paper 004's quoted values
+    """
     t6 = q.frame[(q.frame["table"] == "table6_weights") & (q.frame["key"] != "total")]
     return float((t6["si_value"] * t6["count"]).sum())
 
 
 def actuator(q: QuotedValues) -> dict:
-    """Motor torque [N m], speed [rad/s], power [W] and retraction time [s] from Table 5."""
+    """Motor torque [N m], speed [rad/s], power [W] and retraction time [s] from Table 5.
+
+    Parameters
+    ----------
+    q : QuotedValues  paper 004's quoted values
+    """
     t = lambda k: q.si(f"table5_actuator/{k}")  # noqa: E731
     torque = screw_motor_torque(t("max_force"), t("screw_lead"), t("screw_efficiency"),
                                 t("gear_ratio"), t("gearbox_efficiency"))
@@ -521,6 +630,12 @@ def brake(q: QuotedValues, a: Assumptions, v_ref: float | None = None) -> dict:
     """Brake energy [J] and heat-pack mass [kg] for the design landing stop at MLW.
 
     Sec. 4.2: ``E = γ W V^2 / (2 g N_w)`` at ``V = V_ref / 1.3``, heat pack ``E / (c ΔT)``.
+
+    Parameters
+    ----------
+    q : QuotedValues  paper 004's quoted values
+    a : Assumptions  the study's assumptions
+    v_ref : float or None [m/s] reference landing speed (None: the assumption's)
     """
     v = (a.v_ref if v_ref is None else v_ref) / 1.3
     n_w = q.si("table2_tyres/main_tyre_count")
@@ -531,12 +646,25 @@ def brake(q: QuotedValues, a: Assumptions, v_ref: float | None = None) -> dict:
 
 
 def heat_pack_curve(q: QuotedValues, a: Assumptions, v_refs) -> np.ndarray:
-    """Heat-pack mass [kg] at each reference speed of ``v_refs`` [m/s] (it grows as ``V_ref^2``)."""
+    """Heat-pack mass [kg] at each reference speed of ``v_refs`` [m/s] (it grows as ``V_ref^2``).
+
+    Parameters
+    ----------
+    q : QuotedValues  paper 004's quoted values
+    a : Assumptions  the study's assumptions
+    v_refs : float or array [m/s] reference landing speeds
+    """
     return np.array([brake(q, a, float(v))["heat_pack_mass"] for v in np.atleast_1d(v_refs)])
 
 
 def implied_v_ref(q: QuotedValues, a: Assumptions) -> float:
-    """Reference speed [m/s] at which the brake sizing gives the paper's 35 kg heat pack."""
+    """Reference speed [m/s] at which the brake sizing gives the paper's 35 kg heat pack.
+
+    Parameters
+    ----------
+    q : QuotedValues  paper 004's quoted values
+    a : Assumptions  the study's assumptions
+    """
     target = q.si("text_values/heat_pack_mass")
     return brentq(lambda v: brake(q, a, v)["heat_pack_mass"] - target, 10.0, 300.0)
 
@@ -545,6 +673,12 @@ def energy_method_reaction_factor(gear: Gear, sink_speed: float, weight: str = "
     """``N`` implied by the 550 mm stroke (work-energy theorem, sec. 4.1).
 
     The tyre deflection is the one at ``N W`` on the four tyres, solved together with ``N``.
+
+    Parameters
+    ----------
+    gear : Gear  the main gear
+    sink_speed : float [m/s]
+    weight : str  ``"mtow"`` or ``"mlw"``
     """
     a = gear.assumptions
     w = gear.aircraft_mass(weight) * G
@@ -559,35 +693,74 @@ def energy_method_reaction_factor(gear: Gear, sink_speed: float, weight: str = "
 
 def ideal_reaction_factor(sink_speed: float, stroke: float) -> float:
     """The naive energy estimate ``N = V^2 / (2 g S)``: all energy at the peak over the stroke,
-    efficiency 1, tyre ignored [-]."""
+    efficiency 1, tyre ignored [-].
+
+    Parameters
+    ----------
+    sink_speed : float [m/s]
+    stroke : float [m] the strut stroke
+    """
     return reaction_factor_from_stroke(sink_speed, stroke, 1.0, 1.0, 0.0, G)
 
 
 def tyre_deflection(tyre: Tyre, force: float) -> float:
-    """Deflection [m] of ``tyre`` under ``force`` [N] (inverse of the power-law curve)."""
+    """Deflection [m] of ``tyre`` under ``force`` [N] (inverse of the power-law curve).
+
+    Parameters
+    ----------
+    tyre : Tyre  the tyre
+    force : float [N] the tyre load
+    """
     return tyre.rated_deflection * (force / tyre.force(tyre.rated_deflection)) \
         ** (1.0 / tyre.exponent)
 
 
 def drop_height_and_mass(gear: Gear, weight: str, sink_speed: float, travel: float) -> dict:
-    """Free-drop height [m] and equivalent reduced mass [kg] for a travel ``d`` [m]."""
+    """Free-drop height [m] and equivalent reduced mass [kg] for a travel ``d`` [m].
+
+    Parameters
+    ----------
+    gear : Gear  the main gear
+    weight : str  ``"mtow"`` or ``"mlw"``
+    sink_speed : float [m/s]
+    travel : float [m] the gear's vertical travel ``d``
+    """
     h = free_drop_height(sink_speed, G)
     return {"height": h, "mass": equivalent_drop_mass(gear.aircraft_mass(weight), h, travel, 1.0)}
 
 
 def final_stroke(result: DropResult, window: float = 0.3) -> float:
-    """Mean stroke over the last ``window`` [s] of a run (the settling stroke) [m]."""
+    """Mean stroke over the last ``window`` [s] of a run (the settling stroke) [m].
+
+    Parameters
+    ----------
+    result : DropResult  a drop or landing run
+    window : float [s] length of the run's end that is read
+    """
     return float(np.mean(result.stroke[result.time >= result.time[-1] - window]))
 
 
 def final_ground_load(result: DropResult, window: float = 0.3) -> float:
-    """Mean ground (tyre) load over the last ``window`` [s] of a run [N]."""
+    """Mean ground (tyre) load over the last ``window`` [s] of a run [N].
+
+    Parameters
+    ----------
+    result : DropResult  a drop or landing run
+    window : float [s] length of the run's end that is read
+    """
     return float(np.mean(result.tyre_force[result.time >= result.time[-1] - window]))
 
 
 def settled(result: DropResult, window: float = 0.3, spread: float = 0.01) -> bool:
     """Whether a run ends at rest on its wheels: the tyre loaded throughout the last
-    ``window`` [s] and the stroke within ``spread`` [m] there."""
+    ``window`` [s] and the stroke within ``spread`` [m] there.
+
+    Parameters
+    ----------
+    result : DropResult  a drop or landing run
+    window : float [s] length of the run's end that is read
+    spread : float [m] largest stroke spread counted as at rest
+    """
     last = result.time >= result.time[-1] - window
     return bool(np.all(result.tyre_force[last] > 0.0)
                 and np.ptp(result.stroke[last]) <= spread)
@@ -595,7 +768,13 @@ def settled(result: DropResult, window: float = 0.3, spread: float = 0.01) -> bo
 
 def end_state(result: DropResult, window: float = 0.3) -> str:
     """How a run ends over its last ``window`` [s]: on the wheels or not, and the stroke's
-    spread there (a sentence for a record note)."""
+    spread there (a sentence for a record note).
+
+    Parameters
+    ----------
+    result : DropResult  a drop or landing run
+    window : float [s] length of the run's end that is read
+    """
     last = result.time >= result.time[-1] - window
     contact = np.mean(result.tyre_force[last] > 0.0)
     where = ("on its wheels" if contact == 1.0 else "in the air" if contact == 0.0
@@ -604,7 +783,14 @@ def end_state(result: DropResult, window: float = 0.3) -> str:
 
 
 def gas_stroke(gas, force: float, stroke_max: float) -> float:
-    """Stroke [m] at which ``gas`` pushes ``force`` [N], clipped to ``[0, stroke_max]``."""
+    """Stroke [m] at which ``gas`` pushes ``force`` [N], clipped to ``[0, stroke_max]``.
+
+    Parameters
+    ----------
+    gas : TwoStageGasSpring  a gas spring with ``force(stroke)``
+    force : float [N] the force
+    stroke_max : float [m] the strut's full stroke
+    """
     if force <= float(gas.force(0.0)):
         return 0.0
     if force >= float(gas.force(stroke_max)):
@@ -624,8 +810,9 @@ def peak_load_bound(gear: Gear, weight: str, sink_speed: float, gas=None) -> flo
 
     Parameters
     ----------
-    gear : Gear; weight : ``"mtow"`` or ``"mlw"`` (the drop's weight); sink_speed : [m/s]
-    gas : gas spring, optional  (default the gear's dynamic spring; ``n = 1`` for isothermal)
+    gear : Gear; weight : str  ``"mtow"`` or ``"mlw"`` (the drop's weight); sink_speed : [m/s]
+    gas : TwoStageGasSpring, optional  (default the gear's dynamic spring; ``n = 1`` for
+        isothermal)
     """
     gas = gear.gas if gas is None else gas
     w = gear.aircraft_mass(weight) * G
@@ -641,7 +828,17 @@ def peak_load_bound(gear: Gear, weight: str, sink_speed: float, gas=None) -> flo
 
 def reaction_factor_bound(gear: Gear, weight: str, sink_speed: float,
                           reference: str | None = None, gas=None) -> float:
-    """:func:`peak_load_bound` over the weight of ``reference`` (default: ``weight``) [-]."""
+    """:func:`peak_load_bound` over the weight of ``reference`` (default: ``weight``) [-].
+
+    Parameters
+    ----------
+    gear : Gear  the main gear
+    weight : str  ``"mtow"`` or ``"mlw"``
+    sink_speed : float [m/s]
+    reference : str or None  ``"mtow"`` or ``"mlw"``, the weight ``N`` is relative to
+        (None: ``weight``)
+    gas : TwoStageGasSpring, optional  the gas spring (default: the gear's dynamic spring)
+    """
     return peak_load_bound(gear, weight, sink_speed, gas) \
         / (gear.aircraft_mass(reference or weight) * G)
 
@@ -656,6 +853,15 @@ class Study:
     landings of sec. 6.7 (keys ``"no_dump"``, ``"dump"``), ``bounds`` the
     damping-independent lower bounds of ``N`` (keys ``"mlw"``, ``"mtow"``,
     ``"mlw_isothermal"``).
+
+    Parameters
+    ----------
+    gear : Gear  the gear at these assumptions
+    calibration : Calibration  the main orifice calibration
+    drops : dict, ``{key: DropResult}`` the equivalent-mass drops
+    landings : dict, ``{key: DropResult}`` the landings
+    bounds : dict, ``{key: float}`` the lower bounds of ``N`` [-]
+    n_energy : float [-] the reaction factor the energy method implies
     """
 
     gear: Gear
@@ -687,7 +893,13 @@ class Study:
 
 def run_study(assumptions: Assumptions = Assumptions(),
               quoted: QuotedValues | None = None) -> Study:
-    """Calibrate the orifice and run every drop and landing of the record at ``assumptions``."""
+    """Calibrate the orifice and run every drop and landing of the record at ``assumptions``.
+
+    Parameters
+    ----------
+    assumptions : Assumptions  the study's assumptions
+    quoted : QuotedValues, optional  paper 004's quoted values (loaded when None)
+    """
     q = quoted or QuotedValues.load(SEED)
     gear = Gear.build(assumptions, q)
     v_lim = q.si("text_values/limit_sink_speed")
@@ -710,12 +922,22 @@ def run_study(assumptions: Assumptions = Assumptions(),
 
 
 def build_record(assumptions: Assumptions = Assumptions()) -> ReproductionRecord:
-    """Paper 004's reproduction record at ``assumptions`` (every row, calibration included)."""
+    """Paper 004's reproduction record at ``assumptions`` (every row, calibration included).
+
+    Parameters
+    ----------
+    assumptions : Assumptions  the study's assumptions
+    """
     return record(run_study(assumptions))
 
 
 def record(study: Study) -> ReproductionRecord:
-    """The reproduction record of ``study``: one row per number of the paper it addresses."""
+    """The reproduction record of ``study``: one row per number of the paper it addresses.
+
+    Parameters
+    ----------
+    study : Study  a run of :func:`run_study`
+    """
     rec = ReproductionRecord(SEED)
     for section in (_rows_table3, _rows_energy_and_conversions, _rows_drop, _rows_landing,
                     _rows_systems, _rows_not_reproducible):
