@@ -41,12 +41,8 @@ import pytest
 import lgmodels
 from lgmodels import units
 
-# Modules other engineers were editing when this test was written and that do not pass it
-# yet (parameters without [unit], no __all__, incomplete package exports; the hygiene
-# branch's report gives the count per module). They are not checked; a package listed
-# here is not checked for its exports, nor is a listed submodule's part in its package's
-# exports. THE LEAD EMPTIES
-# THIS SET once those branches are merged and fixed.
+# Modules exempt from the checks (none: every public module passes). A module listed here is
+# not checked, nor is its part in its package's exports; keep it empty.
 PENDING: set[str] = set()
 
 #: packages that re-export everything their public submodules export
