@@ -1,9 +1,10 @@
 """The previous code, importable beside this one in the same process.
 
-``previous_package(rev)`` extracts ``lgmodels/`` at git revision ``rev`` into a
-temporary folder as the package ``lgmodels_previous`` (its ``lgmodels``
-imports rewritten), so a benchmark or a comparison times and checks both
-codes in one process on the same case.
+``previous_package(rev)`` extracts ``lgmodels/`` and ``data/`` at git revision
+``rev`` into a temporary folder, the package as ``lgmodels_previous`` (its
+``lgmodels`` imports rewritten) reading that revision's data, so a benchmark
+or a comparison times and checks both codes in one process on the same case
+(today's data files may use units the previous code does not read).
 """
 
 from __future__ import annotations
@@ -30,8 +31,8 @@ def previous_package(rev: str = PREVIOUS):
     if NAME in sys.modules:
         return sys.modules[NAME]
     try:
-        tar = subprocess.run(["git", "archive", rev, "lgmodels"], cwd=ROOT, capture_output=True,
-                             check=True).stdout
+        tar = subprocess.run(["git", "archive", rev, "lgmodels", "data"], cwd=ROOT,
+                             capture_output=True, check=True).stdout
     except (OSError, subprocess.CalledProcessError):
         return None
     folder = Path(tempfile.mkdtemp(prefix="lgmodels_previous_"))
@@ -42,8 +43,8 @@ def previous_package(rev: str = PREVIOUS):
     for path in (folder / NAME).rglob("*.py"):
         text = path.read_text()
         path.write_text(pattern.sub(NAME, text))
-    paths = folder / NAME / "paths.py"   # data/ is read from this checkout
+    paths = folder / NAME / "paths.py"   # the previous code reads its own revision's data/
     paths.write_text(paths.read_text().replace("Path(__file__).resolve().parents[1]",
-                                               f"Path({str(ROOT)!r})"))
+                                               f"Path({str(folder)!r})"))
     sys.path.insert(0, str(folder))
     return importlib.import_module(NAME)
