@@ -1,12 +1,12 @@
 import numpy as np
 import pandas as pd
 import pytest
-from scipy.linalg import expm
 
 from lgmodels.components import GasSpring, LinearStrut, OleoStrut, Orifice, Tyre
 from lgmodels.laws.energy import free_drop_height
 from lgmodels.sim import DropTest, Lift, SimulationResult, SpinUp
 from lgmodels.units import g0 as G
+from tests.sim.closed_forms import linear_reference
 
 
 @pytest.fixture
@@ -20,17 +20,6 @@ def oleo():
 def tyre():
     return Tyre(rated_load=6e4, rated_deflection=0.06, exponent=1.2, count=2,
                 max_deflection=0.15)
-
-
-def linear_reference(m1, m2, k, c, kt, v, t):
-    """Closed-form response of the linear two-mass drop (tyre in contact, strut in stroke)."""
-    a = np.array([[0, 1, 0, 0, 0],
-                  [-k / m1, -c / m1, k / m1, c / m1, -G],
-                  [0, 0, 0, 1, 0],
-                  [k / m2, c / m2, -(k + kt) / m2, -c / m2, -G],
-                  [0, 0, 0, 0, 0]])
-    x0 = np.array([0.0, -v, 0.0, -v, 1.0])
-    return np.array([expm(a * ti) @ x0 for ti in t])
 
 
 def test_linear_drop_matches_closed_form():

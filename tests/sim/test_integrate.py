@@ -12,12 +12,12 @@ import math
 
 import numpy as np
 import pytest
-from scipy.linalg import expm
 
 from lgmodels.components import (GasSpring, LinearStrut, OleoStrut, Orifice, SpinUp, Tyre,
                                  TwoStageGasSpring)
 from lgmodels.sim import DropTest, Lift, integrate
 from lgmodels.units import g0 as G
+from tests.sim.closed_forms import linear_reference
 
 pytestmark = pytest.mark.skipif(not integrate.AVAILABLE, reason="numba is not installed")
 
@@ -93,17 +93,6 @@ def test_compiled_rhs_and_series_equal_the_array_laws(name):
     for k, ref in enumerate([fs.total, fs.spring, fs.damping, fs.p_low, fs.p_high, f_tyre,
                              lift, f_x, test.strut.stored_energy(s), test.tyre.energy(-z2)]):
         assert_equal_laws(ser[:, k], ref + 0.0 * t)
-
-
-def linear_reference(m1, m2, k, c, kt, v, t):
-    """Closed-form response of the linear two-mass drop (tyre in contact, strut in stroke)."""
-    a = np.array([[0, 1, 0, 0, 0],
-                  [-k / m1, -c / m1, k / m1, c / m1, -G],
-                  [0, 0, 0, 1, 0],
-                  [k / m2, c / m2, -(k + kt) / m2, -c / m2, -G],
-                  [0, 0, 0, 0, 0]])
-    x0 = np.array([0.0, -v, 0.0, -v, 1.0])
-    return np.array([expm(a * ti) @ x0 for ti in t])
 
 
 def test_dopri5_samples_and_dense_output_follow_the_closed_form():
