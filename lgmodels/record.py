@@ -29,9 +29,11 @@ CALIBRATED_KIND = "calibrated"
 CHECK_KIND = "derived"
 #: prefix of the headline counts of the arithmetic checks (``"arithmetic differs"``)
 CHECK_PREFIX = "arithmetic "
+#: count of the reproduced ``derived`` rows that hold by construction (not discriminating)
+BY_CONSTRUCTION = "arithmetic by construction"
 
 __all__ = ["KINDS", "CHECKS", "STATUSES", "COLUMNS", "MODEL_KINDS", "CALIBRATED_KIND", "CHECK_KIND",
-           "CHECK_PREFIX",
+           "CHECK_PREFIX", "BY_CONSTRUCTION",
            "Criterion", "ReproductionRecord", "count_rows", "headline_text"]
 
 
@@ -118,7 +120,8 @@ class ReproductionRecord:
     def add(self, item: str, quantity: str, unit: str, paper: float, model: float | None,
             criterion: Criterion, kind: str, note: str = "", *, row_id: str | None = None,
             null_model: float | None = None, null_note: str = "",
-            duplicate_of: str = "", continuous: bool = True, extra_values=()) -> dict:
+            duplicate_of: str = "", continuous: bool = True, extra_values=(),
+            by_construction: bool = False) -> dict:
         """Compare ``model`` with ``paper`` under ``criterion`` and append the row.
 
         ``model = None`` records the item as ``not reproducible`` (``note`` says why).
@@ -147,9 +150,15 @@ class ReproductionRecord:
             plausible assumptions that the study evaluates exactly (the corners of a law
             monotonic in them, which a sampled design need not reach; the note says which);
             judged with the scenarios
+        by_construction : bool  a ``derived`` consistency statement that holds by the way the
+            model is built (a sizing that closes its own energy balance): it cannot fail, so it
+            is flagged not discriminating and counted apart from the paper's arithmetic
         """
         if kind not in KINDS:
             raise ValueError(f"kind = {kind!r} must be one of {KINDS}")
+        if by_construction and (kind != CHECK_KIND or null_model is not None):
+            raise ValueError(f"{row_id or item}: by_construction is for a {CHECK_KIND!r} row "
+                             f"without a null_model (kind = {kind!r})")
         row_id = row_id or _slug(f"{item} {quantity}")
         if row_id in self.criteria:
             raise ValueError(f"row_id = {row_id!r} is already in record {self.seed}")
@@ -174,6 +183,9 @@ class ReproductionRecord:
             discriminating = not criterion.passes(paper, null_model)
             if null_note:
                 note = f"{note}; naive estimate: {null_note}" if note else f"naive estimate: {null_note}"
+        if by_construction:
+            discriminating = False
+            note = f"by construction: {note}" if note else "by construction"
         value = model if model is not None else math.nan
         row = {"item": item, "quantity": quantity, "unit": unit, "paper": paper,
                "model": value, "model_low": value, "model_high": value, "rel_error": rel,
@@ -237,7 +249,8 @@ class ReproductionRecord:
         the paper's arithmetic never inflates the reproduced predictions. ``assumed`` rows
         (inputs) are in neither group. ``not discriminating`` counts the reproduced
         predictions whose naive estimate meets the tolerance too (they are also in
-        ``reproduced``); ``duplicates`` the rows left out.
+        ``reproduced``); ``arithmetic by construction`` the reproduced ``derived`` rows that
+        hold by construction (also in ``arithmetic reproduced``); ``duplicates`` the rows left out.
         """
         return count_rows(self.rows)
 
@@ -263,6 +276,8 @@ def count_rows(rows: list) -> dict:
     out["arithmetic checks"] = len(checks)
     for s in STATUSES:
         out[CHECK_PREFIX + s] = sum(r["status"] == s for r in checks)
+    out[BY_CONSTRUCTION] = sum(r["status"] == "reproduced" and r["discriminating"] is False
+                               for r in checks)
     for k in KINDS:
         out[k] = sum(r["kind"] == k for r in counted)
     out["rows"] = len(counted)
@@ -288,6 +303,10 @@ def headline_text(counts: dict) -> str:
                               f"{counts['reproduced']} reproduced ({weak} not discriminating)", 1)
     checks = ", ".join(f"{counts[CHECK_PREFIX + s]} {s}" for s in STATUSES
                        if counts[CHECK_PREFIX + s])
+    own = counts.get(BY_CONSTRUCTION, 0)
+    if own:
+        done = f"{counts[CHECK_PREFIX + 'reproduced']} reproduced"
+        checks = checks.replace(done, f"{done} ({own} by construction)", 1)
     text = f"predictions: {model}"
     n_cal = counts.get("calibration targets", 0)
     if n_cal:

@@ -31,7 +31,8 @@ from pathlib import Path
 import pandas as pd
 
 from lgmodels import paths
-from lgmodels.record import CALIBRATED_KIND, CHECK_KIND, CHECK_PREFIX, MODEL_KINDS, headline_text
+from lgmodels.record import (BY_CONSTRUCTION, CALIBRATED_KIND, CHECK_KIND, CHECK_PREFIX, MODEL_KINDS,
+                             headline_text)
 
 __all__ = ["report", "write_summary", "update_readme", "readme_findings", "readme_block",
            "replace_block", "index_html", "manifest_html", "table_html", "range_bar", "caption",
@@ -164,8 +165,10 @@ def check_counts(df: pd.DataFrame) -> dict:
     rows = counted(df)
     cal = rows[rows["kind"] == CALIBRATED_KIND]
     rows = rows[rows["kind"] == CHECK_KIND]
+    own = (rows["status"] == "reproduced") & rows["discriminating"].map(_is_false)
     return {"arithmetic checks": len(rows),
             **{CHECK_PREFIX + s: int((rows["status"] == s).sum()) for s in STATUSES},
+            BY_CONSTRUCTION: int(own.sum()),
             "calibration targets": len(cal),
             "calibration targets met": int((cal["status"] == "reproduced").sum())}
 

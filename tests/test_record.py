@@ -88,6 +88,7 @@ def test_record_rows_and_counts(tmp_path):
                             "calibration targets met": 0, "arithmetic checks": 0,
                             "arithmetic reproduced": 0, "arithmetic depends": 0,
                             "arithmetic differs": 0, "arithmetic not reproducible": 0,
+                            "arithmetic by construction": 0,
                             "predicted": 2, "calibrated": 1,
                             "derived": 0, "assumed": 0, "rows": 3, "duplicates": 0}
     rec.write_csv(tmp_path / "r.csv")
@@ -205,3 +206,19 @@ def test_a_discrete_row_is_marked_for_the_robust_record():
             row_id="s", continuous=False)
     rec.add("T2", "x", "m", 1.0, 1.0, Criterion(0.1, "r"), "predicted", row_id="x")
     assert rec.discrete == {"s"}
+
+
+def test_by_construction_rows_are_counted_apart_from_the_papers_arithmetic():
+    """A consistency statement that cannot fail is flagged, never a plain reproduced check."""
+    rec = ReproductionRecord("999")
+    crit = Criterion(0.01, "arithmetic: 1 %")
+    rec.add("Eq. 1", "sum", "J", 10.0, 10.0, crit, "derived", row_id="sum")
+    rec.add("Eq. 2", "own sizing", "J", 10.0, 10.0, crit, "derived", row_id="own",
+            by_construction=True, note="the stroke is sized from this energy")
+    assert rec.row("own")["discriminating"] is False
+    assert rec.row("own")["note"].startswith("by construction")
+    c = rec.counts()
+    assert (c["arithmetic reproduced"], c["arithmetic by construction"]) == (2, 1)
+    assert "2 reproduced (1 by construction)" in headline_text(c)
+    with pytest.raises(ValueError, match="by_construction"):
+        rec.add("Eq. 3", "x", "J", 1.0, 1.0, crit, "predicted", by_construction=True)
