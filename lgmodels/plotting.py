@@ -11,7 +11,7 @@ import math
 import matplotlib.pyplot as plt
 import numpy as np
 
-__all__ = ["plot_drop", "plot_tornado", "mark_paper_value", "save"]
+__all__ = ["plot_drop", "plot_tornado", "mark_paper_value", "save", "show"]
 
 
 def plot_drop(result, axes=None, label=None):
@@ -153,3 +153,22 @@ def save(fig, path):
     fig.savefig(path, dpi=110)
     if "inline" not in plt.get_backend():
         plt.close(fig)
+
+
+def show(fig, path):
+    """Save ``fig`` as PNG at ``path``, close it, and show that PNG in a notebook.
+
+    The figure is drawn once: the inline backend would draw a figure left open a
+    second time at the end of the cell (a 30-panel tornado chart costs about as much
+    to draw as to save). Outside a notebook this is :func:`save` and :func:`~matplotlib.pyplot.close`.
+
+    Parameters
+    ----------
+    fig : Figure, matplotlib figure; path : Path or str, the PNG file
+    """
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    if "inline" in plt.get_backend():
+        from IPython.display import Image, display
+
+        display(Image(filename=str(path)))

@@ -145,6 +145,28 @@ class RobustRecord:
     nominal: object
 
     # -- judging -----------------------------------------------------------------------------
+    @functools.cached_property
+    def _ok(self) -> pd.DataFrame:
+        """The scenarios that ran (the table is read many times per row: filtered once)."""
+        return self.scenarios[self.scenarios["status"] == "ok"]
+
+    @functools.cached_property
+    def _ok_position(self) -> dict:
+        """``{varied: position in _ok}`` of the first scenario that ran with that label."""
+        out = {}
+        for i, varied in enumerate(self._ok["varied"]):
+            out.setdefault(varied, i)
+        return out
+
+    def _column(self, row_id: str) -> np.ndarray | None:
+        """``row_id``'s model values over :attr:`_ok` as floats (NaN where none), or None."""
+        cache = self.__dict__.setdefault("_columns", {})
+        if row_id not in cache:
+            col = ROW + row_id
+            cache[row_id] = (pd.to_numeric(self._ok[col], errors="coerce").to_numpy(dtype=float)
+                             if col in self._ok else None)
+        return cache[row_id]
+
     def values(self, row_id: str) -> np.ndarray:
         """Model values of ``row_id`` over the scenarios that ran (nominal excluded).
 
@@ -152,12 +174,8 @@ class RobustRecord:
         ----------
         row_id : str, a record row's ``row_id``
         """
-        col = ROW + row_id
-        if col not in self.scenarios:
-            return np.array([])
-        ok = self.scenarios[self.scenarios["status"] == "ok"]
-        v = pd.to_numeric(ok[col], errors="coerce").to_numpy(dtype=float)
-        return v[np.isfinite(v)]
+        v = self._column(row_id)
+        return np.array([]) if v is None else v[np.isfinite(v)]
 
     def one_at_a_time(self, row_id: str) -> pd.DataFrame:
         """Per ranged assumption: its low/high and the row's model value at each [row unit].
@@ -169,17 +187,16 @@ class RobustRecord:
         A side whose scenario did not run (or equals the nominal value) shows the nominal.
         """
         nominal = self.record.row(row_id)["model"]
+        column = self._column(row_id)
         rows = []
         for name, rng in self.ranges.items():
             out = {"assumption": name, "unit": rng.unit, "nominal": getattr(self.nominal, name),
                    "low": rng.low, "high": rng.high,
                    "model_at_low": nominal, "model_at_high": nominal}
             for side in ("low", "high"):
-                hit = self.scenarios[(self.scenarios["varied"] == f"{side}:{name}")
-                                     & (self.scenarios["status"] == "ok")]
-                col = ROW + row_id
-                if len(hit) and col in hit and math.isfinite(float(hit[col].iloc[0])):
-                    out[f"model_at_{side}"] = float(hit[col].iloc[0])
+                i = self._ok_position.get(f"{side}:{name}")
+                if i is not None and column is not None and math.isfinite(column[i]):
+                    out[f"model_at_{side}"] = float(column[i])
             out["span"] = abs(out["model_at_high"] - out["model_at_low"])
             rows.append(out)
         return pd.DataFrame(rows).sort_values("span", ascending=False, kind="stable")
@@ -242,12 +259,10 @@ class RobustRecord:
 
     def _missing(self, row_id: str) -> list:
         """``varied`` of the scenarios that ran but gave ``row_id`` no finite model value."""
-        col = ROW + row_id
-        ok = self.scenarios[self.scenarios["status"] == "ok"]
-        if col not in ok:
-            return list(ok["varied"])
-        v = pd.to_numeric(ok[col], errors="coerce").to_numpy(dtype=float)
-        return list(ok["varied"][~np.isfinite(v)])
+        v = self._column(row_id)
+        if v is None:
+            return list(self._ok["varied"])
+        return list(self._ok["varied"][~np.isfinite(v)])
 
     def _deciding(self, row: dict, oat: pd.DataFrame, status: str) -> str:
         top = oat.iloc[0] if len(oat) else None

@@ -30,3 +30,14 @@ def test_tornado_bars_span_low_to_high_about_the_nominal():
 def test_tornado_needs_rows():
     with pytest.raises(ValueError, match="no rows"):
         plot_tornado(judged(), [])
+
+
+def test_show_saves_the_figure_once_and_closes_it(tmp_path):
+    """Outside a notebook show() writes the PNG and leaves no figure open (nothing drawn again)."""
+    from lgmodels.plotting import show
+
+    fig, ax = plt.subplots()
+    ax.plot([0, 1], [0, 1])
+    show(fig, tmp_path / "f.png")
+    assert (tmp_path / "f.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert not plt.fignum_exists(fig.number)
