@@ -21,7 +21,10 @@ in its own kernel and staging folder, longest first (by the ``seconds`` of each
 study's last manifest): the kernels' environments are their own (nothing here
 changes ``os.environ``), so the files written do not depend on ``jobs`` or on
 the order the notebooks finish in. After a failure no further notebook starts;
-those already running finish.
+those already running finish. The notebooks' Dask sweeps share one local cluster
+started for the run (its address in each kernel's ``$LGMODELS_DASK_SCHEDULER``;
+none when that variable is already set): its workers import the library once for
+every notebook.
 """
 
 from __future__ import annotations
@@ -53,7 +56,7 @@ __all__ = ["reproduce", "run_study", "Study", "studies", "select", "parse_value"
            "notebook_parameters", "check_parameters", "code_version", "package_hash",
            "input_hashes", "library_versions", "build_manifest", "swap_in", "render_html",
            "ReproduceError", "UnknownParameterError", "Interrupted", "OUTPUT_PARAMETER",
-           "KERNEL_LOG", "LIBRARIES", "default_jobs", "longest_first"]
+           "KERNEL_LOG", "LIBRARIES", "default_jobs", "longest_first", "paper_modules"]
 
 #: the notebooks' transitional parameter; the folder is the command's ``--results`` option
 OUTPUT_PARAMETER = "output_dir"
@@ -350,7 +353,7 @@ def _keep_failed(staging: Path, results: Path, seed: str) -> Path:
 
 def run_study(study: Study, params: dict, results: Path | None = None, log=print,
               position: str = "", slot: int = 0, kernels: list | None = None,
-              progress: bool = True) -> Path:
+              progress: bool = True, scheduler: str | None = None) -> Path:
     """Execute one notebook through a staging folder into ``results/<seed>/``.
 
     Returns the executed notebook's path in ``results/<seed>/``.
@@ -363,6 +366,8 @@ def run_study(study: Study, params: dict, results: Path | None = None, log=print
     slot : int [-] line of its progress bar on a terminal (notebooks running at once)
     kernels : list, optional: its kernel manager is appended here (to stop it from outside)
     progress : bool, show papermill's per-cell progress bar
+    scheduler : str, optional: a Dask scheduler's address for the notebook's sweeps (given to
+        its kernel as ``$LGMODELS_DASK_SCHEDULER``; default: the kernel inherits this process's)
 
     Raises
     ------
@@ -386,6 +391,10 @@ def run_study(study: Study, params: dict, results: Path | None = None, log=print
     t0 = time.perf_counter()
     log(f"{position}[{study.seed}] running {study.path.name} ...")
     env = {paths.OUTPUT_ENV: str(staging), paths.RESULTS_ENV: str(results.resolve())}
+    if scheduler:
+        from lgmodels.sweep import SCHEDULER_ENV
+
+        env[SCHEDULER_ENV] = scheduler
     kernels = [] if kernels is None else kernels
     try:
         pm.execute_notebook(str(study.path), str(out), parameters=run_params,
@@ -481,7 +490,40 @@ def longest_first(chosen: list[Study], results: Path) -> list[Study]:
     return sorted(chosen, key=seconds, reverse=True)
 
 
-def _run_all(chosen: list[Study], params: dict, results: Path, log, jobs: int) -> None:
+def paper_modules(chosen: list[Study]) -> tuple:
+    """The ``lgmodels.papers`` modules of ``chosen`` (``p<seed>_*``), for the workers to import.
+
+    Parameters
+    ----------
+    chosen : list of Study, the notebooks to run
+    """
+    import pkgutil
+
+    import lgmodels.papers
+
+    names = [m.name for m in pkgutil.iter_modules(lgmodels.papers.__path__)]
+    return tuple(f"lgmodels.papers.{n}" for s in chosen for n in names if n.startswith(f"p{s.seed}_"))
+
+
+@contextmanager
+def _sweep_scheduler(chosen: list[Study], log):
+    """The Dask scheduler the notebooks' sweeps share: ``$LGMODELS_DASK_SCHEDULER`` if set
+    (yields None: the kernels inherit it), else one local cluster for the whole run
+    (:func:`lgmodels.sweep.shared_cluster`, one worker per core, at most 2)."""
+    from lgmodels.sweep import SCHEDULER_ENV, shared_cluster
+
+    if os.environ.get(SCHEDULER_ENV):
+        yield None
+        return
+    t0 = time.perf_counter()
+    with shared_cluster(default_jobs(), modules=paper_modules(chosen)) as address:
+        log(f"sweeps: one local Dask cluster for every notebook ({address}, started in "
+            f"{time.perf_counter() - t0:.1f} s)")
+        yield address
+
+
+def _run_all(chosen: list[Study], params: dict, results: Path, log, jobs: int,
+             scheduler: str | None = None) -> None:
     """Run ``chosen`` with up to ``jobs`` at once; the first failure stops new starts.
 
     Raises the first :class:`ReproduceError` once the running notebooks finished; on
@@ -492,7 +534,7 @@ def _run_all(chosen: list[Study], params: dict, results: Path, log, jobs: int) -
     n = len(order)
     if jobs <= 1:
         for i, study in enumerate(order, 1):
-            run_study(study, params, results, log, position=f"({i}/{n}) ")
+            run_study(study, params, results, log, position=f"({i}/{n}) ", scheduler=scheduler)
         return
     kernels: dict[str, list] = {s.seed: [] for s in order}
     # per-cell bars of notebooks running at once share a terminal by lines; in a log they
@@ -509,7 +551,7 @@ def _run_all(chosen: list[Study], params: dict, results: Path, log, jobs: int) -
             slot = slots.pop(0)
         try:
             return run_study(study, params, results, log, position=f"({i}/{n}) ", slot=slot,
-                             kernels=kernels[study.seed], progress=tty)
+                             kernels=kernels[study.seed], progress=tty, scheduler=scheduler)
         except BaseException:
             failed.set()
             raise
@@ -569,7 +611,8 @@ def reproduce(papers: list[str], params: dict, results: Path | None = None, log=
                 raise ReproduceError(f"--jobs {jobs}: must be at least 1")
             for study in chosen:
                 check_parameters(study, params)
-            _run_all(chosen, params, results, log, min(jobs, len(chosen)))
+            with _sweep_scheduler(chosen, log) as scheduler:
+                _run_all(chosen, params, results, log, min(jobs, len(chosen)), scheduler)
         except ReproduceError as exc:
             print(f"lgmodels reproduce: {exc}", file=sys.stderr)
             return 1

@@ -17,6 +17,7 @@ import itertools
 import math
 import os
 import sys
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -26,7 +27,7 @@ from scipy.stats import qmc
 
 __all__ = ["run_sweep", "SweepResult", "SweepSetupError", "check_bounds", "full_factorial",
            "one_at_a_time", "latin_hypercube", "SCHEDULER_ENV", "MAX_RUNS", "CONNECT_TIMEOUT",
-           "KILL_ATTEMPTS", "GUARD_HINT"]
+           "KILL_ATTEMPTS", "GUARD_HINT", "shared_cluster"]
 
 SCHEDULER_ENV = "LGMODELS_DASK_SCHEDULER"
 MAX_RUNS = 20_000
@@ -263,6 +264,58 @@ def _local_client(n_workers: int | None):
         raise SweepSetupError(f"the local Dask cluster did not start ({type(exc).__name__}: "
                               f"{exc}); {GUARD_HINT}") from None
     return Client(cluster), cluster
+
+
+def _import_modules(names: tuple) -> None:
+    """Import ``names`` in a worker (a task: it holds the worker only while it imports)."""
+    import importlib
+
+    for name in names:
+        importlib.import_module(name)
+
+
+@contextmanager
+def shared_cluster(n_workers: int | None = None, modules: tuple = ()):
+    """One embedded local cluster for several sweeps: yields its scheduler's address.
+
+    The sweeps of several notebooks (``lgmodels reproduce``, given the address in each
+    kernel's ``$LGMODELS_DASK_SCHEDULER``) share its workers: each worker starts and
+    imports the library once for all of them, instead of once per notebook (about 2.5 s
+    per worker here), and a free worker takes the next run of whichever notebook has one.
+
+    Parameters
+    ----------
+    n_workers : int [-] worker processes (default: the cores)
+    modules : tuple of str  modules every worker imports first (as a task, queued before
+        any sweep's runs, while the notebooks' kernels start)
+
+    Raises
+    ------
+    SweepSetupError  when the cluster does not start
+    """
+    before = dict(os.environ)
+    client, cluster = _local_client(n_workers)
+    _restore_environ(before)       # the nannies set their workers' variables in ours
+    try:
+        if modules:
+            from dask.distributed import fire_and_forget
+
+            for w in client.scheduler_info(n_workers=-1)["workers"]:
+                fire_and_forget(client.submit(_import_modules, tuple(modules), workers=[w],
+                                              allow_other_workers=False, pure=False))
+        yield cluster.scheduler_address
+    finally:
+        client.close()
+        cluster.close()
+        _restore_environ(before)
+
+
+def _restore_environ(before: dict) -> None:
+    """``os.environ`` as it was: Dask's nannies write their workers' pre-spawn variables
+    (``OMP_NUM_THREADS=1``, ``MALLOC_TRIM_THRESHOLD_``) into the process that starts them."""
+    for name in set(os.environ) - set(before):
+        del os.environ[name]
+    os.environ.update(before)
 
 
 def _run_synchronous(model, inputs: list[dict], progress: bool) -> list[dict]:

@@ -28,9 +28,7 @@ def test_lu_factor_and_solve_equal_numpy_for_real_and_complex_matrices():
 # c s' = F0 cos(w t) - k (max(s - s_max, 0) - max(-s, 0)); free, s moves by (F0/(c w)) sin;
 # inside a stop p' = b cos(w t) - a p (p = s - s_max or s), a = k/c, b = F0/c, solved by
 # p = P(t) + (p(t0) - P(t0)) exp(-a (t - t0)) with P = b (a cos w t + w sin w t)/(a^2 + w^2)
-C_STRUT, K_STOP, S_MAX, W, AMPLITUDE = 1000.0, 1e9, 0.1, 2 * math.pi, 0.15
-F0 = AMPLITUDE * C_STRUT * W
-BAND = 1e-9
+from tests.sim._forced_stop import AMPLITUDE, BAND, C_STRUT, K_STOP, S_MAX, W, F0  # noqa: E402,F401
 
 
 def closed_form(t):
@@ -58,26 +56,9 @@ def closed_form(t):
 
 @pytest.fixture(scope="module")
 def forced_stop():
-    import numba
-
-    from lgmodels.components.strut import stop_elastic_force
-    from lgmodels.sim import _drop_jit  # noqa: F401  (registers the laws for compiled code)
-
-    @numba.njit
-    def rhs(t, y, p, q, dy):
-        dy[0] = (p[0] * math.cos(p[1] * t) - stop_elastic_force(y[0], q[0, 0], q[0, 1])) / p[2]
-
-    @numba.njit
-    def set_stops(q, sides, out):
-        out[0, 0] = q[0, 0]
-        out[0, 1] = q[0, 1] if sides[0] != 0 else 0.0
-
-    @numba.njit
-    def solve(t, rtol):
-        return stiff.solve_with_stops(
-            rhs, set_stops, np.zeros(1), t, np.array([F0, W, C_STRUT]),
-            np.array([[S_MAX, K_STOP]]), np.zeros(1, dtype=np.int64), np.zeros(1),
-            np.full(1, S_MAX), np.full(1, BAND), rtol, np.full(1, 1e-12), 1.0, 100_000)
+    # the solver specialised for this problem is compiled once and cached (tests/sim/_forced_stop.py):
+    # compiled inside a fixture it cost about 25 s of CPU on every run
+    from tests.sim._forced_stop import solve
 
     return solve
 
