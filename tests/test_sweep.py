@@ -70,6 +70,27 @@ def test_scheduler_address_from_the_environment(monkeypatch):
         assert res.workers == 1 and list(res.table["y"]) == [2.0]
 
 
+def imported_in_worker(a, b):
+    """Whether the shared cluster's warm-up imported its module in this worker."""
+    import sys
+
+    return {"y": float("lgmodels.laws.gas" in sys.modules) + 0 * a * b}
+
+
+def test_a_shared_cluster_serves_several_sweeps_and_leaves_the_environment_alone():
+    import os
+
+    before = dict(os.environ)
+    design = sweep.full_factorial({"a": [1.0, 2.0], "b": [3.0]})
+    with sweep.shared_cluster(1, modules=("lgmodels.laws.gas",)) as address:
+        assert dict(os.environ) == before          # the nanny's OMP_NUM_THREADS=1 etc. undone
+        first = sweep.run_sweep(model, design, scheduler=address, progress=False)
+        second = sweep.run_sweep(imported_in_worker, design, scheduler=address, progress=False)
+    assert dict(os.environ) == before
+    assert first.workers == 1 and list(first.ok["y"]) == [3.0, 6.0]
+    assert list(second.ok["y"]) == [1.0, 1.0]
+
+
 def fragile(a, b):
     """Kills its worker process for a == 13 (as an out-of-memory kill would), hangs for a == 7."""
     import os
