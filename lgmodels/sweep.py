@@ -14,6 +14,7 @@ gives the same table.
 from __future__ import annotations
 
 import itertools
+import logging
 import math
 import os
 import sys
@@ -241,7 +242,7 @@ def _connect(address: str, connect_timeout: float):
             f"${SCHEDULER_ENV}") from None
 
 
-def _local_client(n_workers: int | None):
+def _local_client(n_workers: int | None, quiet: bool = False):
     import multiprocessing
 
     import dask
@@ -259,7 +260,8 @@ def _local_client(n_workers: int | None):
             # dashboard_address=None still binds the scheduler's HTTP server to 8787 (and
             # fails, warnings being errors, when another cluster holds it): any free port
             cluster = LocalCluster(n_workers=n_workers or os.cpu_count(), threads_per_worker=1,
-                                   processes=True, dashboard_address=":0")
+                                   processes=True, dashboard_address=":0",
+                                   **({"silence_logs": logging.CRITICAL} if quiet else {}))
     except Exception as exc:  # noqa: BLE001 - every start failure gets the same advice
         raise SweepSetupError(f"the local Dask cluster did not start ({type(exc).__name__}: "
                               f"{exc}); {GUARD_HINT}") from None
@@ -294,7 +296,7 @@ def shared_cluster(n_workers: int | None = None, modules: tuple = ()):
     SweepSetupError  when the cluster does not start
     """
     before = dict(os.environ)
-    client, cluster = _local_client(n_workers)
+    client, cluster = _started_ignoring_ctrl_c(n_workers)
     _restore_environ(before)       # the nannies set their workers' variables in ours
     try:
         if modules:
@@ -304,10 +306,38 @@ def shared_cluster(n_workers: int | None = None, modules: tuple = ()):
                 fire_and_forget(client.submit(_import_modules, tuple(modules), workers=[w],
                                               allow_other_workers=False, pure=False))
         yield cluster.scheduler_address
+    except BaseException:
+        # stopped (Ctrl-C reaches the workers too): their nannies' warnings while they are
+        # killed are expected, and the command's promise is one line
+        import logging
+
+        logging.getLogger("distributed").setLevel(logging.CRITICAL)
+        raise
     finally:
         client.close()
         cluster.close()
         _restore_environ(before)
+
+
+def _started_ignoring_ctrl_c(n_workers: int | None):
+    """:func:`_local_client` with workers that ignore SIGINT and log only critical errors.
+
+    Ctrl-C at a terminal reaches the whole process group: the workers would print a
+    KeyboardInterrupt traceback each (seen while they import); their nannies stop them
+    when the cluster closes. A signal ignored at a process's start stays ignored in it.
+    Closed under busy workers (after an interrupt), the workers log cancelled tasks and
+    lost heartbeats: a failed run is recorded in its sweep's table, not in a log.
+    """
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        return _local_client(n_workers, quiet=True)
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        return _local_client(n_workers, quiet=True)
+    finally:
+        signal.signal(signal.SIGINT, previous)
 
 
 def _restore_environ(before: dict) -> None:

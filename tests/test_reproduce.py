@@ -133,9 +133,11 @@ sys.exit(cli.main(['reproduce', '123', '-p', 'x', '5.0', '-p', 'wait', '60.0',
 """
 
 
-@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+# Ctrl-C at a terminal signals the whole process group: the shared Dask cluster's workers too
+@pytest.mark.parametrize("sig, group", [(signal.SIGINT, True), (signal.SIGTERM, False)],
+                         ids=["SIGINT to the group (Ctrl-C)", "SIGTERM"])
 def test_interrupt_prints_one_line_stops_its_kernel_and_keeps_the_old_results(
-        toy, tmp_path, sig):
+        toy, tmp_path, sig, group):
     results = tmp_path / "results"
     rp.run_study(toy, {"x": 2.0}, results, log=lambda *a: None)
     before = snapshot(results / "123")
@@ -145,14 +147,17 @@ def test_interrupt_prints_one_line_stops_its_kernel_and_keeps_the_old_results(
     proc = subprocess.Popen([sys.executable, "-c", DRIVER, str(toy.path), str(results)],
                             stderr=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
                             env={**os.environ, "PYTHONPATH": str(paths.ROOT),
-                                 "TMPDIR": str(sockets)})
+                                 "TMPDIR": str(sockets)}, start_new_session=group)
     deadline = time.monotonic() + 60
     while not list(results.glob(".123.staging-*/started")) and time.monotonic() < deadline:
         time.sleep(0.1)
     assert list(results.glob(".123.staging-*/started")), "the notebook never started"
     staging = next(results.glob(".123.staging-*"))
     assert list(sockets.glob("lgmodels-kernel-*"))                    # the kernel's, live
-    proc.send_signal(sig)
+    if group:
+        os.killpg(proc.pid, sig)
+    else:
+        proc.send_signal(sig)
     _, err = proc.communicate(timeout=60)
     lines = [l for l in err.replace("\r", "\n").splitlines() if l.strip() and "cells" not in l]
     assert proc.returncode == 130 and lines == ["lgmodels reproduce: interrupted"]
