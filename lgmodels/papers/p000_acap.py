@@ -36,9 +36,10 @@ from lgmodels.record import Criterion, ReproductionRecord
 from lgmodels.sim.crash import CrashResult, RigidCrash
 
 __all__ = ["SEED", "POINTS", "GROUPS", "FLOOR", "AFT", "FIG20_TIMES", "NOSE_FORCE_READINGS",
-           "MASS_PROPERTIES", "CALIBRATION_BRACKETS", "CRITERIA", "ROWS", "SECTIONS",
+           "MASS_PROPERTIES", "CALIBRATION_BRACKETS", "CRITERIA", "ContradictsTest", "ROWS", "SECTIONS",
            "TORNADO_ROWS", "Row", "Runs", "Assumptions", "quoted", "mass_properties",
-           "body_point", "attitude", "crush_force", "nose_force", "crash", "design_drop",
+           "body_point", "attitude", "crush_force", "crush_force_sized", "test_implied_crush_force",
+           "TEST_IMPLIED_CRUSH_RATIO", "nose_force", "crash", "design_drop",
            "design_share", "calibrate_geometry", "simulate", "velocity_changes",
            "squared_velocities", "text_implied_errors", "record_values", "build_record",
            "plot_fig7", "plot_fig8", "plot_velocities", "plot_fig20"]
@@ -95,6 +96,12 @@ CALIBRATION_BRACKETS = {"nose_length": (0.0, 40.0 * u.inch),
                         "keel_wl": (15.0 * u.inch, 80.0 * u.inch)}
 
 
+#: the test-implied crush force over the nominal design-goal sizing, 68.7 kN / 95.2 kN (both
+#: from the paper's own numbers: :func:`test_implied_crush_force`, :func:`crush_force_sized`;
+#: a test checks the typed value against them)
+TEST_IMPLIED_CRUSH_RATIO = 0.7212
+
+
 def _inches(low: float, high: float, source: str) -> Range:
     """A length's plausible range entered in the paper's inches, held in metres."""
     return Range(low * u.inch, high * u.inch, f"{source} ({low:g}-{high:g} in)", unit="m")
@@ -125,6 +132,7 @@ class Assumptions(AssumptionSet):
     oleo_stiffness : float [N/m] oleo stage spring rate
     oleo_damping : float [N s/m] oleo stage damping coefficient
     oleo_stroke : float [m] oleo stage stroke
+    crush_force_ratio : float [-] main-gear crush force over the one the 80 % design goal sizes
     pin_to_crush : float [-] shear-pin force over the honeycomb crush force
     relief_ratio : float [-] crush force over the oleo relief-valve force (0: no valve)
     nose_force_reading : int [-] index into :data:`NOSE_FORCE_READINGS`
@@ -149,6 +157,7 @@ class Assumptions(AssumptionSet):
     oleo_stiffness: float = 1.6e5
     oleo_damping: float = 2.3e4
     oleo_stroke: float = 20.0 * u.inch
+    crush_force_ratio: float = 1.0
     pin_to_crush: float = 1.0
     relief_ratio: float = 0.0
     nose_force_reading: int = 0
@@ -180,6 +189,9 @@ class Assumptions(AssumptionSet):
         "oleo_stroke": "oleo stage stroke (20 in), tyre deflection lumped in: set so the gear does "
                        "not bottom before the test's fuselage contact (the c.g. falls ~1 m by "
                        "0.0975 s, more than 18 in of honeycomb alone)",
+        "crush_force_ratio": "main-gear honeycomb crush force over the force sized by the 80 % "
+                             "design goal with the scenario's strokes (crush_force_sized): 1 is "
+                             "the gear as designed (Description of test)",
         "pin_to_crush": "shear pins fail at the honeycomb crush force (no force step)",
         "relief_ratio": "crush force / oleo relief-valve force [-]: 0 is no relief valve (a "
                         "linear damper at any rate, which sets the force once the honeycomb "
@@ -214,6 +226,13 @@ class Assumptions(AssumptionSet):
         "oleo_stroke": _inches(17.0, 24.0, "up to an oleo that takes tyre and gear rotation as "
                                "well; at 16 in and less the bottomed gear stops the fuselage "
                                "before 0.0975 s and no keel WL gives the test's contact"),
+        "crush_force_ratio": Range(
+            TEST_IMPLIED_CRUSH_RATIO, 1.0, "the paper's own two values of the crush force: low, "
+            "the constant force that gives the text's 100 in/s troop-seat drop by an impulse "
+            "balance over Table 1's test contact times (test_implied_crush_force: 68.7 kN, over "
+            "the nominal sizing's 95.2 kN); high, the 80 % design-goal sizing (a range added "
+            "after the review of issue 12, which had seen the velocity-drop verdicts with the "
+            "force fixed at the sizing)"),
         "pin_to_crush": Range(1.0, 1.5, "'a predetermined force': at the crush force, or a pin "
                               "force step of up to 50 %"),
         "relief_ratio": Range(0.0, 1.0, "the paper names no relief valve: none (0) to one that "
@@ -350,7 +369,7 @@ def _main_stroke(q: QuotedValues, a: Assumptions) -> float:
     return stroke
 
 
-def crush_force(q: QuotedValues, a: Assumptions) -> float:
+def crush_force_sized(q: QuotedValues, a: Assumptions) -> float:
     """Main-gear honeycomb crush force [N] sized by the design goal (a calibration).
 
     Both main gears at the crush force over their oleo and honeycomb strokes,
@@ -367,6 +386,41 @@ def crush_force(q: QuotedValues, a: Assumptions) -> float:
         raise ValueError(f"nose_crush_stroke = {a.nose_crush_stroke!r} [m]: the nose gear alone "
                          f"absorbs the design goal ({goal:.0f} J)")
     return crush_force_for_energy(goal - nose, 2.0 * _main_stroke(q, a))
+
+
+def crush_force(q: QuotedValues, a: Assumptions) -> float:
+    """Main-gear honeycomb crush force [N] of the model: ``crush_force_ratio`` times the sizing.
+
+    Parameters
+    ----------
+    q : QuotedValues; a : Assumptions  (``crush_force_ratio`` [-] and the sizing's strokes)
+    """
+    if not a.crush_force_ratio > 0.0:
+        raise ValueError(f"crush_force_ratio = {a.crush_force_ratio!r} [-] must be > 0")
+    return a.crush_force_ratio * crush_force_sized(q, a)
+
+
+def test_implied_crush_force(q: QuotedValues, a: Assumptions) -> float:
+    """Main-gear crush force [N] that the test's velocity drop implies (the paper's numbers only).
+
+    Impulse balance on the c.g. from left-gear contact (t = 0) to fuselage contact
+    (Table 1, test column): each main gear pushing at its crush force along the
+    21.8 deg axis from its contact on, the nose gear at its crush force from its
+    contact on, gravity, and the text's troop-seat drop of 100 in/s as the c.g.'s:
+    ``m dv + m g t_f = F cos(theta) ((t_f - 0) + (t_f - t_r)) + F_n (t_f - t_n)``.
+    The same balance as the crush-only naive estimate (:func:`_crush_only_dv`),
+    solved for the force.
+
+    Parameters
+    ----------
+    q : QuotedValues; a : Assumptions  (its ``mass_properties`` and ``nose_force_reading``)
+    """
+    q = _indexed(q)
+    s = q.si
+    mass = mass_properties(q, a)[0]
+    t_r, t_n, t_f = (s(f"text_values/t_{k}_test") for k in ("right", "nose", "fuse"))
+    needed = mass * (s("text_values/dv_troop") + u.g0 * t_f) - nose_force(q, a) * (t_f - t_n)
+    return needed / (math.cos(s("text_values/gear_angle")) * (2.0 * t_f - t_r))
 
 
 def _main_gear(q: QuotedValues, a: Assumptions, side: str, sign: float, f_c: float) -> GearSpring:
@@ -462,11 +516,37 @@ def design_share(result: CrashResult) -> float:
 
 # -- calibration: each target solved from one run (a gear or keel point exerts nothing before it
 # touches, so the trajectory up to the target time does not depend on the fitted length) ----------
+class ContradictsTest(ValueError):
+    """An assumption set under which no fitted length gives Table 1's test contact times.
+
+    Not a numerical failure: the scenario's gears and geometry cannot produce the
+    test's sequence of events (the message says which event and why), so the test
+    itself rules the scenario out. The robust study lists such scenarios with
+    their reason (``scenarios.csv``, ``error``) and judges the rows over the others.
+    """
+
+
 def _in_bracket(name: str, value: float) -> float:
     lo, hi = CALIBRATION_BRACKETS[name]
     if not lo <= value <= hi:
-        raise ValueError(f"calibration: {name} = {value:.4f} [m] outside [{lo:.4f}, {hi:.4f}] [m]")
+        raise ContradictsTest(f"calibration: {name} = {value:.4f} [m] outside [{lo:.4f}, "
+                              f"{hi:.4f}] [m]")
     return value
+
+
+def _gears_stopped(res: CrashResult) -> str:
+    """Why a run's fuselage did not keep descending: the main gears' bottoming and the c.g.
+    vertical velocity at the run's end (for :class:`ContradictsTest` messages)."""
+    done = {n: t for n, t in res.bottoming_times().items() if t is not None and "main" in n}
+    solid = [f"{n} honeycomb crushed out at {t:.4f} s" for n, t in done.items()]
+    for g in res.crash.gears:
+        if "main" in g.name:
+            bottomed = np.nonzero(res.oleo_stroke(g.name) >= g.law.oleo_stroke)[0]
+            if bottomed.size:
+                solid.append(f"{g.name} oleo bottomed at {res.time[bottomed[0]]:.4f} s")
+    solid = ", ".join(solid)
+    vz = float(res.cg_vertical_velocity[-1])
+    return f"{solid or 'no honeycomb crushed out'}; c.g. vertical velocity {vz:.2f} m/s at the end"
 
 
 def _nose_length(q: QuotedValues, a: Assumptions) -> tuple[float, CrashResult]:
@@ -477,9 +557,16 @@ def _nose_length(q: QuotedValues, a: Assumptions) -> tuple[float, CrashResult]:
     res = crash(dataclasses.replace(a, keel_wl=None, nose_length=probe), q,
                 duration=t_nose + 2 * a.dt).run()
     s = res.gear_stroke[:, [g.name for g in res.crash.gears].index("nose")]
-    if res.time[-1] < t_nose or np.any(s > 0.0):
-        raise ValueError(f"calibration: the nose gear axis does not reach the ground by "
-                         f"{t_nose} s [s]")
+    if res.time[-1] < t_nose:
+        raise ContradictsTest(f"calibration: the fuselage touched at {res.time[-1]:.4f} s, "
+                              f"before the test's nose contact ({t_nose} s)")
+    if np.any(s > 0.0):
+        hit = float(res.time[np.argmax(s > 0.0)])
+        raise ContradictsTest(f"calibration: the nose gear attachment (WL "
+                              f"{a.nose_wl / u.inch:.1f} in) reaches the ground at {hit:.4f} s, "
+                              f"before the test's nose contact ({t_nose} s): no nose gear length "
+                              f"fits (the fuselage pitches nose down too fast; "
+                              f"{_gears_stopped(res)})")
     return _in_bracket("nose_length", probe - float(np.interp(t_nose, res.time, s))), res
 
 
@@ -498,7 +585,12 @@ def _keel_wl(free: CrashResult, q: QuotedValues, a: Assumptions) -> float:
     before = free.time < t_fuse - 1e-12
     z_wl = free.cg_position[:, 2:3] + rows @ _keel_points(q, a, wl).T
     if np.any(z_wl[before] <= 0.0):
-        raise ValueError(f"calibration: keel_wl = {wl:.4f} [m] touches before {t_fuse} s")
+        hit = float(free.time[np.argmax(np.any(z_wl <= 0.0, axis=1))])
+        raise ContradictsTest(f"calibration: the keel at WL {wl / u.inch:.1f} in (the one whose "
+                              f"lowest point is on the ground at {t_fuse} s) touches at "
+                              f"{hit:.4f} s already: the fuselage has stopped descending before "
+                              f"the test's fuselage contact, so no keel WL fits "
+                              f"({_gears_stopped(free)})")
     return _in_bracket("keel_wl", wl)
 
 
@@ -625,12 +717,14 @@ def _arithmetic(q: QuotedValues) -> dict:
         "nose_force_n": s("text_values/nose_force_lb"),
         "cg_x_si": s("text_values/cg_x"), "cg_z_si": s("text_values/cg_z"),
         "test_cg_x_si": s("statements/test_cg_x"), "test_cg_z_si": s("statements/test_cg_z"),
-        "elements_three_types": elements,
         "elements_with_impact_surface": elements + s("statements/n_impact"),
         "dv_troop_si": s("text_values/dv_troop"), "dv_upper_si": s("text_values/dv_upper"),
         # the share of the vertical kinetic energy gone when the troop seats have slowed by the
         # text's 100 in/s from the 462 in/s impact: 1 - ((v0 - dv)/v0)^2
         "text_energy_share": 1.0 - (1.0 - s("text_values/dv_troop") / -s("text_values/vz_in")) ** 2,
+        # no gear: gravity alone speeds the descent up to fuselage contact
+        "text_energy_share_null": 1.0 - (1.0 + u.g0 * s("text_values/t_fuse_test")
+                                         / -s("text_values/vz_in")) ** 2,
         "cos_pitch": math.cos(s("text_values/pitch")),
         "cos_error_impact_pitch": 1.0 - math.cos(s("text_values/pitch")),
         "diff_right": diffs["right"], "diff_nose": diffs["nose"], "diff_fuse": diffs["fuse"],
@@ -703,7 +797,6 @@ def record_values(assumptions: Assumptions = Assumptions(), q: QuotedValues | No
     out["dv_cg_crush_only"] = _crush_only_dv(q, a, res)
     out["direction_change"] = _direction_change(res)
     out["direction_change_null"] = float(np.linalg.norm(res.body_rates[0])) * res.fuselage_contact
-    out["cos_error_model"] = 1.0 - math.cos(out["direction_change"])
     k = len(res.time) - 1
     absorbed = sum(v[k] for v in res.audit.dissipated.values())
     out.update(energy_removed_at_contact=float(absorbed),
@@ -715,7 +808,7 @@ def record_values(assumptions: Assumptions = Assumptions(), q: QuotedValues | No
     out["fig20_text_err_floor_max"] = max(abs(err[n]) for n in FLOOR)
     null = text_implied_errors(res, q, null=True)
     out["fig20_text_err_floor_null"] = max(abs(null[n]) for n in FLOOR)
-    f_c = crush_force(q, a)
+    f_c = crush_force_sized(q, a)
     sized = 2.0 * f_c * _main_stroke(q, a) + nose_force(q, a) * a.nose_crush_stroke
     kinetic = _design_energy(q, a) / q.si("text_values/design_fraction")
     out["design_share_sizing"] = sized / kinetic
@@ -764,6 +857,7 @@ class Row:
     duplicate_of : str  the row that compares the same model value with another paper value
     null : str  the :func:`record_values` key of a naive estimate; null_note : str  what it is
     note : str
+    by_construction : bool  a ``derived`` statement the model's construction closes
     """
 
     row_id: str
@@ -777,6 +871,21 @@ class Row:
     null: str = ""
     null_note: str = ""
     note: str = ""
+    by_construction: bool = False
+
+
+def _second_paper_value(row_id: str, paper: str, kind: str, quantity: str, of: str) -> Row:
+    """A row comparing row ``of``'s model value (an event time [s]) with a second paper value:
+    shown, not counted again (``duplicate_of``)."""
+    return Row(row_id, paper, kind, "time", quantity, "s", value=of, duplicate_of=of)
+
+
+def _velocity_change_row(row_id: str, quantity: str, note: str = "") -> Row:
+    """A row of the text's velocity change [m/s] of a group of :data:`GROUPS` (Figs. 9-15),
+    with the crush-only naive estimate."""
+    return Row(row_id, GROUPS[row_id.removeprefix("dv_")][1], "predicted", "dv", quantity, "m/s",
+               null="dv_cg_crush_only", null_note="the c.g.'s change with every gear at its "
+               "crush force from its contact on", note=note)
 
 
 _NO_TEST_NUMBERS = ("needs the test's squared velocities at the eleven locations, which the paper "
@@ -796,12 +905,11 @@ ROWS = (
         "test article c.g. x from 198 in", "m"),
     Row("test_cg_z_si", "statements/test_cg_z_si", "derived", "arith",
         "test article c.g. z from 100 in", "m"),
-    Row("elements_three_types", "statements/n_elements", "derived", "count",
-        "elements: 3118 beam/rod + 3283 quad + 695 tria", "1",
-        note="7096, not the quoted 7346: the three listed types miss 250 elements"),
     Row("elements_with_impact_surface", "statements/n_elements", "derived", "count",
-        "elements: the three types + the 250 impact-surface hexahedra", "1",
-        note="the quoted total counts the impact surface"),
+        "elements: 3118 beam/rod + 3283 quad + 695 tria + 250 impact-surface hexahedra", "1",
+        note="the parenthesis lists three types, 7096 elements; the quoted 7346 counts the 250 "
+             "impact-surface hexahedra too (one row: the three types alone were a second "
+             "reading of the same total, until the review of issue 12)"),
     # Landing gear
     Row("gear_angle", "text_values/gear_angle", "derived", "arith",
         "main gear model angle, 11.8 + 0.5 x 20 deg", "rad"),
@@ -814,22 +922,18 @@ ROWS = (
         null="t_right_null", null_note="the right tyre's initial height gap at its initial "
         "descent speed (rigid motion, no gear force)",
         note="set by the assumed track and the 3.5 deg roll; the range is over main_bl"),
-    Row("t_right_pred", "text_values/t_right_pred", "predicted", "time",
-        "right gear contact time (the paper's prediction 0.016 s)", "s", value="t_right",
-        duplicate_of="t_right"),
+    _second_paper_value("t_right_pred", "text_values/t_right_pred", "predicted",
+                        "right gear contact time (the paper's prediction 0.016 s)", "t_right"),
     Row("t_nose", "text_values/t_nose_test", "calibrated", "closure",
         "nose gear contact time (test)", "s", note="nose gear length fitted in every scenario"),
-    Row("t_nose_pred", "text_values/t_nose_pred", "calibrated", "time",
-        "nose gear contact time (the paper's prediction 0.068 s)", "s", value="t_nose",
-        duplicate_of="t_nose"),
+    _second_paper_value("t_nose_pred", "text_values/t_nose_pred", "calibrated",
+                        "nose gear contact time (the paper's prediction 0.068 s)", "t_nose"),
     Row("t_fuse", "text_values/t_fuse_test", "calibrated", "closure",
         "fuselage contact time (test)", "s", note="keel water line fitted in every scenario"),
-    Row("t_fuse_pred", "text_values/t_fuse_pred", "calibrated", "time",
-        "fuselage contact time (the paper's prediction 0.095 s)", "s", value="t_fuse",
-        duplicate_of="t_fuse"),
-    Row("main_force_removed", "statements/main_force_removed", "calibrated", "time",
-        "main gear force removed at fuselage impact (Fig. 7, 0.095 s)", "s", value="t_fuse",
-        duplicate_of="t_fuse"),
+    _second_paper_value("t_fuse_pred", "text_values/t_fuse_pred", "calibrated",
+                        "fuselage contact time (the paper's prediction 0.095 s)", "t_fuse"),
+    _second_paper_value("main_force_removed", "statements/main_force_removed", "calibrated",
+                        "main gear force removed at fuselage impact (Fig. 7, 0.095 s)", "t_fuse"),
     Row("diff_right", "statements/diff_right", "derived", "diff",
         "Table 1 Diff, right gear: test - predicted", "s"),
     Row("diff_nose", "statements/diff_nose", "derived", "diff",
@@ -841,30 +945,32 @@ ROWS = (
     # Description of test: the design goal
     Row("design_share_sizing", "text_values/design_fraction", "derived", "arith",
         "share of the design-drop energy the sized gears absorb over their full strokes", "1",
-        note="the crush force is sized by this balance: it closes by construction"),
+        by_construction=True,
+        note="the crush force is sized by this balance (crush_force_sized): it closes whatever "
+             "the paper says"),
     Row("design_share", "text_values/design_fraction", "calibrated", "design_share",
         "share of the 38 ft/s design-drop energy the gears removed when the c.g. stops", "1",
         null="design_share_sizing", null_note="the sizing's energy balance (the calibration "
         "point itself)",
         note="the crush force was sized from this statement; the simulated drop checks it"),
-    Row("text_energy_share", "text_values/design_fraction", "derived", "design_share",
-        "share of the vertical kinetic energy gone by fuselage contact, from 100 of 462 in/s",
-        "1", note="the test's velocity drop removed about half the design goal's share: no "
-        "contradiction by itself (the goal is for the gears' full stroke at 10 deg pitch and "
-        "roll), but a gear sized to the goal cannot give the test's drop (the dv rows)"),
+    Row("text_energy_share", "text_values/design_fraction", "derived", "bound",
+        "share of the vertical kinetic energy gone by fuselage contact, from 100 of 462 in/s: "
+        "at most the design goal's", "1",
+        null="text_energy_share_null", null_note="free fall from 462 in/s to 0.0975 s (no "
+        "gear: the share is negative)",
+        note="a consistency statement, not a test of the goal: the 80 % is for the gears' full "
+             "stroke in the design drop, the text's 100 in/s is the test's share by fuselage "
+             "contact, which can only be smaller; compared as 'within 80 +- 5 %' (differs) until "
+             "the review of issue 12 found that reading informational"),
     # Figs. 9-15, text
-    Row("dv_crew", "text_values/dv_crew", "predicted", "dv",
-        "vertical velocity change at the crew seats ('nearly constant')", "m/s",
-        null="dv_cg_crush_only", null_note="the c.g.'s change with every gear at its crush "
-        "force from its contact on"),
-    Row("dv_troop", "text_values/dv_troop", "predicted", "dv",
-        "vertical velocity decrease at the troop seats", "m/s",
-        null="dv_cg_crush_only", null_note="the c.g.'s change with every gear at its crush "
-        "force from its contact on"),
-    Row("dv_upper", "text_values/dv_upper", "predicted", "dv",
-        "vertical velocity decrease above the troop seats and at the rotor head", "m/s",
-        null="dv_cg_crush_only", null_note="the c.g.'s change with every gear at its crush "
-        "force from its contact on"),
+    _velocity_change_row("dv_crew", "vertical velocity change at the crew seats ('nearly "
+                         "constant')"),
+    _velocity_change_row("dv_troop", "vertical velocity decrease at the troop seats",
+                         note="at crush_force_ratio's low end the crush force is the one the "
+                              "text's 100 in/s implies (test_implied_crush_force): a pass there "
+                              "is partly by that choice"),
+    _velocity_change_row("dv_upper", "vertical velocity decrease above the troop seats and at "
+                         "the rotor head"),
     Row("dv_troop_si", "statements/dv_troop_si", "derived", "arith",
         "troop-seat velocity decrease from 100 in/s", "m/s"),
     Row("dv_upper_si", "statements/dv_upper_si", "derived", "arith",
@@ -876,14 +982,16 @@ ROWS = (
     # Correlation, text: the direction of the vertical
     Row("cos_pitch", "statements/cos_pitch", "derived", "arith", "cosine of 6.25 deg", "1"),
     Row("cos_error_impact_pitch", "statements/cos_error_max", "derived", "bound",
-        "1 - cos 6.25 deg ('the induced error is less than 1%')", "1"),
+        "1 - cos 6.25 deg ('the induced error is less than 1%')", "1",
+        note="the paper's cosine bound: one row; the model's own rotation is the "
+             "direction_change row (a model cosine error stays under 1 % for any rotation "
+             "below 8.1 deg, so as a row it could not discriminate; it was a second row until "
+             "the review of issue 12)"),
     Row("direction_change", "statements/direction_change", "predicted", "direction",
         "rotation of the body vertical from left-gear to fuselage contact", "rad",
         null="direction_change_null", null_note="the initial pitch rate times the contact time",
         note="reading: the accelerometers turned with the fuselage through about its 6.25 deg "
              "impact pitch by fuselage impact (the text's cosine argument)"),
-    Row("cos_error_model", "statements/cos_error_max", "predicted", "bound",
-        "1 - cos of the model's rotation ('less than 1%')", "1"),
     # Fig. 20, text
     Row("fig20_count_065", "statements/n_locations", "derived", "count",
         "Fig. 20 at 0.065 s: 7 within 5 % + 3 within 15 % + the roof", "1"),
@@ -915,14 +1023,14 @@ ROWS = (
 SECTIONS = {
     "Description of test; Crash finite element model": (
         "vz_si", "vx_si", "design_speed_si", "cg_x_si", "cg_z_si", "test_cg_x_si",
-        "test_cg_z_si", "elements_three_types", "elements_with_impact_surface"),
+        "test_cg_z_si", "elements_with_impact_surface"),
     "Landing gear": ("gear_angle", "nose_force_n"),
     "Table 1": ("t_right", "t_right_pred", "t_nose", "t_nose_pred", "t_fuse", "t_fuse_pred",
                 "main_force_removed", "diff_right", "diff_nose", "diff_fuse", "max_timing_error"),
     "Design goal": ("design_share_sizing", "design_share", "text_energy_share"),
     "Figs. 9-19": ("dv_crew", "dv_troop", "dv_upper", "dv_troop_si", "dv_upper_si",
                    "engine_correlation_end", "cos_pitch", "cos_error_impact_pitch",
-                   "direction_change", "cos_error_model"),
+                   "direction_change"),
     "Fig. 20": ("fig20_count_065", "fig20_count_095", "fig20_within5_065", "fig20_within15_065",
                 "fig20_max_065", "fig20_within15_095", "fig20_within30_095", "fig20_off_095",
                 "fig20_floor_095"),
@@ -932,7 +1040,7 @@ SECTIONS = {
 #: the rows the tornado chart shows: every predicted row with a model value, and the design share
 #: (calibrated, but its simulated value moves); the nose and fuselage times close by construction
 TORNADO_ROWS = ("t_right", "design_share", "dv_crew", "dv_troop", "dv_upper", "direction_change",
-                "cos_error_model", "fig20_floor_095")
+                "fig20_floor_095")
 
 
 def build_record(assumptions: Assumptions = Assumptions(), runs: Runs | None = None,
@@ -956,7 +1064,8 @@ def build_record(assumptions: Assumptions = Assumptions(), runs: Runs | None = N
         rec.add(q.item(r.paper), r.quantity, r.unit, q.si(r.paper),
                 None if key is None else values[key], CRITERIA[r.criterion], r.kind, r.note,
                 row_id=r.row_id, null_model=values[r.null] if r.null else None,
-                null_note=r.null_note, duplicate_of=r.duplicate_of)
+                null_note=r.null_note, duplicate_of=r.duplicate_of,
+                by_construction=r.by_construction)
     return rec
 
 
