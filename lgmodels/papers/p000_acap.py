@@ -96,6 +96,13 @@ CALIBRATION_BRACKETS = {"nose_length": (0.0, 40.0 * u.inch),
                         "keel_wl": (15.0 * u.inch, 80.0 * u.inch)}
 
 
+#: the source of the three radii of gyration's ranges
+_GYRATION = ("not sourced: the paper specifies the rigid model's inertias but does not print "
+             "them; estimates for a 3.6 t single-rotor fuselage (roll: mass within the cabin "
+             "width, engines and rotor head 1-2 m above the c.g.; pitch and yaw: about 0.15 of "
+             "a 13 m length) and +-15 % about them, a judgement kept because no row's verdict "
+             "turns on them (the robust study names no radius as a deciding assumption)")
+
 #: the test-implied crush force over the nominal design-goal sizing, 68.7 kN / 95.2 kN (both
 #: from the paper's own numbers: :func:`test_implied_crush_force`, :func:`crush_force_sized`;
 #: a test checks the typed value against them)
@@ -215,17 +222,24 @@ class Assumptions(AssumptionSet):
         "nose_crush_stroke": _inches(8.0, 16.0, "a honeycomb insert in a standard nose gear tube "
                                      "(a nose gear strut's stroke, 8-16 in)"),
         "keel_half_width": _inches(15.0, 25.0, "keel beams under a 5-6 ft wide cabin floor"),
-        "gyration_roll": Range(0.75, 1.05, "+-15 % about the nominal radius", unit="m"),
-        "gyration_pitch": Range(1.6, 2.2, "+-15 % about the nominal radius", unit="m"),
-        "gyration_yaw": Range(1.5, 2.1, "+-15 % about the nominal radius", unit="m"),
+        "gyration_roll": Range(0.75, 1.05, _GYRATION, unit="m"),
+        "gyration_pitch": Range(1.6, 2.2, _GYRATION, unit="m"),
+        "gyration_yaw": Range(1.5, 2.1, _GYRATION, unit="m"),
         "oleo_stiffness": Range(1.0e5, 2.5e5, "static stroke 6 to 2.5 in at 45 % of the weight",
                                 unit="N/m"),
-        "oleo_damping": Range(5.0e3, 4.0e4, "damping force at 3 m/s (a 10 ft/s hard landing) "
-                              "of 0.4 to 3.4 times the weight per main gear: a soft oleo to one "
-                              "that alone carries a 3.4 g landing", unit="N s/m"),
-        "oleo_stroke": _inches(17.0, 24.0, "up to an oleo that takes tyre and gear rotation as "
-                               "well; at 16 in and less the bottomed gear stops the fuselage "
-                               "before 0.0975 s and no keel WL gives the test's contact"),
+        "oleo_damping": Range(5.0e3, 4.0e4, "physics of a linear oleo on its share of the mass: "
+                              "critical damping 2 sqrt(k m/2) = 34 kN s/m at the nominal "
+                              "stiffness, so 5-40 kN s/m is a damping ratio of 0.15 (a soft, "
+                              "underdamped oleo) to 1.2 (overdamped); at 3 m/s (a 10 ft/s hard "
+                              "landing) 0.4 to 3.4 times the weight per main gear", unit="N s/m"),
+        "oleo_stroke": _inches(16.0, 26.0, "low: a 10-12 in normal-landing oleo with 4-6 in of "
+                               "tyre deflection lumped in; high: the stroke the test's kinematics "
+                               "ask of a gear that follows the c.g. (the text's 100-150 in/s drop "
+                               "over 0.0975 s is 38-40 in of fall, 41-43 in along the 21.8 deg "
+                               "axis, less the 18 in honeycomb: 23-25 in) and a margin. The old "
+                               "17-24 in was set after seeing the model (at 16 in the bottomed "
+                               "gear stopped the fuselage before 0.0975 s); such scenarios now "
+                               "raise ContradictsTest and are listed"),
         "crush_force_ratio": Range(
             TEST_IMPLIED_CRUSH_RATIO, 1.0, "the paper's own two values of the crush force: low, "
             "the constant force that gives the text's 100 in/s troop-seat drop by an impulse "

@@ -118,9 +118,10 @@ def test_duplicates_compare_the_same_model_value(record):
 
 
 def test_the_papers_own_arithmetic(record):
-    assert record.row("elements_three_types")["model"] == 7096      # 3118 + 3283 + 695 ...
-    assert record.row("elements_three_types")["status"] == "differs"  # ... is not 7346
-    assert record.row("elements_with_impact_surface")["model"] == 7346  # + the 250 impact hexes
+    # 3118 + 3283 + 695 = 7096, + the 250 impact hexahedra: the quoted 7346, one row
+    assert record.row("elements_with_impact_surface")["model"] == 7346
+    assert [r.row_id for r in p.ROWS if r.paper == "statements/n_elements"] == [
+        "elements_with_impact_surface"]
     assert record.row("cos_pitch")["model"] == pytest.approx(0.99406, abs=1e-5)
     assert record.row("cos_error_impact_pitch")["model"] == pytest.approx(0.00594, abs=1e-5)
     # Table 1's Diff column is test minus predicted
@@ -131,8 +132,22 @@ def test_the_papers_own_arithmetic(record):
     assert record.row("fig20_count_065")["model"] == 11 == record.row("fig20_count_095")["model"]
     assert record.row("test_cg_x_si")["model"] == pytest.approx(198 * u.inch)
     assert record.row("nose_force_n")["status"] == "differs"       # 8000 lbf is 35.6 kN
-    # 100 of 462 in/s: 1 - (362/462)^2 of the vertical kinetic energy
-    assert record.row("text_energy_share")["model"] == pytest.approx(1 - (362 / 462) ** 2)
+    # 100 of 462 in/s: 1 - (362/462)^2 of the vertical kinetic energy, at most the goal's 80 %;
+    # the free-fall naive estimate (no gear) meets that bound too: not discriminating
+    row = record.row("text_energy_share")
+    assert row["model"] == pytest.approx(1 - (362 / 462) ** 2)
+    assert row["check"] == "at most" and row["status"] == "reproduced"
+    v0, g = 462 * u.inch, u.g0
+    assert row["null_model"] == pytest.approx(1 - ((v0 + g * 0.0975) / v0) ** 2)
+    assert row["discriminating"] is False
+    # the sizing closes its own balance: flagged by construction, counted apart
+    assert record.row("design_share_sizing")["discriminating"] is False
+    assert record.row("design_share_sizing")["note"].startswith("by construction")
+    assert record.counts()["arithmetic by construction"] >= 1
+    # the paper's cosine bound is one row
+    assert [r.row_id for r in p.ROWS if r.paper == "statements/cos_error_max"] == [
+        "cos_error_impact_pitch"]
+    assert record.row("cos_error_impact_pitch")["check"] == "at most"
 
 
 def test_a_calibrated_row_recalibrates_in_each_scenario(q, record):
@@ -176,7 +191,6 @@ def test_direction_change_and_its_naive_estimate(q, runs, nominal):
     assert nominal["direction_change_null"] == pytest.approx(rate * nominal["t_fuse"], rel=1e-9)
     # the rotation between the body verticals: identity gives zero
     assert 0.0 < nominal["direction_change"] < q.si("text_values/pitch")
-    assert nominal["cos_error_model"] == pytest.approx(1 - math.cos(nominal["direction_change"]))
 
 
 def test_text_implied_errors_by_hand(q, runs):
@@ -253,4 +267,50 @@ def test_the_assumptions_hold_lengths_in_metres():
     ranges = p.Assumptions.ranges()
     assert ranges["oleo_stroke"].unit == "m"
     assert (ranges["oleo_stroke"].low, ranges["oleo_stroke"].high) == pytest.approx(
-        (17 * 0.0254, 24 * 0.0254), rel=1e-12)
+        (16 * 0.0254, 26 * 0.0254), rel=1e-12)
+
+
+def test_the_test_implied_crush_force_by_hand(q):
+    # impulse balance on the c.g., left contact (0 s) to fuselage contact (0.0975 s): 7998 lb
+    # slowed by 100 in/s against gravity, the nose at 8000 lbf from 0.069 s, each main gear at
+    # F cos 21.8 deg from its contact (0 and 0.012 s): F = 68.7 kN (the review's "about 69 kN")
+    m, t_f = 7998 * u.lb, 0.0975
+    needed = m * (100 * u.inch + u.g0 * t_f) - 8000 * u.lbf * (t_f - 0.069)
+    f = needed / (math.cos(math.radians(21.8)) * (t_f + t_f - 0.012))
+    assert p.test_implied_crush_force(q, p.Assumptions()) == pytest.approx(f, rel=1e-9)
+    assert f == pytest.approx(68.7e3, rel=2e-3)
+    # the typed low end of crush_force_ratio is that force over the nominal sizing
+    ratio = f / p.crush_force_sized(q, p.Assumptions())
+    assert p.TEST_IMPLIED_CRUSH_RATIO == pytest.approx(ratio, abs=1e-4)
+    assert p.Assumptions.ranges()["crush_force_ratio"].low == p.TEST_IMPLIED_CRUSH_RATIO
+
+
+def test_the_crush_force_ratio_scales_the_sizing_not_its_balance(q):
+    a = p.Assumptions(crush_force_ratio=0.8)
+    assert p.crush_force(q, a) == pytest.approx(0.8 * p.crush_force_sized(q, a), rel=1e-12)
+    assert p.crush_force_sized(q, a) == p.crush_force_sized(q, p.Assumptions())
+    with pytest.raises(ValueError, match="crush_force_ratio"):
+        p.crush_force(q, p.Assumptions(crush_force_ratio=0.0))
+
+
+def test_a_gear_that_bottoms_before_the_fuselage_contact_contradicts_the_test(q):
+    # a 16 in oleo (the range's low end): the gears bottom and stop the fuselage before the
+    # test's 0.0975 s; no keel water line gives Table 1's time, and the error says why
+    with pytest.raises(p.ContradictsTest, match="stopped descending.*oleo bottomed"):
+        p.calibrate_geometry(q, p.Assumptions(oleo_stroke=16 * u.inch))
+    assert issubclass(p.ContradictsTest, ValueError)
+
+
+def test_the_nose_contact_time_comes_from_the_solution_not_the_grid(q, runs, nominal):
+    # the nose length is fitted so that the contact falls on a step (0.069 s = step 690): its
+    # time is the interpolated zero of the stroke, continuous in the length, and whether the
+    # step itself carries the crush force moves no row by 1 % of its tolerance
+    a = runs.assumptions
+    for dl in (-1e-9, 1e-9, 2e-6):
+        moved = dataclasses.replace(a, nose_length=a.nose_length + dl)
+        res = p.crash(moved, q).run()
+        t_nose = res.touchdown_times()["nose"]
+        assert t_nose == pytest.approx(0.069 - dl / 9.96, abs=2e-8)   # ~10 m/s closing speed
+        dv = p.velocity_changes(res)
+        for name in ("pilot seat floor", "BS182", "rotor head"):
+            assert abs(dv[name] - nominal[f"dv_{name}"]) < 0.01 * p.CRITERIA["dv"].tolerance
