@@ -6,12 +6,15 @@ are fields of :class:`Assumptions` (stations: BS aft, BL right, WL up, as the
 paper's c.g. x = 203.7 in, z = 87 in; entered in the paper's inches and held in
 metres, as every length of the package), each with a nominal value, its
 reason (``REASONS``) and a plausible range with its source (``RANGES``), fixed
-before the sensitivity study ran.
+before the sensitivity study ran (the ranges changed after the review of issue 12
+say so in their source).
 
 One assumption set, one call: :func:`simulate` re-does the calibrations (nose
 gear length and keel water line from the test's contact times; the crush force
-from the 80 % design goal by an energy balance) and runs the test and the design
-drop; :func:`record_values` turns the runs into every model number of the
+from the 80 % design goal by an energy balance, times the assumed
+``crush_force_ratio``) and runs the test and the design drop (an assumption set
+under which no fitted length gives the test's contact times raises
+:class:`ContradictsTest`, naming the event and why); :func:`record_values` turns the runs into every model number of the
 record; :func:`build_record` compares them with the paper under the fixed
 :data:`CRITERIA`. :func:`lgmodels.robust.evaluate` runs :func:`build_record` at
 every scenario of the assumption ranges.
@@ -98,10 +101,12 @@ CALIBRATION_BRACKETS = {"nose_length": (0.0, 40.0 * u.inch),
 
 #: the source of the three radii of gyration's ranges
 _GYRATION = ("not sourced: the paper specifies the rigid model's inertias but does not print "
-             "them; estimates for a 3.6 t single-rotor fuselage (roll: mass within the cabin "
-             "width, engines and rotor head 1-2 m above the c.g.; pitch and yaw: about 0.15 of "
-             "a 13 m length) and +-15 % about them, a judgement kept because no row's verdict "
-             "turns on them (the robust study names no radius as a deciding assumption)")
+             "them; estimates for a 3.6 t single-rotor fuselage of about 13 m (the S-75 ACAP "
+             "carries the S-76's engines, transmission and rotors: aviastar.org, Sikorsky S-75 "
+             "ACAP) (roll: mass within the cabin width, engines and rotor head 1-2 m above the "
+             "c.g.; pitch and yaw: about 0.15 of the length) and +-15 % about them, a judgement "
+             "kept because no row's verdict turns on them (the notebook asserts that each "
+             "radius at its low and high gives every row its nominal verdict)")
 
 #: the test-implied crush force over the nominal design-goal sizing, 68.7 kN / 95.2 kN (both
 #: from the paper's own numbers: :func:`test_implied_crush_force`, :func:`crush_force_sized`;

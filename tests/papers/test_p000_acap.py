@@ -314,3 +314,15 @@ def test_the_nose_contact_time_comes_from_the_solution_not_the_grid(q, runs, nom
         dv = p.velocity_changes(res)
         for name in ("pilot seat floor", "BS182", "rotor head"):
             assert abs(dv[name] - nominal[f"dv_{name}"]) < 0.01 * p.CRITERIA["dv"].tolerance
+    # the keel is fitted so that the fuselage touches on step 975 (0.0975 s): the contact is
+    # the interpolated zero of the lowest point's height, continuous in the water line
+    free = p.crash(dataclasses.replace(a, keel_wl=None), q, duration=0.0977).run()
+    for dwl in (-1e-9, 1e-9, 1e-5):
+        pts = p._keel_points(q, a, a.keel_wl + dwl)
+        res = free.with_lower_surface(pts)
+        # a higher keel touches later, by the water-line shift over the point's descent speed
+        # (several m/s: between 1 and 12 m/s)
+        late = res.fuselage_contact - 0.0975
+        assert dwl / 12.0 - 1e-12 <= late <= dwl / 1.0 + 1e-12 if dwl > 0 else (
+            dwl / 1.0 - 1e-12 <= late <= dwl / 12.0 + 1e-12)
+        assert p.velocity_changes(res)["BS182"] == pytest.approx(nominal["dv_BS182"], abs=1e-3)
