@@ -198,9 +198,10 @@ class Assumptions(AssumptionSet):
         "gyration_yaw": "yaw radius of gyration [m]",
         "oleo_stiffness": "oleo stage [N/m]: 45 % of the weight at 4 in of static stroke",
         "oleo_damping": "oleo damping [N s/m], linear: 69 kN per gear at 3 m/s (10 ft/s)",
-        "oleo_stroke": "oleo stage stroke (20 in), tyre deflection lumped in: set so the gear does "
-                       "not bottom before the test's fuselage contact (the c.g. falls ~1 m by "
-                       "0.0975 s, more than 18 in of honeycomb alone)",
+        "oleo_stroke": "oleo stage stroke (20 in), tyre deflection lumped in: the first model's "
+                       "value, chosen after seeing it so the gear does not bottom before the "
+                       "test's fuselage contact (the c.g. falls ~1 m by 0.0975 s, more than 18 in "
+                       "of honeycomb alone); its range is argued apart",
         "crush_force_ratio": "main-gear honeycomb crush force over the force sized by the 80 % "
                              "design goal with the scenario's strokes (crush_force_sized): 1 is "
                              "the gear as designed (Description of test)",
@@ -237,8 +238,8 @@ class Assumptions(AssumptionSet):
                               "stiffness, so 5-40 kN s/m is a damping ratio of 0.15 (a soft, "
                               "underdamped oleo) to 1.2 (overdamped); at 3 m/s (a 10 ft/s hard "
                               "landing) 0.4 to 3.4 times the weight per main gear", unit="N s/m"),
-        "oleo_stroke": _inches(16.0, 26.0, "low: a 10-12 in normal-landing oleo with 4-6 in of "
-                               "tyre deflection lumped in; high: the stroke the test's kinematics "
+        "oleo_stroke": _inches(16.0, 26.0, "low: a 12 in normal-landing oleo with 4 in of tyre "
+                               "deflection lumped in; high: the stroke the test's kinematics "
                                "ask of a gear that follows the c.g. (the text's 100-150 in/s drop "
                                "over 0.0975 s is 38-40 in of fall, 41-43 in along the 21.8 deg "
                                "axis, less the 18 in honeycomb: 23-25 in) and a margin. The old "
@@ -971,7 +972,9 @@ ROWS = (
         "share of the 38 ft/s design-drop energy the gears removed when the c.g. stops", "1",
         null="design_share_sizing", null_note="the sizing's energy balance (the calibration "
         "point itself)",
-        note="the crush force was sized from this statement; the simulated drop checks it"),
+        note="the crush force was sized from this statement; the simulated drop checks it (with "
+             "crush_force_ratio below 1 the force is below that sizing: the check then measures "
+             "what the lower force leaves of the goal)"),
     Row("text_energy_share", "text_values/design_fraction", "derived", "bound",
         "share of the vertical kinetic energy gone by fuselage contact, from 100 of 462 in/s: "
         "at most the design goal's", "1",
