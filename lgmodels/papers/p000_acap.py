@@ -14,10 +14,11 @@ gear length and keel water line from the test's contact times; the crush force
 from the 80 % design goal by an energy balance, times the assumed
 ``crush_force_ratio``) and runs the test and the design drop (an assumption set
 under which no fitted length gives the test's contact times raises
-:class:`ContradictsTest`, naming the event and why); :func:`record_values` turns the runs into every model number of the
-record; :func:`build_record` compares them with the paper under the fixed
-:data:`CRITERIA`. :func:`lgmodels.robust.evaluate` runs :func:`build_record` at
-every scenario of the assumption ranges.
+:class:`ContradictsTest`, naming the event and why); :func:`record_values` turns
+the runs into every model number of the record; :func:`build_record` compares
+them with the paper under the fixed :data:`CRITERIA`.
+:func:`lgmodels.robust.evaluate` runs :func:`build_record` at every scenario of
+the assumption ranges.
 """
 
 from __future__ import annotations
@@ -39,9 +40,9 @@ from lgmodels.record import Criterion, ReproductionRecord
 from lgmodels.sim.crash import CrashResult, RigidCrash
 
 __all__ = ["SEED", "POINTS", "GROUPS", "FLOOR", "AFT", "FIG20_TIMES", "NOSE_FORCE_READINGS",
-           "MASS_PROPERTIES", "CALIBRATION_BRACKETS", "CRITERIA", "ContradictsTest", "ROWS", "SECTIONS",
-           "TORNADO_ROWS", "Row", "Runs", "Assumptions", "quoted", "mass_properties",
-           "body_point", "attitude", "crush_force", "crush_force_sized", "test_implied_crush_force",
+           "MASS_PROPERTIES", "CALIBRATION_BRACKETS", "CRITERIA", "ContradictsTest", "ROWS",
+           "SECTIONS", "TORNADO_ROWS", "Row", "Runs", "Assumptions", "quoted", "mass_properties",
+           "body_point", "attitude", "crush_force", "crush_force_sized", "crush_force_from_test",
            "TEST_IMPLIED_CRUSH_RATIO", "nose_force", "crash", "design_drop",
            "design_share", "calibrate_geometry", "simulate", "velocity_changes",
            "squared_velocities", "text_implied_errors", "record_values", "build_record",
@@ -109,7 +110,7 @@ _GYRATION = ("not sourced: the paper specifies the rigid model's inertias but do
              "radius at its low and high gives every row its nominal verdict)")
 
 #: the test-implied crush force over the nominal design-goal sizing, 68.7 kN / 95.2 kN (both
-#: from the paper's own numbers: :func:`test_implied_crush_force`, :func:`crush_force_sized`;
+#: from the paper's own numbers: :func:`crush_force_from_test`, :func:`crush_force_sized`;
 #: a test checks the typed value against them)
 TEST_IMPLIED_CRUSH_RATIO = 0.7212
 
@@ -247,9 +248,9 @@ class Assumptions(AssumptionSet):
                                "gear stopped the fuselage before 0.0975 s); such scenarios now "
                                "raise ContradictsTest and are listed"),
         "crush_force_ratio": Range(
-            TEST_IMPLIED_CRUSH_RATIO, 1.0, "the paper's own two values of the crush force: low, "
+            TEST_IMPLIED_CRUSH_RATIO, 1.0, "two crush forces from the paper's own numbers: low, "
             "the constant force that gives the text's 100 in/s troop-seat drop by an impulse "
-            "balance over Table 1's test contact times (test_implied_crush_force: 68.7 kN, over "
+            "balance over Table 1's test contact times (crush_force_from_test: 68.7 kN, over "
             "the nominal sizing's 95.2 kN); high, the 80 % design-goal sizing (a range added "
             "after the review of issue 12, which had seen the velocity-drop verdicts with the "
             "force fixed at the sizing)"),
@@ -420,7 +421,7 @@ def crush_force(q: QuotedValues, a: Assumptions) -> float:
     return a.crush_force_ratio * crush_force_sized(q, a)
 
 
-def test_implied_crush_force(q: QuotedValues, a: Assumptions) -> float:
+def crush_force_from_test(q: QuotedValues, a: Assumptions) -> float:
     """Main-gear crush force [N] that the test's velocity drop implies (the paper's numbers only).
 
     Impulse balance on the c.g. from left-gear contact (t = 0) to fuselage contact
@@ -989,7 +990,7 @@ ROWS = (
                          "constant')"),
     _velocity_change_row("dv_troop", "vertical velocity decrease at the troop seats",
                          note="at crush_force_ratio's low end the crush force is the one the "
-                              "text's 100 in/s implies (test_implied_crush_force): a pass there "
+                              "text's 100 in/s implies (crush_force_from_test): a pass there "
                               "is partly by that choice"),
     _velocity_change_row("dv_upper", "vertical velocity decrease above the troop seats and at "
                          "the rotor head"),

@@ -270,14 +270,14 @@ def test_the_assumptions_hold_lengths_in_metres():
         (16 * 0.0254, 26 * 0.0254), rel=1e-12)
 
 
-def test_the_test_implied_crush_force_by_hand(q):
+def test_the_crush_force_from_test_by_hand(q):
     # impulse balance on the c.g., left contact (0 s) to fuselage contact (0.0975 s): 7998 lb
     # slowed by 100 in/s against gravity, the nose at 8000 lbf from 0.069 s, each main gear at
     # F cos 21.8 deg from its contact (0 and 0.012 s): F = 68.7 kN (the review's "about 69 kN")
     m, t_f = 7998 * u.lb, 0.0975
     needed = m * (100 * u.inch + u.g0 * t_f) - 8000 * u.lbf * (t_f - 0.069)
     f = needed / (math.cos(math.radians(21.8)) * (t_f + t_f - 0.012))
-    assert p.test_implied_crush_force(q, p.Assumptions()) == pytest.approx(f, rel=1e-9)
+    assert p.crush_force_from_test(q, p.Assumptions()) == pytest.approx(f, rel=1e-9)
     assert f == pytest.approx(68.7e3, rel=2e-3)
     # the typed low end of crush_force_ratio is that force over the nominal sizing
     ratio = f / p.crush_force_sized(q, p.Assumptions())
