@@ -622,6 +622,18 @@ def load_factor(r: SkidResult, landing_mass: float) -> float:
                  / (landing_mass * r.gear.gravity))
 
 
+def _lever_ratio(a: Assumptions) -> float:
+    """Right over left clamp load [-] of the forward tube with only the left skid loaded.
+
+    Statics of a beam on the two clamp nodes ``x = -+c`` loaded at the skid ``x = -h``:
+    moments about the right clamp give the left ``P (h + c)/(2c)`` and the right
+    ``-P (h - c)/(2c)`` (pulling down), so the ratio is ``(h - c)/(h + c)``.
+    """
+    nodes = tube_nodes(a)
+    c, h = float(nodes[_clamp_nodes(a, nodes)[1], 0]), a.half_track
+    return (h - c) / (h + c)
+
+
 def _dt_uncertainty(row_id: str, criterion: Criterion) -> str:
     """The note on a row's numerical uncertainty (:data:`DT_ERROR`) in units of its tolerance."""
     err = DT_ERROR[row_id]
@@ -709,7 +721,10 @@ def build_record(a: Assumptions = Assumptions()) -> ReproductionRecord:
             null_note="the whole reaction on one skid doubles the clamp load")
     rec.add(q.item("text_values/other_clamp_c"), q.quantity("text_values/other_clamp_c"), "1",
             q.si("text_values/other_clamp_c"), right_c / left_c, C["order"], "predicted",
-            "the right clamp is the forward tube's slider", row_id="other_clamp_c")
+            "the right clamp is the forward tube's slider", row_id="other_clamp_c",
+            null_model=_lever_ratio(cal), null_note="statics of the forward tube on its two "
+            "clamps with the left skid alone loaded: the right clamp pulls (h - c)/(h + c) of "
+            "the left clamp's load")
     rec.add(q.item("text_values/plastic_a"), q.quantity("text_values/plastic_a"), "1",
             q.si("text_values/plastic_a"), probe_moment(lvl, cal, "A") / my["A"],
             C["at_least"], "predicted", "a hinge at or past yield carries My + H alpha",

@@ -28,8 +28,10 @@ def test_every_assumption_but_the_calibrated_scale_has_a_valid_range():
     assert ranges["friction_reduction"].levels == (0.75, 1.0)
     # the probe ranges stay on the tube parts their locations name, at every geometry end
     a = p.Assumptions()
-    assert ranges["probe_a"].high <= ranges["clamp_half_width"].low + 0.1
-    assert ranges["clamp_half_width"].high < ranges["top_half_width"].low
+    lowest_clamp = ranges["clamp_fraction"].low * ranges["top_half_width"].low
+    assert ranges["probe_a"].high <= lowest_clamp + 0.1
+    # the clamps stay on the straight part, inboard of its bends (Sec. 2)
+    assert 0.0 < ranges["clamp_fraction"].low and ranges["clamp_fraction"].high < 1.0
     assert ranges["probe_c"].high <= a.top_half_width
     assert set(p.Assumptions().table().columns) >= {"low", "high", "source"}
 
@@ -107,7 +109,12 @@ def test_criteria_limits_by_hand():
     assert c["order"].passes(0.1, 0.316) and not c["order"].passes(0.1, 0.317)
     assert c["points"].passes(0.20, 0.249) and not c["points"].passes(0.20, 0.251)
     assert c["cg"].tolerance == pytest.approx(p.quoted().si("table1/cg"))
-    assert c["flat"].passes(-0.0016, 0.018) and not c["flat"].passes(-0.0016, 0.019)
+    # 'not remarkable' at A: at most the smallest change the paper calls 'evident' (D)
+    q = p.quoted()
+    change = {loc: q.si(f"table2/m{loc}_010") / q.si(f"table2/m{loc}_040") - 1 for loc in "acd"}
+    assert change["d"] == min(change["c"], change["d"])
+    assert c["flat"].tolerance == pytest.approx(change["d"] - change["a"], abs=1e-4)
+    assert c["flat"].passes(change["a"], 0.0427) and not c["flat"].passes(change["a"], 0.0429)
     assert math.isclose(c["at_least"].tolerance, 0.0)
 
 
@@ -132,3 +139,65 @@ def test_a_drop_is_memoised_on_its_own_inputs_and_the_numerics(monkeypatch):
     monkeypatch.setitem(p.NUMERICS, "dt_at_155mm", 3e-5)
     finer = p._drop(a, 0.4, a.design_mass, 0.0, 0.0, 0.0)
     assert finer is not first and finer.gear.dt == pytest.approx(3e-5)
+
+
+def test_each_tolerance_reason_quotes_the_paper_values_it_comes_from():
+    q, c = p.quoted(), p.CRITERIA
+    for key in ("cg", "fwd", "aft"):       # Table 1's entries, as printed
+        assert f"'{q.si('table1/' + key) * 100:+g}%'" in c["table1"].reason, key
+    assert c["table1"].tolerance == pytest.approx(max(abs(q.si(f"table1/{k}"))
+                                                      for k in ("cg", "fwd", "aft")))
+    for cond in "ac":                      # 'limited to 2.4%' / 'limited to 5%' (Sec. 4)
+        assert f"limited to {q.si('text_values/err_accel_' + cond) * 100:g}%" in \
+            c[f"accel_{cond}"].reason
+    assert c["damper"].tolerance == pytest.approx(q.si("text_values/err_accel_c"))
+
+
+def test_rows_use_the_criteria_of_their_own_sentences(nominal):
+    for rid, key in (("err_accel_a", "accel_a"), ("err_accel_c", "accel_c"),
+                     ("table1_cg", "table1"), ("table1_aft", "table1"),
+                     ("damper_fig9", "damper"), ("fwd_moment_flat", "flat")):
+        assert nominal.row(rid)["tolerance_reason"] == p.CRITERIA[key].reason, rid
+    # the yield factor returns the paper's 1.03 by the way the bilinear law is identified
+    yf = nominal.row("yield_factor")
+    assert yf["discriminating"] is False and yf["note"].startswith("by construction")
+
+
+def test_cg_rows_state_their_numerical_uncertainty(nominal):
+    for rid, err in p.DT_ERROR.items():
+        note = nominal.row(rid)["note"]
+        assert f"{err:+.2%}" in note
+        assert f"{abs(err) / p.CRITERIA['cg'].tolerance:.2f} of the tolerance" in note
+
+
+@pytest.mark.slow
+def test_dt_error_is_what_a_quarter_of_the_study_dt_measures(nominal, monkeypatch):
+    """DT_ERROR is measured, not typed: the record at dt/4 moves the c.g. rows by it."""
+    monkeypatch.setitem(p.NUMERICS, "dt_at_155mm", p.NUMERICS["dt_at_155mm"] / 4)
+    fine = p.build_record(p.Assumptions())
+    for rid, err in p.DT_ERROR.items():
+        v, ref = nominal.row(rid)["model"], fine.row(rid)["model"]
+        assert (v - ref) / ref == pytest.approx(err, rel=0.1), rid
+
+
+def test_clamps_within_one_grid_node_share_a_drop():
+    a = p.Assumptions()
+    nodes = p.tube_nodes(a)
+    for f in (0.65, 0.8, 0.9):
+        b = dataclasses.replace(a, clamp_fraction=f)
+        # the key's fraction reaches the same clamp nodes: the same drop, no value changes
+        assert p._clamp_nodes(p._on_clamp_grid(b), nodes) == p._clamp_nodes(b, nodes)
+    first = p._drop(a, 0.4, a.design_mass, 0.0, 0.0, 0.0)
+    same_node = dataclasses.replace(a, clamp_fraction=0.65)   # 0.403 m: the node at 0.465 m
+    assert p._drop(same_node, 0.4, a.design_mass, 0.0, 0.0, 0.0) is first
+    corner = dataclasses.replace(a, clamp_fraction=0.9)       # 0.558 m: the node at the bend
+    assert p._clamp_nodes(corner, nodes) != p._clamp_nodes(a, nodes)
+    assert p.gear(corner).tubes[0].pins != p.gear(a).tubes[0].pins
+
+
+def test_lever_ratio_by_hand():
+    # nominal: skid at 1.10 m, clamps on the node at 0.465 m (0.8 x 0.62 m snapped)
+    a = p.Assumptions()
+    assert p._lever_ratio(a) == pytest.approx((1.10 - 0.465) / (1.10 + 0.465), rel=1e-9)
+    wide = dataclasses.replace(a, clamp_fraction=0.9)          # the bend's node, 0.62 m
+    assert p._lever_ratio(wide) == pytest.approx(0.48 / 1.72, rel=1e-9)
