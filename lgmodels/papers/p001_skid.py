@@ -20,8 +20,8 @@ probe locations, the condition-C attitude, the friction reading and the design
 mass are not among them, and the clamp position enters as the grid node it
 reaches. A sensitivity scenario that moves only a probe location, or the clamps
 within a node, re-uses the nominal drops, one that moves the condition-C
-attitude re-runs that drop only. Nothing is written to disk; ``study_runs.cache_info()``
-shows it.
+attitude re-runs that drop only. Nothing is written to disk;
+``study_runs.cache_info()`` shows it.
 """
 
 from __future__ import annotations
@@ -44,8 +44,8 @@ from lgmodels.record import Criterion, ReproductionRecord
 from lgmodels.sim.skid import SkidGear, SkidResult
 
 __all__ = ["SEED", "CRITERIA", "NUMERICS", "DT_ERROR", "AUDIT_LIMIT", "Assumptions", "StudyRuns",
-           "quoted", "tube_nodes", "gear", "calibrate", "study_runs", "build_record", "static_curve",
-           "probe_moment", "load_factor", "compression_phase", "section_table",
+           "quoted", "tube_nodes", "gear", "calibrate", "study_runs", "build_record",
+           "static_curve", "probe_moment", "load_factor", "compression_phase", "section_table",
            "plot_bending_laws", "plot_condition_c", "plot_friction", "plot_moments", "plot_weight"]
 
 SEED = "001"
@@ -66,8 +66,9 @@ NUMERICS = {"dt_at_155mm": 4e-5, "inertia_scale": 400.0, "level_tail": 0.06,
 #: discretisation error of the study's dt [-] per c.g. row: the relative change of the row's
 #: model value at :data:`NUMERICS`' dt (4e-5 s) against dt/4, at the nominal assumptions, the
 #: wall scale re-calibrated at each dt (``benchmarks/bench_skid.py --convergence``, measured
-#: 2026-12-14; at dt/2, 2e-5 s, they move -0.03 % and -0.04 %). The numerical uncertainty of the rows'
-#: verdicts: a scenario nearer the band's edge than this is not decided by the model's physics.
+#: 2026-12-14; at dt/2, 2e-5 s, they move -0.03 % and -0.04 %). The numerical uncertainty of
+#: the rows' verdicts: a scenario nearer the band's edge than this is not decided by the
+#: model's physics.
 DT_ERROR = {"cg_025": -2.67e-3, "cg_010": -3.31e-3}
 
 #: largest energy-audit residual over the input energy [-] a study drop may have
@@ -211,8 +212,9 @@ class Assumptions(AssumptionSet):
                                 "the moment is uniform only between the clamps, so they sit near "
                                 "the straight part's ends: from 0.65 of its half-width (two "
                                 "thirds of it uniform) to 0.90 (a clamp housing about 0.1 m "
-                                "wide, centred inboard of the bend). Set after the verdicts were seen "
-                                "(issue-12 review), replacing an unsourced 0.30-0.48 m"),
+                                "wide, centred inboard of the bend). Set after the verdicts "
+                                "were seen (issue-12 review), replacing an unsourced "
+                                "0.30-0.48 m"),
         "segment": Range(0.115, 0.155, "the paper's 'about 115 mm' beam length (Sec. 2) to "
                          "the nominal", unit="m"),
         "forward_od": Range(0.060, 0.070, "+-5 mm: 7075 cross tubes of 2.5-3 in for a 3 t "
@@ -357,7 +359,8 @@ def gear(a: Assumptions = Assumptions(), q: QuotedValues | None = None, mu: floa
 
 
 def _clamp_nodes(a: Assumptions, nodes: np.ndarray) -> list[int]:
-    """Left and right forward-clamp nodes: the straight part's nodes nearest ``-+clamp_half_width``."""
+    """Left and right forward-clamp nodes [-]: the straight part's nodes nearest
+    ``-+clamp_half_width``."""
     off_top = nodes[:, 1] < a.top_height - 1e-9
     return [int(np.argmin(np.abs(nodes[:, 0] - s * a.clamp_half_width) + 10 * off_top))
             for s in (-1, 1)]
