@@ -91,7 +91,7 @@ class Assumptions(AssumptionSet):
     viscosity : float [Pa*s]; oil_density : float [kg/m^3]; nozzle_length : float [m]
     nozzles : int [-]; cylinder_diameter : float [m]; piston_length : float [m]
     piston_gap : float [m]; discharge_coefficient : float [-]
-    orifice_reading, speed_reading, fig19_reading : float [-]  0 or 1
+    orifice_reading, speed_reading, fig19_reading, damping_root_reading : float [-]  0 or 1
     """
 
     lever_length: float = 0.55
@@ -118,6 +118,7 @@ class Assumptions(AssumptionSet):
     orifice_reading: float = 0.0
     speed_reading: float = 0.0
     fig19_reading: float = 0.0
+    damping_root_reading: float = 0.0
 
     REASONS = {
         "lever_length": "pivot-to-axle length of a light-transport trailing arm",
@@ -155,6 +156,12 @@ class Assumptions(AssumptionSet):
         "fig19_reading": "what Fig. 19's spring and damping forces are: 0 = the whole strut's, "
                          "1 = one of the 40 parallel elements of the 3D model (sec. 3.4: K/40, "
                          "C/40), whose forces are a 40th of the strut's",
+        "damping_root_reading": "which of the two dampings that give the adjustment peak of "
+                                "63390 N is the paper's C: 0 = the higher one, where the "
+                                "strut does not bottom and the peak rises with C (sec. 3.4: "
+                                "'the increase of a damping constant ... causes the increase "
+                                "of net force in the wheel axis'), 1 = the lowest one, where "
+                                "the strut bottoms on its stop and the peak falls with C",
     }
 
     RANGES = {
@@ -204,7 +211,26 @@ class Assumptions(AssumptionSet):
         "fig19_reading": Range(0.0, 1.0, "the whole strut or one of its 40 elements (sec. 3.4: "
                                "the 3D model splits the strut into 40 parallel elements)",
                                levels=(0.0, 1.0)),
+        "damping_root_reading": Range(0.0, 1.0, "the two roots of P(C) = 63390 N (the peak "
+                                      "falls with C while the strut bottoms, then rises): sec. "
+                                      "3.4's sentence that more damping raises the force reads "
+                                      "as the rising one; the paper never says its strut "
+                                      "stayed off its end stop, so the bottoming one is kept "
+                                      "as the other reading", levels=(0.0, 1.0)),
     }
+
+
+def _reading(a: Assumptions, name: str) -> bool:
+    """Whether the two-level reading ``name`` of ``a`` is at its second level (1) [-].
+
+    Raises
+    ------
+    ValueError  if the reading is neither 0 nor 1
+    """
+    value = getattr(a, name)
+    if value not in (0.0, 1.0):
+        raise ValueError(f"{name} = {value!r} [-] must be 0 or 1")
+    return value == 1.0
 
 
 def _paper_gap(q: QuotedValues, test: str, sim: str, over: str) -> float:
@@ -226,6 +252,10 @@ def _criteria(q: QuotedValues) -> dict[str, Criterion]:
     touchdown = q.si("text_values/touchdown_time")
     return {
         "arith": Criterion(0.01, "arithmetic on the paper's own values: 1 % (it prints 3 digits)"),
+        "spring_bound": Criterion(0.5 / 3.0, "the largest spring force is at least K times the "
+                                  "largest shaft travel (the filling preload only adds), so the "
+                                  "paper's K x 78 mm is at most its largest spring force, "
+                                  "'3 kN' printed to one digit: at most 3.5 kN", check="at most"),
         "closure": Criterion(1e-3, "a calibration target: the fit closes to 0.1 % (pymunk at "
                                    "the damping fitted on the scipy reference)"),
         "sim_test": Criterion(verify, f"the paper's own 2D simulation-test gap at the "
@@ -450,9 +480,7 @@ def adjustment_speed(q: QuotedValues, a: Assumptions = Assumptions()) -> float:
     q : QuotedValues  paper 002's quoted values
     a : Assumptions  the assumption set
     """
-    if a.speed_reading not in (0.0, 1.0):
-        raise ValueError(f"speed_reading = {a.speed_reading!r} [-] must be 0 or 1")
-    if a.speed_reading == 0.0:
+    if not _reading(a, "speed_reading"):
         return q.si("text_values/adjust_speed")
     return float(sink_speed_from_height(q.si("text_values/adjust_height"), u.g0))
 
@@ -466,10 +494,8 @@ def analytic_orifice(q: QuotedValues, a: Assumptions = Assumptions()) -> float:
     q : QuotedValues  paper 002's quoted values
     a : Assumptions  the assumption set
     """
-    if a.orifice_reading not in (0.0, 1.0):
-        raise ValueError(f"orifice_reading = {a.orifice_reading!r} [-] must be 0 or 1")
-    return q.si("text_values/orifice_small" if a.orifice_reading == 0.0
-                else "text_values/orifice_large")
+    return q.si("text_values/orifice_large" if _reading(a, "orifice_reading")
+                else "text_values/orifice_small")
 
 
 def analytic_damping(diameter: float, a: Assumptions = Assumptions()) -> dict:
@@ -569,11 +595,11 @@ def calibrate_damping(stiffness: float, target_force: float, mass: float, sink_s
     """Strut damping [N s/m] that gives ``target_force`` [N] at the wheel axis (scipy model).
 
     The peak falls with damping while the strut bottoms and rises once the damper
-    carries the load, so two dampings can give the target: the higher one, where
-    the strut does not bottom, is kept. A secant on ``log C`` from the damper-only
-    estimate ``C = P / (V (ds/dy)^2)`` usually closes in four or five runs; if it
-    does not (or lands on the falling branch) the bracketing scan of
-    :func:`lgmodels.calibrate.calibrate_scalar` decides.
+    carries the load, so two dampings can give the target; ``a.damping_root_reading``
+    says which is kept. 0: the higher one, where the strut does not bottom (the rising
+    root, :func:`_rising_root`). 1: the next one below it, where the strut bottoms and
+    the peak falls with C (:func:`_bottoming_root`); where no damping below the rising
+    root reaches the target, that reading has only the rising root.
 
     Parameters
     ----------
@@ -594,16 +620,71 @@ def calibrate_damping(stiffness: float, target_force: float, mass: float, sink_s
             .peak_wheel_force
 
     guess = target_force / (sink_speed * float(geo.motion_ratio()) ** 2)
-    found = _secant_log(peak, target_force, guess)
+    rising = _rising_root(peak, target_force, guess)
+    return _bottoming_root(peak, target_force, rising) if _reading(a, "damping_root_reading") \
+        else rising
+
+
+def _rising_root(response, target: float, guess: float) -> Calibration:
+    """The damping [N s/m] where ``response`` [N] rises through ``target`` [N] (no bottoming).
+
+    A secant on ``log C`` from the damper-only estimate ``guess`` [N s/m] usually closes
+    in four or five runs; if it does not (or lands on the falling branch) the bracketing
+    scan of :func:`lgmodels.calibrate.calibrate_scalar` keeps its highest root.
+
+    Raises
+    ------
+    ValueError  if no damping in :data:`DAMPING_BOUNDS` reaches the target
+    """
+    found = _secant_log(response, target, guess)
     if found is not None:
-        return Calibration("strut damping C", "N s/m", found, target_force, peak(found), True,
+        return Calibration("strut damping C", "N s/m", found, target, response(found), True,
                            f"strut damping C = {found:.5g} N s/m reaches the target "
-                           f"{target_force:.5g}", ())
-    cal = calibrate_scalar(peak, target_force, DAMPING_BOUNDS, "strut damping C", "N s/m",
+                           f"{target:.5g}", ())
+    cal = calibrate_scalar(response, target, DAMPING_BOUNDS, "strut damping C", "N s/m",
                            points=13, prefer="high")
     if not cal.reachable:
         raise ValueError(f"calibration: {cal.message}")
     return cal
+
+
+#: below the rising root by this fraction the peak is under the target (the fit closes the
+#: peak to 1e-4 and its elasticity in C is about 1/2, so 1 % lies well clear of the root) [-]
+BELOW_ROOT = 1e-2
+
+
+def _bottoming_root(response, target: float, rising: Calibration) -> Calibration:
+    """The damping [N s/m] below the ``rising`` root where ``response`` [N] falls through
+    ``target`` [N] again (the strut bottoms), or ``rising`` itself if there is none.
+
+    Halving C from just below the rising root (where the peak is under the target) until
+    the peak is back above it brackets the bottoming root, which a Brent search on
+    ``log C`` closes to 1e-5 in ``log C``: no scan of the slow, stiff runs at the bounds.
+
+    Raises
+    ------
+    ValueError  if the peak just below the rising root is not under the target
+    """
+    hi = lo = rising.value * (1.0 - BELOW_ROOT)
+    while True:
+        lo /= 2.0
+        if lo < DAMPING_BOUNDS[0]:
+            return dataclasses.replace(rising, message=f"{rising.message}; no damping below "
+                                       "it reaches the target (the strut never bottoms "
+                                       "enough): the bottoming reading has this root only")
+        if response(lo) >= target:
+            break
+        hi = lo
+    if hi == rising.value * (1.0 - BELOW_ROOT) and response(hi) >= target:
+        raise ValueError(f"calibration: the peak {response(hi):.5g} N at C = {hi:.5g} N s/m, "
+                         f"just below the rising root, is not under the target {target:.5g} N")
+    x = brentq(lambda x: math.log(response(math.exp(x)) / target), math.log(lo), math.log(hi),
+               xtol=1e-5)
+    c = math.exp(x)
+    return Calibration("strut damping C", "N s/m", c, target, response(c), True,
+                       f"strut damping C = {c:.5g} N s/m reaches the target {target:.5g} "
+                       f"on the bottoming branch (the rising root is {rising.value:.5g} "
+                       "N s/m)", ())
 
 
 def _secant_log(response, target: float, guess: float, tol: float = 1e-4,
@@ -897,6 +978,7 @@ def _analytic_rows(rec, st, q, C):
 
 
 def _adjustment_rows(rec, st, q, C):
+    a = st.assumptions
     target = q.si(_tv("adjust_force"))
     mr0 = float(st.geometry.motion_ratio())
     rec.add(q.item(_tv("adjust_force")), "wheel-axis peak of the adjustment drop (pymunk at the "
@@ -905,24 +987,29 @@ def _adjustment_rows(rec, st, q, C):
             row_id="adjust_peak_pymunk")
     rec.add(q.item("table1/c3"), "strut damping C fitted to the 63390 N peak, against Table 1, "
             "row 3", "N s/m", q.si("table1/c3"), st.damping, C["sim_test"], "predicted",
-            "K = 430000 N/m; the C the paper's own model needed for the same peak",
-            row_id="c_fitted", null_model=target / (st.adjust_speed * mr0**2),
+            f"K = 430000 N/m; the C the paper's own model needed for the same peak; the "
+            f"{'lowest (bottoming)' if _reading(a, 'damping_root_reading') else 'higher'} "
+            f"of the two dampings that give it (damping_root_reading); the inverse of "
+            f"table1_row3_peak (Table 1's C on our model), not the same model value",
+            row_id="c_fitted", continuous=False, null_model=target / (st.adjust_speed * mr0**2),
             null_note="the damper alone carries the peak at touchdown, C = P / (V (ds/dy)^2)")
     rec.add(q.item(_tv("cz")), "fitted C referred to the wheel at touchdown, C (ds/dy)^2",
             "N s/m", q.si(_tv("cz")), st.damping * mr0**2, C["sim_test"], "predicted",
             "the same fitted C through the assumed linkage", row_id="cz_touchdown",
-            duplicate_of="c_fitted")
+            duplicate_of="c_fitted", continuous=False)
     rec.add(q.item(_tv("cz")), "wheel-referred damping over the adjustment drop (energy "
             "equivalent)", "N s/m", q.si(_tv("cz")), effective_wheel_damping(st.adjust),
             C["sim_test"], "predicted", "the ratio ds/dy rises with the stroke",
-            row_id="cz_effective", null_model=st.damping * mr0**2,
+            row_id="cz_effective", null_model=st.damping * mr0**2, continuous=False,
             null_note="C (ds/dy)^2 at touchdown")
     step = q.si("table1/c3") / q.si("table1/c1")
     rec.add(q.item("table1/p3"), f"wheel-axis peak at K = 430000 N/m with the fitted C raised by "
             f"Table 1's step C3/C1 = {step:.3f}", "N", target, st.raised.peak_wheel_force,
-            C["raises"], "derived", "the fit keeps the root where the peak rises with C (the "
-            "strut does not bottom), so this holds while the fit closes: a consistency "
-            "statement, not a prediction", row_id="raised_damping_peak")
+            C["raises"], "derived", "damping_root_reading 0 keeps the root where the peak rises "
+            "with C (the strut does not bottom), so there this holds while the fit closes; on "
+            "the bottoming root (1) the peak falls with C and it fails as surely: the row "
+            "restates the reading, it tests neither the model nor the paper",
+            row_id="raised_damping_peak", by_construction=True, continuous=False)
 
 
 def _verification_rows(rec, st, q, C):
@@ -1026,8 +1113,8 @@ def _drop_3d_rows(rec, st, q, C, a):
 
 def _fig19_rows(rec, st, q, C, a, end, phase, cut):
     # Fig. 19's forces under fig19_reading: the whole strut's, or one of its 40 elements'
-    per = q.si(_tv("elements")) if a.fig19_reading else 1.0
-    reading = "one of the 40 elements (/40)" if a.fig19_reading else "the whole strut"
+    per = q.si(_tv("elements")) if _reading(a, "fig19_reading") else 1.0
+    reading = "one of the 40 elements (/40)" if per != 1.0 else "the whole strut"
     forces = st.damper_forces(st.drop_3d)
     whole = q.si("table1/k3") * q.si(_tv("shaft_sim"))
     spring = peak_of("spring force", forces["time"][phase], forces["spring"][phase], "N")
@@ -1035,9 +1122,10 @@ def _fig19_rows(rec, st, q, C, a, end, phase, cut):
     # the readings' values jump between the levels: no force between them is implied
     rec.add(q.item(_tv("fig19_spring")), "the paper's own K x shaft travel, 430 N/mm x 78 mm, "
             "against its largest spring force", "N", q.si(_tv("fig19_spring")),
-            whole / per, C["arith"], "derived",
+            whole / per, C["spring_bound"], "derived",
             f"reading: {reading}; the whole strut gives {whole / u.kN:.3g} kN, one element "
-            f"{whole / q.si(_tv('elements')):.3g} N",
+            f"{whole / q.si(_tv('elements')):.3g} N (a lower bound of the largest spring "
+            f"force: 'at most' the paper's)",
             row_id="fig19_spring_arith", continuous=False)
     rec.add(q.item(_tv("fig19_spring")), "largest spring force of our strut in the 3D drop",
             "N", q.si(_tv("fig19_spring")), spring.value / per if end is not None else None,

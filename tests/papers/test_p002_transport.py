@@ -103,6 +103,44 @@ def test_readings_pick_the_paper_values(q):
     assert p.analytic_orifice(q, dataclasses.replace(a, orifice_reading=1.0)) == pytest.approx(8e-3)
     with pytest.raises(ValueError, match="speed_reading"):
         p.adjustment_speed(q, dataclasses.replace(a, speed_reading=0.5))
+    with pytest.raises(ValueError, match="orifice_reading = 2"):
+        p.analytic_orifice(q, dataclasses.replace(a, orifice_reading=2.0))
+
+
+def test_every_reading_is_checked_by_one_helper():
+    a = p.Assumptions()
+    for name in ("speed_reading", "orifice_reading", "fig19_reading", "damping_root_reading"):
+        assert p.Assumptions.ranges()[name].levels == (0.0, 1.0), name
+        assert p._reading(a, name) is False
+        assert p._reading(dataclasses.replace(a, **{name: 1.0}), name) is True
+        with pytest.raises(ValueError, match=rf"{name} = 0.5 \[-\] must be 0 or 1"):
+            p._reading(dataclasses.replace(a, **{name: 0.5}), name)
+
+
+def _u_shaped(c):
+    # a peak [N] that falls with C while the strut bottoms and rises after: 50 kN at 1e5 N s/m,
+    # 63390 N at 1e5 exp(+-sqrt(13.39/20)) N s/m
+    return 50e3 + 20e3 * math.log(c / 1e5) ** 2
+
+
+def test_bottoming_root_is_the_falling_branch_below_the_rising_root():
+    from lgmodels.calibrate import Calibration
+
+    target = 63390.0
+    half_width = math.sqrt((target - 50e3) / 20e3)
+    rising = Calibration("strut damping C", "N s/m", 1e5 * math.exp(half_width), target,
+                         target, True, "rising", ())
+    low = p._bottoming_root(_u_shaped, target, rising)
+    assert low.value == pytest.approx(1e5 * math.exp(-half_width), rel=1e-4)
+    assert low.reachable and low.achieved == pytest.approx(target, rel=1e-4)
+    # the peak falls with C there: the other branch than the rising root's
+    assert _u_shaped(1.01 * low.value) < _u_shaped(low.value)
+    # a peak that only rises with C has no bottoming root: the reading keeps the rising one
+    def monotonic(c):
+        return target * math.sqrt(c / 2e5)
+    only = Calibration("strut damping C", "N s/m", 2e5, target, target, True, "rising", ())
+    kept = p._bottoming_root(monotonic, target, only)
+    assert kept.value == 2e5 and "no damping below it" in kept.message
 
 
 def test_secant_finds_a_power_law_root_and_refuses_a_falling_branch():
@@ -202,3 +240,44 @@ def test_the_3d_drop_rows_are_events_and_fig19_has_two_readings():
         assert element.row(rid)["model"] == pytest.approx(whole.row(rid)["model"] / n)
         assert rid in whole.discrete
     assert element.row("fig19_spring_arith")["model"] == pytest.approx(4.3e5 / 40 * 0.078)
+    # K x 78 mm is a lower bound of the largest spring force: 'at most' the paper's 3 kN
+    # (printed to one digit), met by one element's 839 N, missed by the whole strut's 33.5 kN
+    assert whole.row("fig19_spring_arith")["check"] == "at most"
+    assert whole.row("fig19_spring_arith")["status"] == "differs"
+    assert element.row("fig19_spring_arith")["status"] == "reproduced"
+
+
+@pytest.mark.slow
+def test_damping_root_reading_picks_the_bottoming_root_and_raised_peak_restates_it():
+    rising = p.build_record(p.Assumptions())
+    bottoming = p.build_record(dataclasses.replace(p.Assumptions(), damping_root_reading=1.0))
+    c_rise, c_bottom = (r.row("c_fitted")["model"] for r in (rising, bottoming))
+    assert c_bottom < 0.5 * c_rise
+    for rec in (rising, bottoming):
+        assert rec.row("adjust_peak_pymunk")["status"] == "reproduced"      # the fit closes
+        assert "c_fitted" in rec.discrete and "cz_effective" in rec.discrete
+        raised = rec.row("raised_damping_peak")
+        assert raised["kind"] == "derived" and raised["discriminating"] is False
+        assert raised["note"].startswith("by construction")
+    # raising C raises the peak on the rising root and lowers it on the bottoming one
+    assert rising.row("raised_damping_peak")["status"] == "reproduced"
+    assert bottoming.row("raised_damping_peak")["status"] == "differs"
+    # the two fits are different model values from Table 1, row 3's peak at the paper's C,
+    # which does not depend on the root
+    assert (rising.row("table1_row3_peak")["model"]
+            == pytest.approx(bottoming.row("table1_row3_peak")["model"], rel=1e-12))
+    assert rising.row("c_fitted")["duplicate_of"] == ""
+
+
+@pytest.mark.slow
+def test_verification_row_has_the_speed_scaled_null_and_the_papers_own_gap():
+    q = p.quoted()
+    row = p.build_record(p.Assumptions()).row("verify_peak_test")
+    gap = (78570 - 74200) / 78570
+    # the tolerance is the paper's own 5.6 % simulation-test gap, not looser
+    assert row["tolerance"] == pytest.approx(gap) and row["check"] == "within"
+    # null model: force proportional to touchdown speed from the calibration drop
+    assert row["null_model"] == pytest.approx(63390 * 2.74 / 2.13)
+    assert q.si("text_values/verify_speed") == pytest.approx(2.74)
+    # 81544 N is within 5.6 % of 78570 N: the naive scaling meets the tolerance too
+    assert row["discriminating"] is False
