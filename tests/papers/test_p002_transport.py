@@ -141,6 +141,10 @@ def test_bottoming_root_is_the_falling_branch_below_the_rising_root():
     only = Calibration("strut damping C", "N s/m", 2e5, target, target, True, "rising", ())
     kept = p._bottoming_root(monotonic, target, only)
     assert kept.value == 2e5 and "no damping below it" in kept.message
+    # a peak already above the target just below the rising root: that root was not a
+    # rising one, and the bracket cannot be formed
+    with pytest.raises(ValueError, match="just below the rising root"):
+        p._bottoming_root(lambda c: 2 * target, target, only)
 
 
 def test_secant_finds_a_power_law_root_and_refuses_a_falling_branch():
