@@ -160,8 +160,9 @@ class Assumptions(AssumptionSet):
                                 "63390 N is the paper's C: 0 = the higher one, where the "
                                 "strut does not bottom and the peak rises with C (sec. 3.4: "
                                 "'the increase of a damping constant ... causes the increase "
-                                "of net force in the wheel axis'), 1 = the lowest one, where "
-                                "the strut bottoms on its stop and the peak falls with C",
+                                "of net force in the wheel axis'), 1 = the next one below it, "
+                                "where the strut bottoms on its stop and the peak falls "
+                                "with C",
     }
 
     RANGES = {
@@ -665,7 +666,8 @@ def _bottoming_root(response, target: float, rising: Calibration) -> Calibration
     ------
     ValueError  if the peak just below the rising root is not under the target
     """
-    hi = lo = rising.value * (1.0 - BELOW_ROOT)
+    start = rising.value * (1.0 - BELOW_ROOT)
+    hi = lo = start
     while True:
         lo /= 2.0
         if lo < DAMPING_BOUNDS[0]:
@@ -675,7 +677,7 @@ def _bottoming_root(response, target: float, rising: Calibration) -> Calibration
         if response(lo) >= target:
             break
         hi = lo
-    if hi == rising.value * (1.0 - BELOW_ROOT) and response(hi) >= target:
+    if hi == start and response(start) >= target:
         raise ValueError(f"calibration: the peak {response(hi):.5g} N at C = {hi:.5g} N s/m, "
                          f"just below the rising root, is not under the target {target:.5g} N")
     x = brentq(lambda x: math.log(response(math.exp(x)) / target), math.log(lo), math.log(hi),
@@ -988,7 +990,7 @@ def _adjustment_rows(rec, st, q, C):
     rec.add(q.item("table1/c3"), "strut damping C fitted to the 63390 N peak, against Table 1, "
             "row 3", "N s/m", q.si("table1/c3"), st.damping, C["sim_test"], "predicted",
             f"K = 430000 N/m; the C the paper's own model needed for the same peak; the "
-            f"{'lowest (bottoming)' if _reading(a, 'damping_root_reading') else 'higher'} "
+            f"{'lower (bottoming)' if _reading(a, 'damping_root_reading') else 'higher (rising)'} "
             f"of the two dampings that give it (damping_root_reading); the inverse of "
             f"table1_row3_peak (Table 1's C on our model), not the same model value",
             row_id="c_fitted", continuous=False, null_model=target / (st.adjust_speed * mr0**2),
