@@ -29,8 +29,9 @@ CALIBRATED_KIND = "calibrated"
 CHECK_KIND = "derived"
 #: prefix of the headline counts of the arithmetic checks (``"arithmetic differs"``)
 CHECK_PREFIX = "arithmetic "
-#: count of the reproduced ``derived`` rows that hold by construction (not discriminating)
-BY_CONSTRUCTION = "arithmetic by construction"
+#: count of the reproduced ``derived`` rows that do not discriminate: a consistency statement
+#: that holds by construction (``add(by_construction=True)``) or a check a naive estimate meets too
+BY_CONSTRUCTION = "arithmetic not discriminating"
 
 __all__ = ["KINDS", "CHECKS", "STATUSES", "COLUMNS", "MODEL_KINDS", "CALIBRATED_KIND", "CHECK_KIND",
            "CHECK_PREFIX", "BY_CONSTRUCTION",
@@ -249,8 +250,9 @@ class ReproductionRecord:
         the paper's arithmetic never inflates the reproduced predictions. ``assumed`` rows
         (inputs) are in neither group. ``not discriminating`` counts the reproduced
         predictions whose naive estimate meets the tolerance too (they are also in
-        ``reproduced``); ``arithmetic by construction`` the reproduced ``derived`` rows that
-        hold by construction (also in ``arithmetic reproduced``); ``duplicates`` the rows left out.
+        ``reproduced``); ``arithmetic not discriminating`` the reproduced ``derived`` rows that
+        hold by construction or whose naive estimate passes too (also in ``arithmetic
+        reproduced``); ``duplicates`` the rows left out.
         """
         return count_rows(self.rows)
 
@@ -306,7 +308,7 @@ def headline_text(counts: dict) -> str:
     own = counts.get(BY_CONSTRUCTION, 0)
     if own:
         done = f"{counts[CHECK_PREFIX + 'reproduced']} reproduced"
-        checks = checks.replace(done, f"{done} ({own} by construction)", 1)
+        checks = checks.replace(done, f"{done} ({own} not discriminating)", 1)
     text = f"predictions: {model}"
     n_cal = counts.get("calibration targets", 0)
     if n_cal:

@@ -88,7 +88,7 @@ def test_record_rows_and_counts(tmp_path):
                             "calibration targets met": 0, "arithmetic checks": 0,
                             "arithmetic reproduced": 0, "arithmetic depends": 0,
                             "arithmetic differs": 0, "arithmetic not reproducible": 0,
-                            "arithmetic by construction": 0,
+                            "arithmetic not discriminating": 0,
                             "predicted": 2, "calibrated": 1,
                             "derived": 0, "assumed": 0, "rows": 3, "duplicates": 0}
     rec.write_csv(tmp_path / "r.csv")
@@ -218,7 +218,7 @@ def test_by_construction_rows_are_counted_apart_from_the_papers_arithmetic():
     assert rec.row("own")["discriminating"] is False
     assert rec.row("own")["note"].startswith("by construction")
     c = rec.counts()
-    assert (c["arithmetic reproduced"], c["arithmetic by construction"]) == (2, 1)
-    assert "2 reproduced (1 by construction)" in headline_text(c)
+    assert (c["arithmetic reproduced"], c["arithmetic not discriminating"]) == (2, 1)
+    assert "2 reproduced (1 not discriminating)" in headline_text(c)
     with pytest.raises(ValueError, match="by_construction"):
         rec.add("Eq. 3", "x", "J", 1.0, 1.0, crit, "predicted", by_construction=True)

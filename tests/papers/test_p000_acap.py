@@ -143,7 +143,7 @@ def test_the_papers_own_arithmetic(record):
     # the sizing closes its own balance: flagged by construction, counted apart
     assert record.row("design_share_sizing")["discriminating"] is False
     assert record.row("design_share_sizing")["note"].startswith("by construction")
-    assert record.counts()["arithmetic by construction"] >= 1
+    assert record.counts()["arithmetic not discriminating"] >= 1
     # the paper's cosine bound is one row
     assert [r.row_id for r in p.ROWS if r.paper == "statements/cos_error_max"] == [
         "cos_error_impact_pitch"]
