@@ -244,10 +244,11 @@ class RobustRecord:
             row["status"] = ("reproduced" if all(passes) else
                              "differs" if not any(passes) else "depends")
             if (row["status"] == "differs" and row["row_id"] not in self.record.discrete
-                    and _straddles(crit, row)):
-                # values on both sides of a two-sided band: a model continuous in its
-                # assumptions passes somewhere between them, though no sample fell inside
-                # (a discrete output, ReproductionRecord.add(continuous=False), need not)
+                    and self._straddles_within_levels(crit, row)):
+                # values on both sides of a two-sided band at the same levels of every
+                # discrete reading: a model continuous in its other assumptions passes
+                # somewhere between them, though no sample fell inside (a discrete output,
+                # ReproductionRecord.add(continuous=False), need not; nor do two levels)
                 row["status"] = "depends"
                 row["note"] = _join(row["note"], "the range straddles the pass band (no sampled "
                                                   "scenario fell inside it)")
@@ -256,6 +257,22 @@ class RobustRecord:
             if len(failed):
                 row["note"] = _join(row["note"], f"{len(failed)} of {n_runs} scenarios did not run "
                                                   f"(first: {failed['error'].iloc[0]})")
+
+    def _straddles_within_levels(self, crit, row: dict) -> bool:
+        """Whether the row's values straddle its pass band among scenarios that share the
+        levels of every discrete reading (the nominal value and the row's extra values sit
+        at the nominal levels)."""
+        discrete = [n for n, r in self.ranges.items() if r.levels is not None]
+        column = self._column(row["row_id"])
+        nominal_key = tuple(float(getattr(self.nominal, n)) for n in discrete)
+        groups = {nominal_key: [row["model"], *self.record.extra.get(row["row_id"], ())]}
+        if column is not None:
+            keys = (list(zip(*(self._ok[n].astype(float).to_numpy() for n in discrete)))
+                    if discrete else [()] * len(column))
+            for key, v in zip(keys, column):
+                if math.isfinite(v):
+                    groups.setdefault(tuple(key), []).append(float(v))
+        return any(_straddles(crit, row["paper"], min(v), max(v)) for v in groups.values())
 
     def _missing(self, row_id: str) -> list:
         """``varied`` of the scenarios that ran but gave ``row_id`` no finite model value."""
@@ -341,12 +358,13 @@ class RobustRecord:
         self.scenarios.to_csv(folder / "scenarios.csv", index=False)
 
 
-def _straddles(crit, row: dict) -> bool:
-    """Whether a ``within`` row's model range lies on both sides of its pass band."""
+def _straddles(crit, paper: float, low: float, high: float) -> bool:
+    """Whether a ``within`` row's model values ``low``..``high`` lie on both sides of its
+    pass band about ``paper`` [row unit]."""
     if crit.check != "within":
         return False
-    allowed = crit.tolerance if crit.absolute else crit.tolerance * abs(row["paper"])
-    return row["model_low"] < row["paper"] - allowed and row["model_high"] > row["paper"] + allowed
+    allowed = crit.tolerance if crit.absolute else crit.tolerance * abs(paper)
+    return low < paper - allowed and high > paper + allowed
 
 
 def _join(a: str, b: str) -> str:

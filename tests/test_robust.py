@@ -200,3 +200,34 @@ def test_a_discrete_row_names_the_assumption_whose_sides_change_its_verdict():
     assert rec.row("t")["status"] == "depends"
     assert rec.row("t")["deciding_assumption"] == ("the verdict flips only in combination "
                                                    "(Latin hypercube)")
+
+
+@dataclass(frozen=True)
+class ReadingAndLength(AssumptionSet):
+    """A discrete reading ``r`` and a continuous length ``a``."""
+
+    r: float = 0.0
+    a: float = 1.0
+    REASONS = {"r": "toy", "a": "toy"}
+    RANGES = {"r": Range(0.0, 1.0, "two readings", levels=(0.0, 1.0)),
+              "a": Range(0.9, 1.1, "toy range", unit="m")}
+
+
+def test_values_across_the_band_from_two_reading_levels_are_not_inferred_to_pass_between():
+    """The straddle rule assumes continuity: it holds along a continuous assumption at one
+    level of each reading, not across the levels (nothing lies between two readings)."""
+    def judge(values):
+        design = scenario_design(ReadingAndLength(), lhs=0, seed=0)   # r high, a low, a high
+        table = design.assign(status="ok", error="")
+        table["row:y"] = values
+        rec = ReproductionRecord("toy")
+        rec.add("T", "y", "m", 10.0, 9.0, Criterion(0.01, "1 %"), "predicted", row_id="y")
+        RobustRecord(rec, table, ReadingAndLength.ranges(), ReadingAndLength()).judge()
+        return rec.row("y")["status"]
+
+    assert list(scenario_design(ReadingAndLength(), lhs=0, seed=0)["varied"]) == \
+        ["high:r", "low:a", "high:a"]
+    # below the band at r = 0 (nominal 9, a low 8.5, a high 9.5), above it at r = 1: no pass
+    assert judge([11.0, 8.5, 9.5]) == "differs"
+    # along a at r = 0 the values cross the band (8.5 .. 11.5): a continuous model passes
+    assert judge([11.0, 8.5, 11.5]) == "depends"
