@@ -39,14 +39,15 @@ from lgmodels.sim.drop import DropResult, DropTest
 from lgmodels.validation import require_in_range, require_positive
 
 __all__ = ["SEED", "G", "ORIFICE_BOUNDS", "ORIFICE_POINTS", "ORIFICE_START", "ORIFICE_XTOL",
-           "TRAVEL_TOL", "FIRST_COMPRESSION", "SETTLED_DROP", "CRITERIA", "Assumptions", "Gear",
+           "TRAVEL_TOL", "FIRST_COMPRESSION", "SETTLED_DROP", "LIMIT_CASES", "CRITERIA", "Assumptions", "Gear",
            "equivalent_mass_drop", "with_main_orifice", "calibrate_main_orifice",
            "run_aircraft_landing", "quoted_values", "bogie_tilt_travel", "brake_mass", "HEAT_PACK_SPEEDS",
            "tyres_per_gear", "static_load", "main_tyre_static_mass", "nose_tyre_static_mass",
            "unsprung_mass", "table6_total", "actuator", "brake", "heat_pack_curve",
            "implied_v_ref", "energy_method_reaction_factor", "ideal_reaction_factor",
            "tyre_deflection", "drop_height_and_mass", "final_stroke", "final_ground_load",
-           "settled", "end_state", "final_wheel_load", "landing_end_state", "FINAL_WINDOW", "gas_stroke", "peak_load_bound", "reaction_factor_bound",
+           "settled", "end_state", "final_wheel_load", "landing_end_state", "landing_below_drop",
+           "FINAL_WINDOW", "gas_stroke", "peak_load_bound", "reaction_factor_bound",
            "n_reference_mass", "effective_impact_mass", "comparison_drop_mass",
            "Study", "run_study", "build_record", "record"]
 
@@ -70,6 +71,11 @@ TRAVEL_TOL = 1e-4
 FIRST_COMPRESSION = 0.45
 #: simulated time of the drop whose curve must settle (Fig. 14's load-stroke loop) [s]
 SETTLED_DROP = 0.8
+#: the landing cases of sec. 6.6 that have a drop test of their own ("drop tests are simulated
+#: under the limit load cases", sec. 6.6.1): aircraft weight and the key of its sink speed.
+#: Sec. 6.7's "landing loads are generally about 10 % lower than ... the relative drop test
+#: case" is judged over them; the "normal" landing (MLW, 0.9 m/s, sec. 6.6.2) has no drop test
+LIMIT_CASES = {"mlw": "text_values/limit_sink_speed", "mtow": "text_values/mtow_sink_speed"}
 #: reference speeds at which the record's heat-pack note reads the V_ref^2 curve [m/s]
 HEAT_PACK_SPEEDS = tuple(v * u.knot for v in (130.0, 150.0, 171.0))
 #: length of the end of a landing over which its settled stroke and load are read [s]
@@ -515,8 +521,9 @@ class Gear:
     def spin_up(self) -> SpinUp:
         """Spin-up of the four wheels at the assumed touchdown ground speed."""
         q, a = self.quoted, self.assumptions
-        t6 = q.frame[q.frame["table"] == "table6_weights"].set_index("key")["si_value"]
-        wheel_mass = (t6["tyre"] + t6["rim"]
+        # look-ups, not a pandas filter: the study builds the spin-up for every drop and
+        # landing of every scenario (a filter cost about 8 ms a call, 2.5 s of the 84 scenarios)
+        wheel_mass = (q.si("table6_weights/tyre") + q.si("table6_weights/rim")
                       + a.rotor_share * q.si("text_values/heat_pack_mass"))
         inertia = self.tyre.count * wheel_mass * a.wheel_gyration**2
         radius = 0.5 * q.si("table2_tyres/main_tyre_diameter") - self.tyre.rated_deflection
@@ -1168,37 +1175,39 @@ def n_reference_mass(gear: Gear) -> float:
     return gear.aircraft_mass("mtow" if gear.assumptions.n_reference else "mlw")
 
 
-def effective_impact_mass(gear: Gear) -> float:
+def effective_impact_mass(gear: Gear, weight: str = "mlw") -> float:
     """Aircraft mass per main gear that a main-gear impact with pitch decelerates [kg]:
-    ``M / (1 + x^2/k^2) / gears`` (MLW; ``x`` the main gear's distance from the c.g.,
-    ``k = R_y L / 2`` the pitch radius of gyration).
+    ``M / (1 + x^2/k^2) / gears`` (``M`` at ``weight``; ``x`` the main gear's distance from
+    the c.g., ``k = R_y L / 2`` the pitch radius of gyration).
 
     Parameters
     ----------
     gear : Gear  the main gear
+    weight : str  ``"mlw"`` (default) or ``"mtow"``, the aircraft mass ``M``
     """
     q, a = gear.quoted, gear.assumptions
     x = (1.0 - a.main_gear_share) * a.wheelbase
     k = 0.5 * a.pitch_gyration * q.si("table1_aircraft/length")
-    return q.si("table1_aircraft/mlw") / (1.0 + (x / k) ** 2) / a.main_gears
+    return q.si(f"table1_aircraft/{weight}") / (1.0 + (x / k) ** 2) / a.main_gears
 
 
-def comparison_drop_mass(gear: Gear) -> float:
-    """Aircraft mass per main gear of the drop the landing is compared with, by the
-    ``drop_mass_reading`` (0: static MLW share, 1: :func:`effective_impact_mass`,
-    2: MLW / main gears) [kg].
+def comparison_drop_mass(gear: Gear, weight: str = "mlw") -> float:
+    """Aircraft mass per main gear of the drop a landing at ``weight`` is compared with, by
+    the ``drop_mass_reading`` (0: static share, 1: :func:`effective_impact_mass`,
+    2: aircraft mass / main gears) [kg].
 
     Parameters
     ----------
     gear : Gear  the main gear
+    weight : str  ``"mlw"`` (default) or ``"mtow"``, the landing's aircraft mass
     """
     q, a = gear.quoted, gear.assumptions
     reading = int(a.drop_mass_reading)
     if reading == 0:
-        return gear.aircraft_mass("mlw")
+        return gear.aircraft_mass(weight)
     if reading == 1:
-        return effective_impact_mass(gear)
-    return q.si("table1_aircraft/mlw") / a.main_gears
+        return effective_impact_mass(gear, weight)
+    return q.si(f"table1_aircraft/{weight}") / a.main_gears
 
 
 # -- the study at one assumption set ---------------------------------------------------------
@@ -1209,8 +1218,11 @@ class Study:
     ``drops`` are the equivalent-mass drop tests of sec. 6.6.1 (keys ``"mtow"``,
     ``"mlw"``, ``"reserve"``, ``"mlw_spin"``, and ``"comparison"``, the MLW drop at the
     ``drop_mass_reading``'s mass that the landing is compared with), ``landings`` the planar
-    landings of the whole aircraft of sec. 6.6.2/6.7 (keys ``"no_dump"``,
-    ``"dump"``; :mod:`lgmodels.sim.aircraft`), ``bounds`` the
+    landings of the whole aircraft of sec. 6.6.2/6.7 at MLW and 3.05 m/s (keys ``"no_dump"``,
+    ``"dump"``; :mod:`lgmodels.sim.aircraft`), ``limit_cases`` each limit case of
+    :data:`LIMIT_CASES` (keys ``"mlw"``, ``"mtow"``) as ``(landing without lift dumping, the
+    drop it is compared with)`` (the MLW pair is ``landings["no_dump"]``,
+    ``drops["comparison"]``), ``bounds`` the
     damping-independent lower bounds of ``N`` (keys ``"mlw"``, ``"mtow"``,
     ``"mlw_isothermal"``, ``"mlw_tilt"``, ``"mtow_tilt"`` with the tilted
     bogie's travel, and ``"reading"``, ``"reading_isothermal"`` at the ``bogie_model`` and
@@ -1224,6 +1236,8 @@ class Study:
     landings : dict, ``{key: AircraftResult}`` the planar landings
     bounds : dict, ``{key: float}`` the lower bounds of ``N`` [-]
     n_energy : float [-] the reaction factor the energy method implies
+    limit_cases : dict, ``{weight: (AircraftResult, DropResult)}`` landing and drop of each
+        limit case
     """
 
     gear: Gear
@@ -1232,6 +1246,7 @@ class Study:
     landings: dict
     bounds: dict
     n_energy: float
+    limit_cases: dict
 
     @property
     def assumptions(self) -> Assumptions:
@@ -1278,12 +1293,14 @@ def run_study(assumptions: Assumptions = Assumptions(),
     # spinning-wheel drop has the same reduced mass as the MLW drop: one run, not a new solve
     drops["mlw_spin"] = dataclasses.replace(drops["mlw"].test, spin_up=gear.spin_up(),
                                             duration=FIRST_COMPRESSION).run()
-    m_cmp = comparison_drop_mass(gear)
-    drops["comparison"] = (drops["mlw"] if m_cmp == gear.aircraft_mass("mlw") else
-                           equivalent_mass_drop(gear.strut(area), gear.tyre, m_cmp,
-                                                gear.mass_unsprung, v_lim))
+    drops["comparison"] = _comparison_drop(gear, area, "mlw", v_lim, drops["mlw"])
     landings = {k: run_aircraft_landing(gear.aircraft_landing(area, "mlw", v_lim, dump))
                 for k, dump in (("no_dump", False), ("dump", True))}
+    v_mtow = q.si(LIMIT_CASES["mtow"])
+    limit_cases = {
+        "mlw": (landings["no_dump"], drops["comparison"]),
+        "mtow": (run_aircraft_landing(gear.aircraft_landing(area, "mtow", v_mtow, False)),
+                 _comparison_drop(gear, area, "mtow", v_mtow, drops["mtow"]))}
     tilt = bogie_tilt_travel(q, assumptions)
     bounds = {"mlw": reaction_factor_bound(gear, "mlw", v_lim),
               "mtow": reaction_factor_bound(gear, "mlw", v_lim, reference="mtow"),
@@ -1300,7 +1317,26 @@ def run_study(assumptions: Assumptions = Assumptions(),
     bounds["reading_isothermal"] = reaction_factor_bound(
         gear, "mlw", v_lim, reference=ref, extra_travel=extra,
         gas=dataclasses.replace(gear.gas, n=1.0))
-    return Study(gear, cal, drops, landings, bounds, energy_method_reaction_factor(gear, v_lim))
+    return Study(gear, cal, drops, landings, bounds, energy_method_reaction_factor(gear, v_lim),
+                 limit_cases)
+
+
+def _comparison_drop(gear: Gear, area: float, weight: str, sink_speed: float,
+                     static_drop: DropResult) -> DropResult:
+    """The equivalent-mass drop a landing at ``weight`` is compared with (its mass by the
+    ``drop_mass_reading``, :func:`comparison_drop_mass`): ``static_drop``, the study's drop
+    at the static share, when the reading gives that mass (no second run).
+
+    Parameters
+    ----------
+    gear : Gear; area : float [m^2] main orifice area; weight : str  ``"mlw"`` or ``"mtow"``
+    sink_speed : float [m/s]; static_drop : DropResult  the drop at the static share
+    """
+    mass = comparison_drop_mass(gear, weight)
+    if mass == gear.aircraft_mass(weight):
+        return static_drop
+    return equivalent_mass_drop(gear.strut(area), gear.tyre, mass, gear.mass_unsprung,
+                                sink_speed)
 
 
 def build_record(assumptions: Assumptions = Assumptions()) -> ReproductionRecord:
@@ -1485,6 +1521,20 @@ def landing_end_state(land: AircraftResult, window: float = FINAL_WINDOW) -> str
     return f"{where}, main stroke spread {np.ptp(h.stroke[last]) / u.mm:.0f} mm"
 
 
+def landing_below_drop(st: Study) -> dict:
+    """``1 - landing peak / drop peak`` of each limit case [-], by weight (``"mlw"``,
+    ``"mtow"``): the main gear's peak vertical load over the run of the planar landing without
+    lift dumping against the peak ground load of the equivalent-mass drop it is compared with
+    (sec. 6.7: 'about 10 % lower').
+
+    Parameters
+    ----------
+    st : Study  a run of :func:`run_study`
+    """
+    return {w: 1.0 - land.peak("main", "vertical_load") / drop.peak_ground_load
+            for w, (land, drop) in st.limit_cases.items()}
+
+
 def _rows_landing(rec: ReproductionRecord, st: Study) -> None:
     """Sec. 6.7, Fig. 16: the planar landing of the whole aircraft against the drop; spin-up."""
     q, gear, a = st.quoted, st.gear, st.assumptions
@@ -1533,18 +1583,31 @@ def _rows_landing(rec: ReproductionRecord, st: Study) -> None:
             null_note="(1 - dump ratio) x L_final/W from the lift law alone: the dumped lift "
                       "goes onto the wheels")
     peak = land["no_dump"].peak("main", "vertical_load")
-    drop_cmp = st.drops["comparison"]
-    mass_reading = {0: "the static MLW share per gear", 1: "the effective mass of the "
-                    "main-gear impact M/(1 + x^2/k^2) per gear", 2: "MLW / main gears"}
+    mass_reading = {0: "the static share per gear", 1: "the effective mass of the "
+                    "main-gear impact M/(1 + x^2/k^2) per gear", 2: "the aircraft mass / main "
+                    "gears"}
     lift_reading = ("linear in the angle of attack (falls with the sink arrest)"
                     if a.lift_aoa_coupling else "independent of the sink rate (L/W = 1)")
+    paper_below = q.si(f"{t}/landing_below_drop")
+    crit_below = CRITERIA["about_10"]
+    below = landing_below_drop(st)
+    worst = min(below, key=lambda w: crit_below.margin(paper_below, below[w]))
+    cases = ", ".join(f"{w.upper()} {q.si(LIMIT_CASES[w]):g} m/s: {below[w]:.3f}, the drop "
+                      f"for {st.limit_cases[w][1].test.reference_weight / G / 1e3:.1f} t per gear"
+                      for w in below)
+    v_normal = q.si(f"{t}/normal_sink_speed")
     rec.add(q.item(f"{t}/landing_below_drop"), "landing peak main-gear load below the drop-test "
-            "peak", "1", q.si(f"{t}/landing_below_drop"),
-            1.0 - peak / drop_cmp.peak_ground_load, CRITERIA["about_10"], "predicted",
-            f"{planar}, without lift dumping, peak over the run, against the equivalent-mass "
-            f"drop at {mass_reading[int(a.drop_mass_reading)]} "
-            f"({drop_cmp.test.reference_weight / G / 1e3:.1f} t); landing lift {lift_reading}; "
-            "only the MLW 3.05 m/s case of the paper's 'generally' is simulated",
+            "peak (the limit case farthest from the claim)", "1", paper_below, below[worst],
+            crit_below, "predicted",
+            "the paper's 'generally' judged over the landing cases with a drop test of their "
+            "own (sec. 6.6: MTOW 1.83 m/s and MLW 3.05 m/s; sec. 6.6.1 simulates drops 'under "
+            "the limit load cases'): the row's value is the case farthest from 'about 10 %' "
+            f"({cases}; here {worst.upper()}); each a {planar.replace(', MLW 3.05 m/s', '')} "
+            "without lift dumping, peak over the run, against the equivalent-mass drop at "
+            f"{mass_reading[int(a.drop_mass_reading)]}; landing lift {lift_reading}. The "
+            f"'normal' landing (MLW {v_normal:g} m/s) has no drop test in the paper (its "
+            f"equivalent mass at L/W = 1, W h/(h + d) with h = V^2/2g = "
+            f"{free_drop_height(v_normal, G) / u.mm:.0f} mm, would be a small fraction of W)",
             row_id="s67_landing_below_drop", null_model=0.0, continuous=False,
             null_note="0: the equivalent mass is built to do the same work as the landing")
     share = n_reference_mass(gear) * G

@@ -262,3 +262,38 @@ def test_n_rows_share_one_tolerance_and_closures_are_derived(nominal_study):
     for row in ("s67_lift_dump_peak", "s67_lift_dump_final_stroke", "s67_lift_dump_final_load",
                 "s67_spin_up_similar"):
         assert df.loc[row, "discriminating"] is False or df.loc[row, "discriminating"] == 0
+
+
+def test_comparison_drop_mass_of_each_limit_case(gear):
+    # sec. 6.6's limit cases: the MTOW landing is compared with a drop at the MTOW mass, by the
+    # same readings as the MLW one (hand values: MTOW 121 t, 8 % on the nose, two main gears)
+    q, a = gear.quoted, p.Assumptions()
+    x, k = 0.08 * 17.5, 0.38 * 22.0
+    assert p.effective_impact_mass(gear, "mtow") == pytest.approx(121000 / (1 + (x / k) ** 2) / 2)
+    for reading, mass in ((0.0, 0.92 * 121000 / 2), (1.0, 121000 / (1 + (x / k) ** 2) / 2),
+                          (2.0, 121000 / 2)):
+        g = p.Gear.build(dataclasses.replace(a, drop_mass_reading=reading), q)
+        assert p.comparison_drop_mass(g, "mtow") == pytest.approx(mass)
+    assert set(p.LIMIT_CASES) == {"mlw", "mtow"}
+    assert q.si(p.LIMIT_CASES["mtow"]) == pytest.approx(1.83)
+
+
+def test_landing_below_drop_is_judged_over_both_limit_cases(nominal_study):
+    st = nominal_study
+    q = st.quoted
+    # the MLW case is the landing and the drop of the other rows; the MTOW case its own runs
+    assert st.limit_cases["mlw"] == (st.landings["no_dump"], st.drops["comparison"])
+    land, drop = st.limit_cases["mtow"]
+    assert land.landing.mass == 121000.0
+    assert land.landing.sink_speed == pytest.approx(1.83)
+    assert drop is st.drops["mtow"]              # static share: the study's MTOW drop, reused
+    below = p.landing_below_drop(st)
+    assert below["mtow"] == pytest.approx(
+        1.0 - land.peak("main", "vertical_load") / drop.peak_ground_load)
+    # the row's value is the case with the smaller margin against 'about 10 % lower'
+    crit = p.CRITERIA["about_10"]
+    paper = q.si("text_values/landing_below_drop")
+    margins = {w: crit.margin(paper, v) for w, v in below.items()}
+    row = p.record(st).row("s67_landing_below_drop")
+    assert row["model"] == below[min(margins, key=margins.get)]
+    assert "MTOW 1.83 m/s" in row["note"] and "MLW 3.05 m/s" in row["note"]
