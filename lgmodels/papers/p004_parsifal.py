@@ -82,6 +82,20 @@ HEAT_PACK_SPEEDS = tuple(v * u.knot for v in (130.0, 150.0, 171.0))
 FINAL_WINDOW = 0.3
 
 
+def _late_reading(levels: tuple, source: str) -> Range:
+    """A discrete reading of the paper (levels ``levels`` [-]) added at the 22:00 review, after
+    the record's verdicts had been seen: its source text says so first, then ``source``.
+
+    Parameters
+    ----------
+    levels : tuple of float [-]  the reading's levels
+    source : str  what the levels mean and where they come from (follows the review note)
+    """
+    return Range(min(levels), max(levels),
+                 "a reading added at the 22:00 review, after the verdicts were seen" + source,
+                 levels=levels, unit="-")
+
+
 @dataclass(frozen=True)
 class Assumptions(AssumptionSet):
     """Inputs paper 004 does not give, each with the reason for its value and its range.
@@ -335,33 +349,26 @@ class Assumptions(AssumptionSet):
         "bogie_wheelbase": Range(1.2, 2.0, "dual-tandem bogies of 40-in tyres: more than the "
                                  "tyre diameter plus clearance (1.2 m) up to the A330/A340 "
                                  "class (about 2 m)", unit="m"),
-        "bogie_model": Range(0.0, 1.0, "a reading added at the 22:00 review, after the "
-                             "verdicts were seen (the tilted-bogie bound had been a row of its "
-                             "own since 20:37): sec. 4.3.1 says the 20 deg tilt 'extends the "
-                             "total compression stroke ... improving shock absorption' and the "
-                             "drop tests include a bogie pitch damper (Fig. 15), whose values "
-                             "are not given: rigid bogie (0) or the tilt's travel worked at up "
-                             "to the peak force, an ideal damper (1), the most it could give",
-                             levels=(0.0, 1.0), unit="-"),
-        "n_reference": Range(0.0, 1.0, "a reading added at the 22:00 review, after the verdicts "
-                             "were seen (MTOW rows existed since 17:48): sec. 4.1 does not say "
-                             "which W the N = 0.9 of the 10 ft/s MLW case refers to: the MLW "
-                             "share (0) or the MTOW share (1, the gear's design static load)",
-                             levels=(0.0, 1.0), unit="-"),
-        "drop_mass_reading": Range(0.0, 2.0, "a reading added at the 22:00 review, after the "
-                                   "verdicts were seen: the drop the landing is compared with at "
-                                   "the static MLW share per gear (0, 43.7 t), at the effective "
-                                   "mass of the main-gear impact with pitch M / (1 + x^2/k^2) "
-                                   "per gear (1, about +6 %: x the main gear's distance from the "
-                                   "c.g., k the pitch radius of gyration), or at MLW / 2 (2, "
-                                   "sec. 6.6.1's 'entire aircraft weight W')",
-                                   levels=(0.0, 1.0, 2.0), unit="-"),
-        "lift_aoa_coupling": Range(0.0, 1.0, "a reading added at the 22:00 review, after the "
-                                   "verdicts were seen: the lift of the planar landing linear in "
-                                   "the angle of attack (1: the sink arrest lowers it by "
-                                   "atan(3.05/72) = 2.4 deg of a 13-27 deg span, about -9 to "
-                                   "-18 % lift) or independent of it (0: the paper's L/W = 1)",
-                                   levels=(0.0, 1.0), unit="-"),
+        "bogie_model": _late_reading(
+            (0.0, 1.0), " (the tilted-bogie bound had been a row of its own since 20:37): sec. "
+            "4.3.1 says the 20 deg tilt 'extends the total compression stroke ... improving "
+            "shock absorption' and the drop tests include a bogie pitch damper (Fig. 15), whose "
+            "values are not given: rigid bogie (0) or the tilt's travel worked at up to the "
+            "peak force, an ideal damper (1), the most it could give"),
+        "n_reference": _late_reading(
+            (0.0, 1.0), " (MTOW rows existed since 17:48): sec. 4.1 does not say which W the "
+            "N = 0.9 of the 10 ft/s MLW case refers to: the MLW share (0) or the MTOW share (1, "
+            "the gear's design static load)"),
+        "drop_mass_reading": _late_reading(
+            (0.0, 1.0, 2.0), ": the drop the landing is compared with at the static MLW share "
+            "per gear (0, 43.7 t), at the effective mass of the main-gear impact with pitch "
+            "M / (1 + x^2/k^2) per gear (1, about +6 %: x the main gear's distance from the "
+            "c.g., k the pitch radius of gyration), or at MLW / 2 (2, sec. 6.6.1's 'entire "
+            "aircraft weight W')"),
+        "lift_aoa_coupling": _late_reading(
+            (0.0, 1.0), ": the lift of the planar landing linear in the angle of attack (1: the "
+            "sink arrest lowers it by atan(3.05/72) = 2.4 deg of a 13-27 deg span, about -9 to "
+            "-18 % lift) or independent of it (0: the paper's L/W = 1)"),
         "wheelbase": Range(15.0, 20.0, "0.34-0.45 of the 44 m overall length (Table 1): "
                            "the wheelbase-to-length ratios of twin-aisle transports, widened "
                            "for the PrandtlPlane's unusual layout", unit="m"),

@@ -57,7 +57,6 @@ from functools import cached_property
 
 import numpy as np
 from scipy.integrate import odeint
-from scipy.optimize import brentq
 
 from lgmodels import units as u
 from lgmodels.components.lift import Lift, lift_fraction_scalar
@@ -66,6 +65,7 @@ from lgmodels.components.tyre import Tyre, tyre_energy_scalar, tyre_force_scalar
 from lgmodels.components.wheel import Wheel
 from lgmodels.laws.lift import angle_of_attack, linear_lift
 from lgmodels.laws.tyre import magic_formula_friction, slip_ratio
+from lgmodels.sim.drop import DropTest
 from lgmodels.sim.result import (EnergyAudit, Event, Peak, TouchdownReport, first_crossing,
                                  refined_peak)
 from lgmodels.validation import require_in_range, require_non_negative, require_positive
@@ -302,22 +302,25 @@ class AircraftGear:
             return float(self.free_radius)
         return float(self.wheel.radius + self.tyre.rated_deflection)
 
-    def free_flight_stroke(self, strut_force: float) -> float:
-        """Stroke [m] at which one strut pushes ``strut_force`` [N] at rest (``ṡ = 0``).
+    def free_flight_stroke(self, aircraft_mass: float, lift: Lift, lift_weight: float) -> float:
+        """Stroke [m] of one strut in free flight before touchdown (``ṡ = 0``), the aircraft
+        of ``aircraft_mass`` under ``lift``.
 
-        In free fall the gear's masses share one acceleration, so the strut carries
-        ``-L m_u / m`` (the drop test's :meth:`~lgmodels.sim.drop.DropTest.initial_stroke`);
-        the gas preload is held by the top-out stop (``s0 < 0``).
+        In free fall every mass shares one acceleration, so the strut carries
+        ``-L m_u / m``, as in a drop test of this gear with the aircraft's mass: that is
+        how it is solved, by :meth:`~lgmodels.sim.drop.DropTest.initial_stroke` (one
+        source for both simulations); the gas preload is held by the top-out stop
+        (``s0 < 0``).
 
         Parameters
         ----------
-        strut_force : float [N]  force of one strut (negative: tension on the top-out stop)
+        aircraft_mass : float [kg]  the aircraft's mass ``m``, unsprung masses included
+        lift : Lift                 the lift law (its fraction at ``t = 0`` acts)
+        lift_weight : float [N]     the weight ``W`` that ``lift`` is a fraction of
         """
-        q = self.strut.kernel_params()
-        f = lambda s: strut_forces_scalar(s, 0.0, q)[0] - strut_force  # noqa: E731
-        if f(0.0) <= 0.0:
-            return brentq(f, 0.0, self.strut.stroke_max, xtol=1e-12)
-        return brentq(f, -0.05, 0.0, xtol=1e-12)
+        drop = DropTest(self.strut, self.tyre, aircraft_mass - self.mass_unsprung,
+                        self.mass_unsprung, 0.0, lift=lift, lift_weight=lift_weight)
+        return drop.initial_stroke()
 
     def kernel_block(self, q_offset: int, s0: float) -> tuple:
         """This gear's block of :meth:`AircraftLanding.kernel_params` (floats, SI).
@@ -432,9 +435,7 @@ class AircraftLanding:
 
     def initial_strokes(self) -> list[float]:
         """Each gear's stroke in free flight [m] (the strut holds its unsprung mass)."""
-        lift0 = float(self.lift.fraction(0.0)) * self.weight
-        return [g.free_flight_stroke(-lift0 * g.mass_unsprung / self.mass)
-                for _, g in self.gears]
+        return [g.free_flight_stroke(self.mass, self.lift, self.weight) for _, g in self.gears]
 
     def kernel_params(self) -> tuple[np.ndarray, np.ndarray]:
         """``(p, q)`` of :func:`aircraft_rhs` (floats, SI)."""

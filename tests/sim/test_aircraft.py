@@ -180,3 +180,18 @@ def test_fore_aft_force_acts_at_the_compressed_axle():
     assert dy[5] == pytest.approx((dx * f_s - dz * f_e) / land.pitch_inertia, rel=1e-9)
     # the fore-aft part alone differs from the full-extension arm by s f_e / I
     assert abs(s * f_e / land.pitch_inertia) > 1e-6 * abs(dy[5])
+
+
+def test_free_flight_stroke_holds_the_unsprung_mass_under_the_shared_acceleration():
+    # in free fall under lift L every mass accelerates at (L/m - g), so one strut pulls
+    # m_u (g - L/m) - m_u g = -L m_u / m on its unsprung mass: checked on the strut's own force
+    # law at the solved stroke (the solve is the drop test's, reused)
+    one = aircraft(lift=Lift(0.8))
+    for (_, g), s0 in zip(one.gears, one.initial_strokes()):
+        want = -0.8 * one.weight * g.mass_unsprung / one.mass
+        assert float(g.strut.force(s0, 0.0)) == pytest.approx(want, rel=1e-9)
+        assert s0 < 0.0                       # the gas/preload is held by the top-out stop
+    gear = main_gear()
+    assert gear.free_flight_stroke(one.mass, Lift(0.8), one.weight) == DropTest(
+        gear.strut, gear.tyre, one.mass - M_U, M_U, 0.0, lift=Lift(0.8),
+        lift_weight=one.weight).initial_stroke()
