@@ -37,10 +37,28 @@ aft: paper 004's claims are about the first compression of a two-stage oleo with
 bogie (the drop test's two masses) and about the spin-up drag, which a gear compliant fore
 and aft changes (the axle deflects aft as the wheel spins up and springs back after). This model keeps the drop
 test's two-mass gear (:mod:`lgmodels.sim.drop`: same kernels, same stroke convention) and
-adds the airframe's pitch and the fore-aft compliance. Its one approximation: the struts
-stay vertical in the world (their axis does not turn with the few degrees of pitch), so
-the stroke and the fore-aft deflection are integrated as relative coordinates; the forces
-act in equal and opposite pairs, and the energy audit closes exactly in the equations.
+adds the airframe's pitch and the fore-aft compliance.
+
+Modelling assumptions (stated, not modelled):
+
+- The struts act vertically in the world frame: their axis does not turn with the pitch,
+  so the stroke and the fore-aft deflection are integrated as relative coordinates (the
+  forces act in equal and opposite pairs, and the energy audit closes exactly in the
+  equations). A strut fixed in an airframe pitched by ``θ`` would carry the vertical load
+  along its axis times ``cos θ``: at paper 004's touchdown attitudes (3-7 deg, nominal 5)
+  ``1 - cos θ`` is 0.14-0.75 % (0.38 %), largest at touchdown and falling as the aircraft
+  derotates (its stroke per vertical travel changes by the same factor); the ``sin θ``
+  part (5-12 % of the load), which a tilted strut would take across its axis in bending,
+  has no counterpart in the model.
+- No braking load transfer: the wheels only spin up (no brake torque), and the landing
+  run's deceleration ``a`` comes from a retarding force at the c.g., which has no moment
+  about it. Wheel brakes would move ``m a h / l`` of the load from the main gears to the
+  nose gear (``h`` the c.g. height, ``l`` the wheelbase): at paper 004's 6 ft/s^2 braking
+  (sec. 5) with ``h = 3`` m and ``l = 17.5`` m, 3.2 % of the weight (1.3-7.1 % over the
+  study's ranges of ``a``, ``h`` and ``l``), about 3.5 % of the main gears' share and 40 %
+  of the nose gear's. It would move the settled loads of a braked run, not the
+  first-compression peak (anti-skid touchdown protection holds the brakes off until the
+  wheels have spun up).
 
 Read top to bottom: the equations of motion on floats (:func:`aircraft_rhs`,
 :func:`aircraft_series`), build (:class:`AircraftLanding`, its initial state),
