@@ -10,8 +10,10 @@ unit readings of eq. (18) with their optima, the identifiable part of a second-o
 surface fitted to one-factor-at-a-time data, and the arithmetic of the printed
 numbers. Part 2 is our landing (:class:`lgmodels.sim.landing.PlanarLanding`):
 a 300 kg airframe in the vertical plane, the two main legs lumped into one, the nose
-leg with the design variables. The response is the nose strut's root stress (axial
-plus bending of a tube whose size is calibrated to Table 3 at one design).
+leg with the design variables. The response is the nose strut's peak stress (axial
+plus bending of a tube whose size is calibrated to Table 3 at one design) at an assumed
+section (``stress_section``: nominal the root, where the bending moment is largest; the paper
+does not say where its stress is taken).
 
 :func:`build_record` computes every record row at one assumption set, calibration
 included, so :func:`lgmodels.robust.evaluate` can re-run it in each scenario.
@@ -86,6 +88,8 @@ class Assumptions(AssumptionSet):
     tyre_mu_peak : float [-] peak tyre-runway friction coefficient
     pitch_radius_of_gyration : float [m] pitch inertia over mass, square-rooted
     tube_wall_ratio : float [-] nose strut tube wall over outer diameter
+    stress_section : float [-] where along the nose strut the peak stress is read: the section's
+        distance from the axle over the attachment-to-axle length (1: the root at the attachment)
     use_quoted_lift : bool  lift = sec. 3.3's 2350 N (True) or the weight (False)
     lift_zero_aoa : float [rad] zero-lift angle of attack
     duration : float [s] simulated time after main-gear touchdown
@@ -116,6 +120,7 @@ class Assumptions(AssumptionSet):
     tyre_mu_peak: float = 0.8
     pitch_radius_of_gyration: float = 0.9
     tube_wall_ratio: float = 0.10
+    stress_section: float = 1.0
     use_quoted_lift: bool = True
     lift_zero_aoa: float = -4 * u.deg
     duration: float = 0.6
@@ -160,6 +165,9 @@ class Assumptions(AssumptionSet):
         "pitch_radius_of_gyration": "pitch inertia = mass x (0.9 m)^2",
         "tube_wall_ratio": "nose strut root: an aluminium tube of wall/outer diameter 0.1; its "
                            "diameter is calibrated to Table 3 (stresses scale with the section)",
+        "stress_section": "the peak stress read at the strut's root (1: the attachment, where "
+                          "the bending moment of the ground force across the strut is largest); "
+                          "the paper does not say where its stress is taken",
         "use_quoted_lift": "lift = the 2350 N of sec. 3.3 (True) or the weight, eq. (7) (False)",
         "lift_zero_aoa": "lift linear in the angle of attack, zero at -4 deg (a cambered wing "
                          "section); it equals the touchdown lift at the touchdown angle of attack",
@@ -218,6 +226,15 @@ class Assumptions(AssumptionSet):
                                           "airframe (Roskam, Airplane Design V)", unit="m"),
         "tube_wall_ratio": Range(0.06, 0.15, "wall/diameter of aluminium strut tubes, thin to thick "
                                  "(D/t 7-17)"),
+        "stress_section": Range(0.5, 1.0, "the paper does not say where on the nose gear its "
+                                "stress is taken (sec. 5.1: strain gauges on 'key load-bearing "
+                                "areas'; the introduction names 'the landing gear strut and wheel "
+                                "axle'): a section of the strut from its middle (0.5 of the "
+                                "attachment-to-axle length: the outer cylinder's lower end, where "
+                                "a telescopic strut changes section) to its root (1: the largest "
+                                "bending moment). Added after the record's verdicts had been seen "
+                                "(issue 12 review: the location was an unlisted assumption), "
+                                "fixed before its effect was computed", unit="-"),
         "lift_zero_aoa": Range(-8 * u.deg, -2 * u.deg, "zero-lift angle of cambered sections, -2 "
                                "to -4 deg (Abbott and von Doenhoff, Theory of Wing Sections, "
                                "app. IV), lower with landing flaps", unit="rad"),
@@ -609,10 +626,13 @@ def refits(assumptions: Assumptions = Assumptions()) -> dict:
             "additive": fit_additive(x, y, b)}
 
 
+@functools.lru_cache(maxsize=64)
 def table3_at(sweep: str, value: float) -> float:
     """Table 3's stress [Pa] along row ``sweep`` linearly interpolated at ``value`` [SI].
 
-    The repeated last damping value is left out (it breaks the ordering).
+    The repeated last damping value is left out (it breaks the ordering). A function of the
+    paper's data alone (read once per process, :func:`paper`): memoised on its arguments, as
+    every scenario of the sensitivity study asks for the same few points.
 
     Parameters
     ----------
@@ -659,6 +679,17 @@ def common_base_stresses() -> tuple[float, float]:
     return max(float(r.min()) for r in rows), min(float(r.max()) for r in rows)
 
 
+@functools.lru_cache(maxsize=4)
+def _common_base_r2(points: int) -> pd.DataFrame:
+    rows = []
+    for stress in np.linspace(*common_base_stresses(), int(points)):
+        base = table3_common_base(float(stress))
+        f = refits(_at_base(Assumptions(), base))
+        rows.append({"base_stress_Pa": float(stress), **base, "r2_first": f["first"].r2,
+                     "r2_second": f["second"].r2})
+    return pd.DataFrame(rows)
+
+
 def common_base_r2(points: int = 9) -> pd.DataFrame:
     """R^2 of the first- and second-order refits of Table 3 with every row through one base.
 
@@ -674,14 +705,12 @@ def common_base_r2(points: int = 9) -> pd.DataFrame:
     -------
     DataFrame  ``base_stress_Pa``, ``stiffness`` [N/m], ``damping`` [N s/m], ``angle`` [rad],
     ``r2_first``, ``r2_second``
+
+    A function of the paper's data alone (the bases replace every ``t3_*`` position; the
+    other assumptions do not enter), so it is memoised on ``points``: it was a third of a
+    scenario's cost in the sensitivity study. A copy is returned (the caller may modify it).
     """
-    rows = []
-    for stress in np.linspace(*common_base_stresses(), int(points)):
-        base = table3_common_base(float(stress))
-        f = refits(_at_base(Assumptions(), base))
-        rows.append({"base_stress_Pa": float(stress), **base, "r2_first": f["first"].r2,
-                     "r2_second": f["second"].r2})
-    return pd.DataFrame(rows)
+    return _common_base_r2(int(points)).copy()
 
 
 @functools.lru_cache(maxsize=1)
@@ -854,14 +883,26 @@ class NoseLoads:
         """Largest nose strut stroke [m]."""
         return float(np.max(self.leg.stroke))
 
-    def peak_stress(self, diameter: float, wall_ratio: float) -> float:
-        """Largest root stress ``F_ax/A + |F_cross| l/Z`` [Pa] of the tube (:func:`tube_section`).
+    def peak_stress(self, diameter: float, wall_ratio: float, section: float = 1.0) -> float:
+        """Largest stress ``F_ax/A + |F_cross| f l/Z`` [Pa] of the tube (:func:`tube_section`)
+        at the section a fraction ``f`` of the attachment-to-axle length ``l`` from the axle.
+
+        The strut is a cantilever from its attachment loaded at the axle (its mass
+        neglected, as the landing's): the axial force is the same along it and the bending
+        moment of the force across it grows linearly from the axle, ``|F_cross| x``, so a
+        section at ``x = f l`` has the root's bending stress times ``f`` (the root's with the
+        section modulus ``Z / f``).
 
         Parameters
         ----------
         diameter : float [m]; wall_ratio : float [-]
+        section : float [-] ``f`` in (0, 1]: 1 the root (default), 0.5 mid-length
         """
-        return self.leg.peak_stress(*tube_section(diameter, wall_ratio))
+        if not 0.0 < section <= 1.0:
+            raise ValueError(f"section = {section!r} [-] must be in (0, 1] (a fraction of the "
+                             "attachment-to-axle length, from the axle)")
+        area, modulus = tube_section(diameter, wall_ratio)
+        return self.leg.peak_stress(area, modulus / section)
 
 
 def nose_loads(stiffness: float, damping: float, angle: float,
@@ -906,7 +947,8 @@ def nose_over_time(result) -> float | None:
     return float(result.time[hit[0]]) if hit.size else None
 
 
-def calibrate_diameter(loads: NoseLoads, target_stress: float, wall_ratio: float) -> float:
+def calibrate_diameter(loads: NoseLoads, target_stress: float, wall_ratio: float,
+                       section: float = 1.0) -> float:
     """The tube diameter [m] whose peak stress in ``loads`` equals ``target_stress`` [Pa].
 
     The stress falls monotonically with the diameter at a fixed wall ratio, so the
@@ -917,10 +959,11 @@ def calibrate_diameter(loads: NoseLoads, target_stress: float, wall_ratio: float
     loads : NoseLoads  the nose strut's loads of one landing
     target_stress : float [Pa] the peak stress to match
     wall_ratio : float [-] tube wall over outer diameter
+    section : float [-] where the stress is read (:meth:`NoseLoads.peak_stress`; 1: the root)
     """
     require_positive("target_stress", target_stress, "Pa")
-    return brentq(lambda d: loads.peak_stress(d, wall_ratio) - target_stress, 0.005, 0.5,
-                  xtol=1e-9, rtol=1e-12)
+    return brentq(lambda d: loads.peak_stress(d, wall_ratio, section) - target_stress, 0.005,
+                  0.5, xtol=1e-9, rtol=1e-12)
 
 
 def nose_response(stiffness: float, damping: float, angle: float,
@@ -940,7 +983,8 @@ def nose_response(stiffness: float, damping: float, angle: float,
     """
     loads = nose_loads(stiffness, damping, angle, assumptions)
     return {"peak_axial_load_N": loads.peak_axial,
-            "peak_stress_Pa": loads.peak_stress(diameter, assumptions.tube_wall_ratio),
+            "peak_stress_Pa": loads.peak_stress(diameter, assumptions.tube_wall_ratio,
+                                                assumptions.stress_section),
             "nose_max_stroke_m": loads.max_stroke, "nose_touchdown_s": loads.touchdown,
             "energy_error": loads.energy_error}
 
@@ -965,8 +1009,9 @@ def model_table3(assumptions: Assumptions = Assumptions()) -> dict:
     loads = [nose_loads(r.stiffness, r.damping, r.angle, assumptions) for r in t3.itertuples()]
     key = CALIBRATION_KEY
     i = int(np.nonzero(t3["key"].to_numpy() == key)[0][0])
-    d = calibrate_diameter(loads[i], float(t3["stress_Pa"].iloc[i]), assumptions.tube_wall_ratio)
-    t3 = t3.assign(model_Pa=[lo.peak_stress(d, assumptions.tube_wall_ratio) for lo in loads],
+    wall, section = assumptions.tube_wall_ratio, assumptions.stress_section
+    d = calibrate_diameter(loads[i], float(t3["stress_Pa"].iloc[i]), wall, section)
+    t3 = t3.assign(model_Pa=[lo.peak_stress(d, wall, section) for lo in loads],
                    energy_error=[lo.energy_error for lo in loads])
     return {"table": t3, "diameter": d, "calibration_key": key, "loads": loads}
 
@@ -1250,14 +1295,16 @@ def _record_part2(rec: ReproductionRecord, a: Assumptions) -> None:
                 f"{sweep}", "1", paper_sign, model_sign, c["sign"], "predicted",
                 f"Spearman rho: paper {paper_rho:.2f}, model {model_rho:.2f}",
                 row_id=f"trend_{sweep}", continuous=False, **naive)
-    wall = a.tube_wall_ratio
-    pre = nose_loads(*table4_design("pre", p), a).peak_stress(d, wall)
-    post = nose_loads(*table4_design("post", p), a).peak_stress(d, wall)
+    wall, section = a.tube_wall_ratio, a.stress_section
+    pre = nose_loads(*table4_design("pre", p), a).peak_stress(d, wall, section)
+    post = nose_loads(*table4_design("post", p), a).peak_stress(d, wall, section)
     # an undamped spring-mass impact: peak force v sqrt(k m), so stress ~ sqrt(k) (stiffness only)
     k_ratio = p["text_values/post_stiffness"] / cal["stiffness"]
     rec.add(item["text_values/opt_stress"], "nose strut stress at the post-optimisation design",
             "Pa", p["text_values/opt_stress"], post, c["stress"], "predicted",
-            "Table 4's post-optimisation design, tube calibrated at Table 3's 40 N/mm point",
+            "Table 4's post-optimisation design, tube calibrated at Table 3's 40 N/mm point "
+            f"(stress read at {a.stress_section:.2g} of the strut's length from the axle, "
+            "stress_section)",
             row_id="post_stress", null_model=cal["stress_Pa"] * math.sqrt(k_ratio),
             null_note="calibration stress scaled by sqrt(k_post / k_calibration), an undamped "
                       "spring-mass impact")
@@ -1266,7 +1313,7 @@ def _record_part2(rec: ReproductionRecord, a: Assumptions) -> None:
     for i, v in enumerate(VARIABLES):
         alone = list(pre_design)
         alone[i] = post_design[i]
-        stress = nose_loads(*alone, a).peak_stress(d, wall)
+        stress = nose_loads(*alone, a).peak_stress(d, wall, section)
         paper_alone = 1.0 - table3_at(v, post_design[i]) / table3_at(v, pre_design[i])
         naive = {"null_model": 1.0 - math.sqrt(post_design[0] / pre_design[0]),
                  "null_note": "1 - sqrt(k_post / k_pre), an undamped spring-mass impact"} \
@@ -1276,11 +1323,11 @@ def _record_part2(rec: ReproductionRecord, a: Assumptions) -> None:
                 f"paper: Table 3's {v} row interpolated at Table 4's pre and post {v}, its "
                 "one-factor effect (the row's other factors at its own base, not at Table 4's "
                 "pre design: t3_base_damping)" + (
-                    "; a limit of this study's model: our stress is the root stress (axial plus "
-                    "bending) of a calibrated tube, whose bending share moves with the strut "
-                    "angle, and the paper does not say where its stress is measured (sec. 5.1: "
-                    "strain gauges on 'key load-bearing areas'), so the angle's effect depends on "
-                    "a location we assume" if v == "angle" else ""), row_id=f"reduction_{v}_alone",
+                    "; our stress is axial plus bending of a calibrated tube, whose bending share "
+                    "moves with the strut angle, and the paper does not say where its stress is "
+                    "measured (sec. 5.1: strain gauges on 'key load-bearing areas'): the section "
+                    "is an assumption (stress_section, root to mid-length), so the angle's effect "
+                    "is judged over it" if v == "angle" else ""), row_id=f"reduction_{v}_alone",
                 **naive)
     reduction = 1.0 - post / pre
     naive = 1.0 - math.sqrt(p["text_values/post_stiffness"] / p["text_values/pre_stiffness"])

@@ -226,6 +226,32 @@ def test_calibrated_diameter_meets_its_target():
     assert 60e6 == pytest.approx(4000.0 / area + 300.0 / modulus, rel=1e-9)
 
 
+def test_stress_at_a_section_scales_only_the_bending_part():
+    # a cantilever loaded at the axle: the axial stress is the same along it, the bending
+    # moment grows linearly from the axle (hand values on two samples, exposed length 0.5 m)
+    from lgmodels.sim.landing import LegSeries
+
+    t = np.array([0.0, 0.1])
+    axial, cross = np.array([4000.0, 1000.0]), np.array([100.0, 600.0])
+    one = np.ones(2)
+    loads = p.NoseLoads(LegSeries(t, 0.1 * one, axial, cross, axial, 0 * one, 0.5 * one, -one),
+                        0.05, 0.0)
+    area, modulus = p.tube_section(0.03, 0.1)
+    for f in (1.0, 0.5):
+        want = max(4000.0 / area + f * 100.0 * 0.5 / modulus,
+                   1000.0 / area + f * 600.0 * 0.5 / modulus)
+        assert loads.peak_stress(0.03, 0.1, f) == pytest.approx(want, rel=1e-12)
+    # the root is the default, and a tube calibrated at mid-length is thinner for the same target
+    assert loads.peak_stress(0.03, 0.1) == loads.peak_stress(0.03, 0.1, 1.0)
+    assert p.calibrate_diameter(loads, 60e6, 0.1, 0.5) < p.calibrate_diameter(loads, 60e6, 0.1)
+    for bad in (0.0, 1.2):
+        with pytest.raises(ValueError, match=r"section = .* \[-\]"):
+            loads.peak_stress(0.03, 0.1, bad)
+    rng = p.Assumptions.ranges()["stress_section"]
+    assert (rng.low, rng.high) == (0.5, 1.0) and p.Assumptions().stress_section == 1.0
+    assert "key load-bearing areas" in rng.source and "after the record's verdicts" in rng.source
+
+
 def test_ranges_are_valid_and_sourced():
     ranges = p.Assumptions.ranges()
     fields = {f.name for f in dataclasses.fields(p.Assumptions)}
@@ -312,3 +338,12 @@ def test_nose_over_time_hand_value():
     assert p.nose_over_time(Run()) == 0.2
     Run.pitch = np.array([0.0, -0.5, -0.6])
     assert p.nose_over_time(Run()) is None
+
+
+def test_common_base_r2_is_memoised_and_returns_a_copy():
+    # assumption-independent (every t3_* position is replaced by the base): one computation per
+    # process, each caller its own frame
+    a, b = p.common_base_r2(), p.common_base_r2()
+    assert a is not b and a.equals(b)
+    a.loc[0, "r2_first"] = -1.0
+    assert p.common_base_r2().loc[0, "r2_first"] == b.loc[0, "r2_first"]
