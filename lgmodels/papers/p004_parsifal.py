@@ -888,10 +888,35 @@ def unsprung_mass(q: QuotedValues, a: Assumptions) -> float:
     q : QuotedValues  paper 004's quoted values
     a : Assumptions  the study's assumptions
     """
+    below, strut = _table6_unsprung(q)
+    return below + a.unsprung_strut_share * strut
+
+
+#: ``id(q) -> (q, result)`` of :func:`_table6_unsprung`: the entry holds ``q`` itself, so its id
+#: cannot be reused while the entry lives (QuotedValues holds a DataFrame: not hashable)
+_TABLE6_UNSPRUNG: dict = {}
+
+
+def _table6_unsprung(q: QuotedValues) -> tuple[float, float]:
+    """Table 6's masses below the strut (count x mass of tyres, rims, brakes, rods and the
+    bogie) and the shock absorber's mass [kg], computed once per loaded ``q`` (a pandas
+    filter cost 13 ms, 1 s of the sensitivity study's 84 gear builds).
+
+    Parameters
+    ----------
+    q : QuotedValues  paper 004's quoted values
+    """
+    hit = _TABLE6_UNSPRUNG.get(id(q))
+    if hit is not None and hit[0] is q:
+        return hit[1]
     t6 = q.frame[q.frame["table"] == "table6_weights"].set_index("key")
     below = ["tyre", "rim", "brake", "brake_rods", "bogie"]
-    total = float((t6.loc[below, "si_value"] * t6.loc[below, "count"]).sum())
-    return total + a.unsprung_strut_share * float(t6.loc["shock_absorber", "si_value"])
+    out = (float((t6.loc[below, "si_value"] * t6.loc[below, "count"]).sum()),
+           float(t6.loc["shock_absorber", "si_value"]))
+    if len(_TABLE6_UNSPRUNG) >= 4:         # a new data load: drop the old entries
+        _TABLE6_UNSPRUNG.clear()
+    _TABLE6_UNSPRUNG[id(q)] = (q, out)
+    return out
 
 
 def table6_total(q: QuotedValues) -> float:
