@@ -1297,7 +1297,8 @@ class Study:
         """Relative energy-audit error of every simulation run [-], by run name (a planar
         landing's referred to its vertical kinetic energy at touchdown)."""
         runs = {**{f"drop {k}": r for k, r in self.drops.items()},
-                **{f"landing {k}": r for k, r in self.landings.items()}}
+                **{f"landing {k}": r for k, r in self.landings.items()},
+                "landing mtow limit case": self.limit_cases["mtow"][0]}
         return {k: float(r.audit.rel_error) for k, r in runs.items()}
 
 

@@ -297,3 +297,9 @@ def test_landing_below_drop_is_judged_over_both_limit_cases(nominal_study):
     row = p.record(st).row("s67_landing_below_drop")
     assert row["model"] == below[min(margins, key=margins.get)]
     assert "MTOW 1.83 m/s" in row["note"] and "MLW 3.05 m/s" in row["note"]
+
+
+def test_every_run_of_the_study_closes_its_energy_audit(nominal_study):
+    audits = nominal_study.audits()
+    assert "landing mtow limit case" in audits and "drop comparison" in audits
+    assert all(err < 1e-4 for err in audits.values()), audits
