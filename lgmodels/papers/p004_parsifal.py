@@ -257,7 +257,8 @@ class Assumptions(AssumptionSet):
                            "tandem needs more than 1.1 m; B767-class bogies are about 1.4 m",
         "bogie_model": "rigid bogie: the drop and landing models have no bogie pitch",
         "n_reference": "N referred to the MLW share of the drop (the drop's own weight)",
-        "drop_mass_reading": "the drop at the static share of MLW on one main gear (43.7 t)",
+        "drop_mass_reading": "the drop at the static share of MLW on one main gear (43.7 t; "
+                             "the MTOW limit case at the static share of MTOW, 55.7 t)",
         "lift_aoa_coupling": "lift linear in the angle of attack (falls with the sink arrest "
                              "and the derotation)",
         "wheelbase": "17.5 m: 0.40 of the 44 m overall length (Table 1), the ratio of "
@@ -364,7 +365,8 @@ class Assumptions(AssumptionSet):
             "per gear (0, 43.7 t), at the effective mass of the main-gear impact with pitch "
             "M / (1 + x^2/k^2) per gear (1, about +6 %: x the main gear's distance from the "
             "c.g., k the pitch radius of gyration), or at MLW / 2 (2, sec. 6.6.1's 'entire "
-            "aircraft weight W')"),
+            "aircraft weight W'); the MTOW limit case's drop (added at the issue 12 review) by "
+            "the same reading at MTOW"),
         "lift_aoa_coupling": _late_reading(
             (0.0, 1.0), ": the lift of the planar landing linear in the angle of attack (1: the "
             "sink arrest lowers it by atan(3.05/72) = 2.4 deg of a 13-27 deg span, about -9 to "
