@@ -39,14 +39,15 @@ from lgmodels.sim.drop import DropResult, DropTest
 from lgmodels.validation import require_in_range, require_positive
 
 __all__ = ["SEED", "G", "ORIFICE_BOUNDS", "ORIFICE_POINTS", "ORIFICE_START", "ORIFICE_XTOL",
-           "TRAVEL_TOL", "FIRST_COMPRESSION", "SETTLED_DROP", "CRITERIA", "Assumptions", "Gear",
+           "TRAVEL_TOL", "FIRST_COMPRESSION", "SETTLED_DROP", "LIMIT_CASES", "CRITERIA", "Assumptions", "Gear",
            "equivalent_mass_drop", "with_main_orifice", "calibrate_main_orifice",
            "run_aircraft_landing", "quoted_values", "bogie_tilt_travel", "brake_mass", "HEAT_PACK_SPEEDS",
            "tyres_per_gear", "static_load", "main_tyre_static_mass", "nose_tyre_static_mass",
            "unsprung_mass", "table6_total", "actuator", "brake", "heat_pack_curve",
            "implied_v_ref", "energy_method_reaction_factor", "ideal_reaction_factor",
            "tyre_deflection", "drop_height_and_mass", "final_stroke", "final_ground_load",
-           "settled", "end_state", "final_wheel_load", "landing_end_state", "FINAL_WINDOW", "gas_stroke", "peak_load_bound", "reaction_factor_bound",
+           "settled", "end_state", "final_wheel_load", "landing_end_state", "landing_below_drop",
+           "FINAL_WINDOW", "gas_stroke", "peak_load_bound", "reaction_factor_bound",
            "n_reference_mass", "effective_impact_mass", "comparison_drop_mass",
            "Study", "run_study", "build_record", "record"]
 
@@ -70,10 +71,29 @@ TRAVEL_TOL = 1e-4
 FIRST_COMPRESSION = 0.45
 #: simulated time of the drop whose curve must settle (Fig. 14's load-stroke loop) [s]
 SETTLED_DROP = 0.8
+#: the landing cases of sec. 6.6 that have a drop test of their own ("drop tests are simulated
+#: under the limit load cases", sec. 6.6.1): aircraft weight and the key of its sink speed.
+#: Sec. 6.7's "landing loads are generally about 10 % lower than ... the relative drop test
+#: case" is judged over them; the "normal" landing (MLW, 0.9 m/s, sec. 6.6.2) has no drop test
+LIMIT_CASES = {"mlw": "text_values/limit_sink_speed", "mtow": "text_values/mtow_sink_speed"}
 #: reference speeds at which the record's heat-pack note reads the V_ref^2 curve [m/s]
 HEAT_PACK_SPEEDS = tuple(v * u.knot for v in (130.0, 150.0, 171.0))
 #: length of the end of a landing over which its settled stroke and load are read [s]
 FINAL_WINDOW = 0.3
+
+
+def _late_reading(levels: tuple, source: str) -> Range:
+    """A discrete reading of the paper (levels ``levels`` [-]) added at the 22:00 review, after
+    the record's verdicts had been seen: its source text says so first, then ``source``.
+
+    Parameters
+    ----------
+    levels : tuple of float [-]  the reading's levels
+    source : str  what the levels mean and where they come from (follows the review note)
+    """
+    return Range(min(levels), max(levels),
+                 "a reading added at the 22:00 review, after the verdicts were seen" + source,
+                 levels=levels, unit="-")
 
 
 @dataclass(frozen=True)
@@ -237,7 +257,8 @@ class Assumptions(AssumptionSet):
                            "tandem needs more than 1.1 m; B767-class bogies are about 1.4 m",
         "bogie_model": "rigid bogie: the drop and landing models have no bogie pitch",
         "n_reference": "N referred to the MLW share of the drop (the drop's own weight)",
-        "drop_mass_reading": "the drop at the static share of MLW on one main gear (43.7 t)",
+        "drop_mass_reading": "the drop at the static share of MLW on one main gear (43.7 t; "
+                             "the MTOW limit case at the static share of MTOW, 55.7 t)",
         "lift_aoa_coupling": "lift linear in the angle of attack (falls with the sink arrest "
                              "and the derotation)",
         "wheelbase": "17.5 m: 0.40 of the 44 m overall length (Table 1), the ratio of "
@@ -329,33 +350,27 @@ class Assumptions(AssumptionSet):
         "bogie_wheelbase": Range(1.2, 2.0, "dual-tandem bogies of 40-in tyres: more than the "
                                  "tyre diameter plus clearance (1.2 m) up to the A330/A340 "
                                  "class (about 2 m)", unit="m"),
-        "bogie_model": Range(0.0, 1.0, "a reading added at the 22:00 review, after the "
-                             "verdicts were seen (the tilted-bogie bound had been a row of its "
-                             "own since 20:37): sec. 4.3.1 says the 20 deg tilt 'extends the "
-                             "total compression stroke ... improving shock absorption' and the "
-                             "drop tests include a bogie pitch damper (Fig. 15), whose values "
-                             "are not given: rigid bogie (0) or the tilt's travel worked at up "
-                             "to the peak force, an ideal damper (1), the most it could give",
-                             levels=(0.0, 1.0), unit="-"),
-        "n_reference": Range(0.0, 1.0, "a reading added at the 22:00 review, after the verdicts "
-                             "were seen (MTOW rows existed since 17:48): sec. 4.1 does not say "
-                             "which W the N = 0.9 of the 10 ft/s MLW case refers to: the MLW "
-                             "share (0) or the MTOW share (1, the gear's design static load)",
-                             levels=(0.0, 1.0), unit="-"),
-        "drop_mass_reading": Range(0.0, 2.0, "a reading added at the 22:00 review, after the "
-                                   "verdicts were seen: the drop the landing is compared with at "
-                                   "the static MLW share per gear (0, 43.7 t), at the effective "
-                                   "mass of the main-gear impact with pitch M / (1 + x^2/k^2) "
-                                   "per gear (1, about +6 %: x the main gear's distance from the "
-                                   "c.g., k the pitch radius of gyration), or at MLW / 2 (2, "
-                                   "sec. 6.6.1's 'entire aircraft weight W')",
-                                   levels=(0.0, 1.0, 2.0), unit="-"),
-        "lift_aoa_coupling": Range(0.0, 1.0, "a reading added at the 22:00 review, after the "
-                                   "verdicts were seen: the lift of the planar landing linear in "
-                                   "the angle of attack (1: the sink arrest lowers it by "
-                                   "atan(3.05/72) = 2.4 deg of a 13-27 deg span, about -9 to "
-                                   "-18 % lift) or independent of it (0: the paper's L/W = 1)",
-                                   levels=(0.0, 1.0), unit="-"),
+        "bogie_model": _late_reading(
+            (0.0, 1.0), " (the tilted-bogie bound had been a row of its own since 20:37): sec. "
+            "4.3.1 says the 20 deg tilt 'extends the total compression stroke ... improving "
+            "shock absorption' and the drop tests include a bogie pitch damper (Fig. 15), whose "
+            "values are not given: rigid bogie (0) or the tilt's travel worked at up to the "
+            "peak force, an ideal damper (1), the most it could give"),
+        "n_reference": _late_reading(
+            (0.0, 1.0), " (MTOW rows existed since 17:48): sec. 4.1 does not say which W the "
+            "N = 0.9 of the 10 ft/s MLW case refers to: the MLW share (0) or the MTOW share (1, "
+            "the gear's design static load)"),
+        "drop_mass_reading": _late_reading(
+            (0.0, 1.0, 2.0), ": the drop the landing is compared with at the static MLW share "
+            "per gear (0, 43.7 t), at the effective mass of the main-gear impact with pitch "
+            "M / (1 + x^2/k^2) per gear (1, about +6 %: x the main gear's distance from the "
+            "c.g., k the pitch radius of gyration), or at MLW / 2 (2, sec. 6.6.1's 'entire "
+            "aircraft weight W'); the MTOW limit case's drop (added at the issue 12 review) by "
+            "the same reading at MTOW"),
+        "lift_aoa_coupling": _late_reading(
+            (0.0, 1.0), ": the lift of the planar landing linear in the angle of attack (1: the "
+            "sink arrest lowers it by atan(3.05/72) = 2.4 deg of a 13-27 deg span, about -9 to "
+            "-18 % lift) or independent of it (0: the paper's L/W = 1)"),
         "wheelbase": Range(15.0, 20.0, "0.34-0.45 of the 44 m overall length (Table 1): "
                            "the wheelbase-to-length ratios of twin-aisle transports, widened "
                            "for the PrandtlPlane's unusual layout", unit="m"),
@@ -515,8 +530,9 @@ class Gear:
     def spin_up(self) -> SpinUp:
         """Spin-up of the four wheels at the assumed touchdown ground speed."""
         q, a = self.quoted, self.assumptions
-        t6 = q.frame[q.frame["table"] == "table6_weights"].set_index("key")["si_value"]
-        wheel_mass = (t6["tyre"] + t6["rim"]
+        # look-ups, not a pandas filter: the study builds the spin-up for every drop and
+        # landing of every scenario (a filter cost about 8 ms a call, 2.5 s of the 84 scenarios)
+        wheel_mass = (q.si("table6_weights/tyre") + q.si("table6_weights/rim")
                       + a.rotor_share * q.si("text_values/heat_pack_mass"))
         inertia = self.tyre.count * wheel_mass * a.wheel_gyration**2
         radius = 0.5 * q.si("table2_tyres/main_tyre_diameter") - self.tyre.rated_deflection
@@ -874,10 +890,35 @@ def unsprung_mass(q: QuotedValues, a: Assumptions) -> float:
     q : QuotedValues  paper 004's quoted values
     a : Assumptions  the study's assumptions
     """
+    below, strut = _table6_unsprung(q)
+    return below + a.unsprung_strut_share * strut
+
+
+#: ``id(q) -> (q, result)`` of :func:`_table6_unsprung`: the entry holds ``q`` itself, so its id
+#: cannot be reused while the entry lives (QuotedValues holds a DataFrame: not hashable)
+_TABLE6_UNSPRUNG: dict = {}
+
+
+def _table6_unsprung(q: QuotedValues) -> tuple[float, float]:
+    """Table 6's masses below the strut (count x mass of tyres, rims, brakes, rods and the
+    bogie) and the shock absorber's mass [kg], computed once per loaded ``q`` (a pandas
+    filter cost 13 ms, 1 s of the sensitivity study's 84 gear builds).
+
+    Parameters
+    ----------
+    q : QuotedValues  paper 004's quoted values
+    """
+    hit = _TABLE6_UNSPRUNG.get(id(q))
+    if hit is not None and hit[0] is q:
+        return hit[1]
     t6 = q.frame[q.frame["table"] == "table6_weights"].set_index("key")
     below = ["tyre", "rim", "brake", "brake_rods", "bogie"]
-    total = float((t6.loc[below, "si_value"] * t6.loc[below, "count"]).sum())
-    return total + a.unsprung_strut_share * float(t6.loc["shock_absorber", "si_value"])
+    out = (float((t6.loc[below, "si_value"] * t6.loc[below, "count"]).sum()),
+           float(t6.loc["shock_absorber", "si_value"]))
+    if len(_TABLE6_UNSPRUNG) >= 4:         # a new data load: drop the old entries
+        _TABLE6_UNSPRUNG.clear()
+    _TABLE6_UNSPRUNG[id(q)] = (q, out)
+    return out
 
 
 def table6_total(q: QuotedValues) -> float:
@@ -1168,37 +1209,39 @@ def n_reference_mass(gear: Gear) -> float:
     return gear.aircraft_mass("mtow" if gear.assumptions.n_reference else "mlw")
 
 
-def effective_impact_mass(gear: Gear) -> float:
+def effective_impact_mass(gear: Gear, weight: str = "mlw") -> float:
     """Aircraft mass per main gear that a main-gear impact with pitch decelerates [kg]:
-    ``M / (1 + x^2/k^2) / gears`` (MLW; ``x`` the main gear's distance from the c.g.,
-    ``k = R_y L / 2`` the pitch radius of gyration).
+    ``M / (1 + x^2/k^2) / gears`` (``M`` at ``weight``; ``x`` the main gear's distance from
+    the c.g., ``k = R_y L / 2`` the pitch radius of gyration).
 
     Parameters
     ----------
     gear : Gear  the main gear
+    weight : str  ``"mlw"`` (default) or ``"mtow"``, the aircraft mass ``M``
     """
     q, a = gear.quoted, gear.assumptions
     x = (1.0 - a.main_gear_share) * a.wheelbase
     k = 0.5 * a.pitch_gyration * q.si("table1_aircraft/length")
-    return q.si("table1_aircraft/mlw") / (1.0 + (x / k) ** 2) / a.main_gears
+    return q.si(f"table1_aircraft/{weight}") / (1.0 + (x / k) ** 2) / a.main_gears
 
 
-def comparison_drop_mass(gear: Gear) -> float:
-    """Aircraft mass per main gear of the drop the landing is compared with, by the
-    ``drop_mass_reading`` (0: static MLW share, 1: :func:`effective_impact_mass`,
-    2: MLW / main gears) [kg].
+def comparison_drop_mass(gear: Gear, weight: str = "mlw") -> float:
+    """Aircraft mass per main gear of the drop a landing at ``weight`` is compared with, by
+    the ``drop_mass_reading`` (0: static share, 1: :func:`effective_impact_mass`,
+    2: aircraft mass / main gears) [kg].
 
     Parameters
     ----------
     gear : Gear  the main gear
+    weight : str  ``"mlw"`` (default) or ``"mtow"``, the landing's aircraft mass
     """
     q, a = gear.quoted, gear.assumptions
     reading = int(a.drop_mass_reading)
     if reading == 0:
-        return gear.aircraft_mass("mlw")
+        return gear.aircraft_mass(weight)
     if reading == 1:
-        return effective_impact_mass(gear)
-    return q.si("table1_aircraft/mlw") / a.main_gears
+        return effective_impact_mass(gear, weight)
+    return q.si(f"table1_aircraft/{weight}") / a.main_gears
 
 
 # -- the study at one assumption set ---------------------------------------------------------
@@ -1209,8 +1252,11 @@ class Study:
     ``drops`` are the equivalent-mass drop tests of sec. 6.6.1 (keys ``"mtow"``,
     ``"mlw"``, ``"reserve"``, ``"mlw_spin"``, and ``"comparison"``, the MLW drop at the
     ``drop_mass_reading``'s mass that the landing is compared with), ``landings`` the planar
-    landings of the whole aircraft of sec. 6.6.2/6.7 (keys ``"no_dump"``,
-    ``"dump"``; :mod:`lgmodels.sim.aircraft`), ``bounds`` the
+    landings of the whole aircraft of sec. 6.6.2/6.7 at MLW and 3.05 m/s (keys ``"no_dump"``,
+    ``"dump"``; :mod:`lgmodels.sim.aircraft`), ``limit_cases`` each limit case of
+    :data:`LIMIT_CASES` (keys ``"mlw"``, ``"mtow"``) as ``(landing without lift dumping, the
+    drop it is compared with)`` (the MLW pair is ``landings["no_dump"]``,
+    ``drops["comparison"]``), ``bounds`` the
     damping-independent lower bounds of ``N`` (keys ``"mlw"``, ``"mtow"``,
     ``"mlw_isothermal"``, ``"mlw_tilt"``, ``"mtow_tilt"`` with the tilted
     bogie's travel, and ``"reading"``, ``"reading_isothermal"`` at the ``bogie_model`` and
@@ -1224,6 +1270,8 @@ class Study:
     landings : dict, ``{key: AircraftResult}`` the planar landings
     bounds : dict, ``{key: float}`` the lower bounds of ``N`` [-]
     n_energy : float [-] the reaction factor the energy method implies
+    limit_cases : dict, ``{weight: (AircraftResult, DropResult)}`` landing and drop of each
+        limit case
     """
 
     gear: Gear
@@ -1232,6 +1280,7 @@ class Study:
     landings: dict
     bounds: dict
     n_energy: float
+    limit_cases: dict
 
     @property
     def assumptions(self) -> Assumptions:
@@ -1250,7 +1299,8 @@ class Study:
         """Relative energy-audit error of every simulation run [-], by run name (a planar
         landing's referred to its vertical kinetic energy at touchdown)."""
         runs = {**{f"drop {k}": r for k, r in self.drops.items()},
-                **{f"landing {k}": r for k, r in self.landings.items()}}
+                **{f"landing {k}": r for k, r in self.landings.items()},
+                "landing mtow limit case": self.limit_cases["mtow"][0]}
         return {k: float(r.audit.rel_error) for k, r in runs.items()}
 
 
@@ -1278,12 +1328,14 @@ def run_study(assumptions: Assumptions = Assumptions(),
     # spinning-wheel drop has the same reduced mass as the MLW drop: one run, not a new solve
     drops["mlw_spin"] = dataclasses.replace(drops["mlw"].test, spin_up=gear.spin_up(),
                                             duration=FIRST_COMPRESSION).run()
-    m_cmp = comparison_drop_mass(gear)
-    drops["comparison"] = (drops["mlw"] if m_cmp == gear.aircraft_mass("mlw") else
-                           equivalent_mass_drop(gear.strut(area), gear.tyre, m_cmp,
-                                                gear.mass_unsprung, v_lim))
+    drops["comparison"] = _comparison_drop(gear, area, "mlw", v_lim, drops["mlw"])
     landings = {k: run_aircraft_landing(gear.aircraft_landing(area, "mlw", v_lim, dump))
                 for k, dump in (("no_dump", False), ("dump", True))}
+    v_mtow = q.si(LIMIT_CASES["mtow"])
+    limit_cases = {
+        "mlw": (landings["no_dump"], drops["comparison"]),
+        "mtow": (run_aircraft_landing(gear.aircraft_landing(area, "mtow", v_mtow, False)),
+                 _comparison_drop(gear, area, "mtow", v_mtow, drops["mtow"]))}
     tilt = bogie_tilt_travel(q, assumptions)
     bounds = {"mlw": reaction_factor_bound(gear, "mlw", v_lim),
               "mtow": reaction_factor_bound(gear, "mlw", v_lim, reference="mtow"),
@@ -1300,7 +1352,26 @@ def run_study(assumptions: Assumptions = Assumptions(),
     bounds["reading_isothermal"] = reaction_factor_bound(
         gear, "mlw", v_lim, reference=ref, extra_travel=extra,
         gas=dataclasses.replace(gear.gas, n=1.0))
-    return Study(gear, cal, drops, landings, bounds, energy_method_reaction_factor(gear, v_lim))
+    return Study(gear, cal, drops, landings, bounds, energy_method_reaction_factor(gear, v_lim),
+                 limit_cases)
+
+
+def _comparison_drop(gear: Gear, area: float, weight: str, sink_speed: float,
+                     static_drop: DropResult) -> DropResult:
+    """The equivalent-mass drop a landing at ``weight`` is compared with (its mass by the
+    ``drop_mass_reading``, :func:`comparison_drop_mass`): ``static_drop``, the study's drop
+    at the static share, when the reading gives that mass (no second run).
+
+    Parameters
+    ----------
+    gear : Gear; area : float [m^2] main orifice area; weight : str  ``"mlw"`` or ``"mtow"``
+    sink_speed : float [m/s]; static_drop : DropResult  the drop at the static share
+    """
+    mass = comparison_drop_mass(gear, weight)
+    if mass == gear.aircraft_mass(weight):
+        return static_drop
+    return equivalent_mass_drop(gear.strut(area), gear.tyre, mass, gear.mass_unsprung,
+                                sink_speed)
 
 
 def build_record(assumptions: Assumptions = Assumptions()) -> ReproductionRecord:
@@ -1485,6 +1556,20 @@ def landing_end_state(land: AircraftResult, window: float = FINAL_WINDOW) -> str
     return f"{where}, main stroke spread {np.ptp(h.stroke[last]) / u.mm:.0f} mm"
 
 
+def landing_below_drop(st: Study) -> dict:
+    """``1 - landing peak / drop peak`` of each limit case [-], by weight (``"mlw"``,
+    ``"mtow"``): the main gear's peak vertical load over the run of the planar landing without
+    lift dumping against the peak ground load of the equivalent-mass drop it is compared with
+    (sec. 6.7: 'about 10 % lower').
+
+    Parameters
+    ----------
+    st : Study  a run of :func:`run_study`
+    """
+    return {w: 1.0 - land.peak("main", "vertical_load") / drop.peak_ground_load
+            for w, (land, drop) in st.limit_cases.items()}
+
+
 def _rows_landing(rec: ReproductionRecord, st: Study) -> None:
     """Sec. 6.7, Fig. 16: the planar landing of the whole aircraft against the drop; spin-up."""
     q, gear, a = st.quoted, st.gear, st.assumptions
@@ -1533,18 +1618,31 @@ def _rows_landing(rec: ReproductionRecord, st: Study) -> None:
             null_note="(1 - dump ratio) x L_final/W from the lift law alone: the dumped lift "
                       "goes onto the wheels")
     peak = land["no_dump"].peak("main", "vertical_load")
-    drop_cmp = st.drops["comparison"]
-    mass_reading = {0: "the static MLW share per gear", 1: "the effective mass of the "
-                    "main-gear impact M/(1 + x^2/k^2) per gear", 2: "MLW / main gears"}
+    mass_reading = {0: "the static share per gear", 1: "the effective mass of the "
+                    "main-gear impact M/(1 + x^2/k^2) per gear", 2: "the aircraft mass / main "
+                    "gears"}
     lift_reading = ("linear in the angle of attack (falls with the sink arrest)"
                     if a.lift_aoa_coupling else "independent of the sink rate (L/W = 1)")
+    paper_below = q.si(f"{t}/landing_below_drop")
+    crit_below = CRITERIA["about_10"]
+    below = landing_below_drop(st)
+    worst = min(below, key=lambda w: crit_below.margin(paper_below, below[w]))
+    cases = ", ".join(f"{w.upper()} {q.si(LIMIT_CASES[w]):g} m/s: {below[w]:.3f}, the drop "
+                      f"for {st.limit_cases[w][1].test.reference_weight / G / 1e3:.1f} t per gear"
+                      for w in below)
+    v_normal = q.si(f"{t}/normal_sink_speed")
     rec.add(q.item(f"{t}/landing_below_drop"), "landing peak main-gear load below the drop-test "
-            "peak", "1", q.si(f"{t}/landing_below_drop"),
-            1.0 - peak / drop_cmp.peak_ground_load, CRITERIA["about_10"], "predicted",
-            f"{planar}, without lift dumping, peak over the run, against the equivalent-mass "
-            f"drop at {mass_reading[int(a.drop_mass_reading)]} "
-            f"({drop_cmp.test.reference_weight / G / 1e3:.1f} t); landing lift {lift_reading}; "
-            "only the MLW 3.05 m/s case of the paper's 'generally' is simulated",
+            "peak (the limit case farthest from the claim)", "1", paper_below, below[worst],
+            crit_below, "predicted",
+            "the paper's 'generally' judged over the landing cases with a drop test of their "
+            "own (sec. 6.6: MTOW 1.83 m/s and MLW 3.05 m/s; sec. 6.6.1 simulates drops 'under "
+            "the limit load cases'): the row's value is the case farthest from 'about 10 %' "
+            f"({cases}; here {worst.upper()}); each a {planar.replace(', MLW 3.05 m/s', '')} "
+            "without lift dumping, peak over the run, against the equivalent-mass drop at "
+            f"{mass_reading[int(a.drop_mass_reading)]}; landing lift {lift_reading}. The "
+            f"'normal' landing (MLW {v_normal:g} m/s) has no drop test in the paper (its "
+            f"equivalent mass at L/W = 1, W h/(h + d) with h = V^2/2g = "
+            f"{free_drop_height(v_normal, G) / u.mm:.0f} mm, would be a small fraction of W)",
             row_id="s67_landing_below_drop", null_model=0.0, continuous=False,
             null_note="0: the equivalent mass is built to do the same work as the landing")
     share = n_reference_mass(gear) * G
