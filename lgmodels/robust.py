@@ -31,11 +31,11 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
+import zlib
 from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
-from scipy.stats import qmc
 
 from lgmodels.record import ReproductionRecord
 
@@ -73,13 +73,26 @@ def scenario_design(assumptions, *, lhs: int, seed: int) -> pd.DataFrame:
             if value != nominal[name]:
                 rows.append({**nominal, name: value, "varied": f"{side}:{name}"})
     if lhs:
-        unit = qmc.LatinHypercube(d=len(ranges), rng=np.random.default_rng(seed)).random(int(lhs))
-        for i, fractions in enumerate(unit):
-            values = {name: rng.pick(f) for (name, rng), f in zip(ranges.items(), fractions)}
+        unit = {name: _lhs_column(name, int(lhs), seed) for name in ranges}
+        for i in range(int(lhs)):
+            values = {name: rng.pick(unit[name][i]) for name, rng in ranges.items()}
             rows.append({**values, "varied": f"lhs:{i}"})
     design = pd.DataFrame(rows, columns=[*ranges, "varied"])
     design.insert(0, "run", np.arange(len(design)))
     return design
+
+
+def _lhs_column(name: str, size: int, seed: int) -> np.ndarray:
+    """One assumption's column of a Latin hypercube: a fraction in each of ``size`` equal
+    strata of [0, 1), in a random order, at a random place inside its stratum.
+
+    Drawn from a generator seeded by ``seed`` and the assumption's name, so a column does
+    not depend on the other assumptions: adding one to a study leaves every other column
+    of its hypercube where it was (a joint draw moved every point, and with a few points the
+    verdicts that rested on one of them).
+    """
+    rng = np.random.default_rng([int(seed), zlib.crc32(name.encode())])
+    return (rng.permutation(size) + rng.random(size)) / size
 
 
 def _typed(assumptions, values: dict) -> dict:

@@ -2,6 +2,7 @@
 
 from dataclasses import dataclass
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -231,3 +232,17 @@ def test_values_across_the_band_from_two_reading_levels_are_not_inferred_to_pass
     assert judge([11.0, 8.5, 9.5]) == "differs"
     # along a at r = 0 the values cross the band (8.5 .. 11.5): a continuous model passes
     assert judge([11.0, 8.5, 11.5]) == "depends"
+
+
+def test_adding_an_assumption_leaves_the_other_hypercube_columns_where_they_were():
+    """Each assumption's column is its own seeded Latin-hypercube column (one point per stratum)."""
+    two = scenario_design(Toy(), lhs=6, seed=4)
+    three = scenario_design(ReadingAndLength(a=1.0), lhs=6, seed=4)
+    lhs2, lhs3 = two[two["varied"].str.startswith("lhs")], three[three["varied"].str.startswith("lhs")]
+    # the same name and seed give the same column whatever else the study ranges
+    assert list(lhs2["a"]) != list(scenario_design(Toy(), lhs=6, seed=5).query("varied.str.startswith('lhs')")["a"])
+    fractions = (lhs3["a"].to_numpy() - 0.9) / 0.2
+    expected = (lhs2["a"].to_numpy() - 0.5) / 1.0
+    np.testing.assert_allclose(fractions, expected, rtol=0, atol=1e-12)
+    # one value in each sixth of the range
+    assert sorted((expected * 6).astype(int)) == list(range(6))

@@ -1520,7 +1520,7 @@ def _rows_drop(rec: ReproductionRecord, st: Study) -> None:
     rec.add("Fig. 14, text", "aircraft mass the steady drop-test load carries (below the real "
             "static load: reduced mass)", "kg", q.si("table1_aircraft/mlw"), supported,
             CRITERIA["at most"], "derived", "cannot fail: the reduced mass W_e is below W",
-            row_id="f14_steady_below_static")
+            row_id="f14_steady_below_static", by_construction=True)
 
 
 def _landing_ratio(land: AircraftResult, what: str = "vertical_load") -> float:
