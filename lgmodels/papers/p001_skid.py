@@ -435,6 +435,23 @@ def _level(a: Assumptions, scale: float, mu: float, mass: float | None = None) -
     return _drop(key, mu, mass or a.design_mass, 0.0, 0.0, NUMERICS["level_tail"])
 
 
+def _whole_peaks(a: Assumptions, r: SkidResult, scale: float, mu: float) -> SkidResult:
+    """``r``, or the same level drop run to the end of its duration when a Table 2 moment
+    is still rising where ``r`` stopped (``level_tail`` after the onset of rebound: enough at
+    the nominal assumptions, not where a tube keeps loading in the rebound).
+
+    The longer run is the same run up to where ``r`` stopped (same steps), so the c.g.
+    travel and the calibration it met are unchanged.
+    """
+    try:
+        for location in "ABCD":
+            probe_moment(r, a, location)
+    except ValueError:
+        key = dataclasses.replace(a, wall_scale=float(scale))
+        return _drop(key, mu, a.design_mass, 0.0, 0.0, NUMERICS["max_duration"])
+    return r
+
+
 def calibrate(a: Assumptions, tolerance: float = 2e-3, start: float = 0.86,
               max_iter: int = 8) -> tuple[float, SkidResult]:
     """Wall scale giving Table 2's friction-0.40 c.g. travel, and the drop at that scale.
@@ -528,6 +545,7 @@ def study_runs(a: Assumptions) -> StudyRuns:
     cal = dataclasses.replace(a, wall_scale=scale)
     frictions = {k: mu * a.friction_reduction for k, mu in _friction_labels().items()}
     level = {"040": level40, **{k: _level(cal, scale, frictions[k]) for k in ("025", "010")}}
+    level = {k: _whole_peaks(cal, r, scale, frictions[k]) for k, r in level.items()}
     v = q.si("text_values/sink_speed")
     # roll < 0 and a leftward speed: the side of the pinned (left) clamp goes down first
     cond_c = _drop(_drop_key(cal), frictions["040"], cal.design_mass, -a.roll_c,

@@ -201,3 +201,27 @@ def test_lever_ratio_by_hand():
     assert p._lever_ratio(a) == pytest.approx((1.10 - 0.465) / (1.10 + 0.465), rel=1e-9)
     wide = dataclasses.replace(a, clamp_fraction=0.9)          # the bend's node, 0.62 m
     assert p._lever_ratio(wide) == pytest.approx(0.48 / 1.72, rel=1e-9)
+
+
+def test_a_level_drop_whose_moment_still_rises_where_it_stopped_is_run_to_its_duration(monkeypatch):
+    """A Table 2 moment still rising at the short run's end: the drop is run to its duration
+    (same steps up to there: the c.g. travel is unchanged); otherwise the short run stands."""
+    a = p.Assumptions()
+    runs = p.study_runs(a)
+    short = runs.level["025"]
+    scale, mu = runs.assumptions.wall_scale, runs.frictions["025"]
+    assert p._whole_peaks(runs.assumptions, short, scale, mu) is short
+
+    def still_rising(r, a, location, until=None):
+        if r.time[-1] < r.gear.duration:
+            raise ValueError("moment at A peaks at the end of the run")
+        return 1.0
+
+    monkeypatch.setattr(p, "probe_moment", still_rising)
+    whole = p._whole_peaks(runs.assumptions, short, scale, mu)
+    # to the last record sample before the duration
+    assert whole.gear.duration - (whole.time[-1] - whole.time[-2]) <= whole.time[-1] \
+        <= whole.gear.duration and whole.time[-1] > short.time[-1]
+    n = len(short.time)
+    np.testing.assert_array_equal(whole.time[:n], short.time)
+    assert whole.max_cg_displacement == pytest.approx(short.max_cg_displacement, rel=1e-12)
