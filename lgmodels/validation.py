@@ -40,10 +40,7 @@ def require_positive(name: str, value: float, unit: str) -> float:
     name : str, the parameter's name for the message; value : float [``unit``];
     unit : str, the unit of ``value`` for the message (``"-"`` if dimensionless)
     """
-    v = require_finite(name, value, unit)
-    if v <= 0.0:
-        raise ValueError(f"{_fmt(name, value, unit)} must be > 0")
-    return v
+    return _require_sign(name, value, unit, zero_allowed=False)
 
 
 def require_non_negative(name: str, value: float, unit: str) -> float:
@@ -54,9 +51,14 @@ def require_non_negative(name: str, value: float, unit: str) -> float:
     name : str, the parameter's name for the message; value : float [``unit``];
     unit : str, the unit of ``value`` for the message (``"-"`` if dimensionless)
     """
+    return _require_sign(name, value, unit, zero_allowed=True)
+
+
+def _require_sign(name: str, value: float, unit: str, zero_allowed: bool) -> float:
+    """The one check behind :func:`require_positive` and :func:`require_non_negative`."""
     v = require_finite(name, value, unit)
-    if v < 0.0:
-        raise ValueError(f"{_fmt(name, value, unit)} must be >= 0")
+    if v < 0.0 or (v == 0.0 and not zero_allowed):
+        raise ValueError(f"{_fmt(name, value, unit)} must be {'>=' if zero_allowed else '>'} 0")
     return v
 
 

@@ -24,3 +24,11 @@ def test_non_finite_and_non_numbers_are_rejected(bad):
 def test_valid_values_pass_through_as_float():
     assert require_positive("x", 2, "m") == 2.0
     assert require_in_range("x", 1.0, "-", 1.0, 2.0) == 1.0
+
+
+@pytest.mark.parametrize("zero", [0.0, -0.0, 0])
+def test_zero_is_not_positive_but_is_non_negative(zero):
+    # the boundary the two sign checks share their code on: only the strict one rejects it
+    with pytest.raises(ValueError, match=r"must be > 0"):
+        require_positive("stroke", zero, "m")
+    assert require_non_negative("stroke", zero, "m") == 0.0
