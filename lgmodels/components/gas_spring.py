@@ -95,8 +95,49 @@ def gas_energy_at(stroke, p, p_low0, v_low0, p_high0, v_high0, area, n, v_e):
     return gas.polytropic_work_at(p_low0, v_low0, p, v_low, n)
 
 
+class _GasSpringLaws:
+    """What a gas spring derives from its ``pressures``, ``kernel_params`` and ``area``.
+
+    The single chamber and the two-stage spring differ only in their pressure
+    law (and its energy): the pressure on the pneumatic area, its force, its
+    float-only form for an integrator and the static stroke are one code for both.
+    """
+
+    def pressure(self, stroke):
+        """Pressure [Pa] acting on the pneumatic area (a two-stage spring's low chamber).
+
+        stroke : float or array [m]
+        """
+        return self.pressures(stroke)[0]
+
+    def scalar_pressure(self):
+        """A float-only ``stroke [m] -> low-chamber pressure [Pa]`` for an integrator.
+
+        :func:`gas_pressures_scalar` on :meth:`kernel_params`: the branch of
+        :func:`lgmodels.laws.gas.two_stage_pressures` taken with an ``if``
+        instead of evaluating both stages (tested equal to it); a single
+        chamber is a low chamber whose second stage never engages.
+        """
+        q = self.kernel_params()
+        return lambda stroke: gas_pressures_scalar(stroke, *q)[0]
+
+    def force(self, stroke):
+        """Gas force ``P A`` [N] at ``stroke``.
+
+        stroke : float or array [m]
+        """
+        return self.pressure(stroke) * self.area
+
+    def static_stroke(self, load: float) -> float:
+        """Stroke [m] at which the isothermal gas force equals ``load``.
+
+        load : float [N]
+        """
+        return _solve_stroke(dataclasses.replace(self, n=1.0), load)
+
+
 @dataclass(frozen=True)
-class GasSpring:
+class GasSpring(_GasSpringLaws):
     """Single-chamber polytropic gas spring, ``P V^n = P0 V0^n``.
 
     Parameters
@@ -131,28 +172,9 @@ class GasSpring:
         p = gas.polytropic_pressure(self.p0, self.v0, self.v0 - self.area * stroke, self.n)
         return p, p
 
-    def pressure(self, stroke):
-        """Gas pressure [Pa] at ``stroke``.
-
-        stroke : float or array [m]
-        """
-        return self.pressures(stroke)[0]
-
     def kernel_params(self) -> tuple:
         """Parameters of :func:`gas_pressures_scalar` (a stage that never engages) [SI]."""
         return (self.p0, self.v0, self.p0, 0.0, self.area, self.n, -math.inf, 0.0)
-
-    def scalar_pressure(self):
-        """A float-only ``stroke [m] -> pressure [Pa]`` for an integrator (same law)."""
-        q = self.kernel_params()
-        return lambda stroke: gas_pressures_scalar(stroke, *q)[0]
-
-    def force(self, stroke):
-        """Gas force ``P A`` [N] at ``stroke``.
-
-        stroke : float or array [m]
-        """
-        return self.pressure(stroke) * self.area
 
     def energy(self, stroke):
         """Energy [J] stored from zero stroke to ``stroke``.
@@ -161,16 +183,9 @@ class GasSpring:
         """
         return gas.polytropic_work(self.p0, self.v0, self.v0 - self.area * stroke, self.n)
 
-    def static_stroke(self, load: float) -> float:
-        """Stroke [m] at which the gas force equals ``load`` (isothermal).
-
-        load : float [N]
-        """
-        return _solve_stroke(dataclasses.replace(self, n=1.0), load)
-
 
 @dataclass(frozen=True)
-class TwoStageGasSpring:
+class TwoStageGasSpring(_GasSpringLaws):
     """Two-stage gas spring: a high-pressure chamber behind a floating piston.
 
     The low chamber compresses alone until it reaches the high chamber's
@@ -281,35 +296,11 @@ class TwoStageGasSpring:
         return gas.two_stage_pressures(self.area * stroke, self.p_low0, self.v_low0,
                                        self.p_high0, self.v_high0, self.n)
 
-    def pressure(self, stroke):
-        """Pressure [Pa] acting on the pneumatic area (the low chamber's) at ``stroke``.
-
-        stroke : float or array [m]
-        """
-        return self.pressures(stroke)[0]
-
     def kernel_params(self) -> tuple:
         """Parameters of :func:`gas_pressures_scalar` [SI]."""
         v_e = gas.two_stage_engagement_volume(self.p_low0, self.v_low0, self.p_high0, self.n)
         return (self.p_low0, self.v_low0, self.p_high0, self.v_high0, self.area, self.n,
                 v_e, 1.0)
-
-    def scalar_pressure(self):
-        """A float-only ``stroke [m] -> low-chamber pressure [Pa]`` for an integrator.
-
-        :func:`gas_pressures_scalar`: the branch of
-        :func:`lgmodels.laws.gas.two_stage_pressures` taken with an ``if``
-        instead of evaluating both stages (tested equal to it).
-        """
-        q = self.kernel_params()
-        return lambda stroke: gas_pressures_scalar(stroke, *q)[0]
-
-    def force(self, stroke):
-        """Gas force [N] at ``stroke``.
-
-        stroke : float or array [m]
-        """
-        return self.pressure(stroke) * self.area
 
     def energy(self, stroke):
         """Energy [J] stored from zero stroke to ``stroke``.
@@ -318,13 +309,6 @@ class TwoStageGasSpring:
         """
         return gas.two_stage_energy(self.area * stroke, self.p_low0, self.v_low0,
                                     self.p_high0, self.v_high0, self.n)
-
-    def static_stroke(self, load: float) -> float:
-        """Stroke [m] at which the isothermal gas force equals ``load``.
-
-        load : float [N]
-        """
-        return _solve_stroke(dataclasses.replace(self, n=1.0), load)
 
 
 def _solve_stroke(spring, load: float) -> float:
