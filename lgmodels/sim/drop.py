@@ -672,6 +672,15 @@ def _recorded_attribute(name: str):
                     doc=f"``{name}`` of the run (see :class:`DropResult`).")
 
 
+def _peak_value(key: str, doc: str) -> property:
+    """A read-only property of :class:`DropResult`: the value of its peak ``key``
+    (:attr:`DropResult.peaks`), documented by ``doc``."""
+    def value(self) -> float:
+        return self.peaks[key].value
+    value.__doc__ = doc
+    return property(value)
+
+
 @dataclass(frozen=True, eq=False)
 class DropResult:
     """Time series, peaks, events and energy audit of a :class:`DropTest` run.
@@ -814,25 +823,11 @@ class DropResult:
         return {k: self._peak(self._PEAK_LABELS[k][0], series[k], self._PEAK_LABELS[k][1])
                 for k in keys}
 
-    @property
-    def max_stroke(self) -> float:
-        """Largest stroke [m]."""
-        return self.peaks["stroke"].value
-
-    @property
-    def max_travel(self) -> float:
-        """Largest stroke plus tyre deflection at that instant [m] (``d`` of the equivalent mass)."""
-        return self.peaks["travel"].value
-
-    @property
-    def peak_ground_load(self) -> float:
-        """Largest tyre (ground) vertical force [N]."""
-        return self.peaks["ground_load"].value
-
-    @property
-    def peak_strut_force(self) -> float:
-        """Largest strut force [N]."""
-        return self.peaks["strut_force"].value
+    max_stroke = _peak_value("stroke", "Largest stroke [m].")
+    max_travel = _peak_value("travel", "Largest stroke plus tyre deflection at that instant [m] "
+                                       "(``d`` of the equivalent mass).")
+    peak_ground_load = _peak_value("ground_load", "Largest tyre (ground) vertical force [N].")
+    peak_strut_force = _peak_value("strut_force", "Largest strut force [N].")
 
     @property
     def bottomed(self) -> bool:
