@@ -70,10 +70,7 @@ def series(t, y, p, q):
 def window(t_steps, y_steps, q_steps, times, p, q):
     """States ``(len(times), 8)`` from the dense output and their series ``(len(times), 10)``."""
     y = dense_states(t_steps, y_steps, q_steps, times)
-    out = np.empty((times.size, _N_SERIES))
-    for j in range(times.size):
-        _series(times[j], y[j], p, q, out[j])
-    return y, out
+    return y, series(times, y, p, q)
 
 
 @jitable

@@ -308,6 +308,72 @@ def dopri5_controlled(rhs, t, y, h, p, q, K, tmp, y_new, err, rtol, atol, expo, 
     return h, h_next, err_old, trials
 
 
+#: steps a step store holds before it first grows (it doubles when full)
+_STORE_CAP = 256
+
+
+def _new_store(n):
+    """An empty step store for an ``n``-state solution: ``(t_steps, y_steps, q_steps)``.
+
+    Shaped ``(cap + 1,)``, ``(cap, n)``, ``(cap, n, 4)`` (:func:`dense_states`' format);
+    :func:`_store_step` appends a step and grows it.
+    """
+    return (np.empty(_STORE_CAP + 1), np.empty((_STORE_CAP, n)),
+            np.empty((_STORE_CAP, n, 4)))
+
+
+def _dopri5_work(y0):
+    """The state and the work arrays of a DOPRI5 step: ``(y, K, y_new, tmp, err)``.
+
+    ``y`` is a copy of ``y0``; ``K`` ``(7, n)`` holds the stages, the others are ``(n,)``.
+    """
+    n = y0.size
+    return y0.copy(), np.empty((7, n)), np.empty(n), np.empty(n), np.empty(n)
+
+
+def _dopri5_poly(K, Q):
+    """Dense-output coefficients ``Q = K^T P`` of a DOPRI5 step (Shampine 1986)."""
+    n = Q.shape[0]
+    for i in range(n):
+        for j in range(4):
+            acc = 0.0
+            for k in range(7):
+                acc += K[k, i] * _P[k, j]
+            Q[i, j] = acc
+
+
+def _poly_value(y0, h, Q, x, i):
+    """Component ``i`` of ``y0 + h x (Q0 + x (Q1 + x (Q2 + x Q3)))`` (one step's interpolant)."""
+    return y0[i] + h * x * (Q[i, 0] + x * (Q[i, 1] + x * (Q[i, 2] + x * Q[i, 3])))
+
+
+def _store_step(store_t, store_y, store_q, m, t, y, h, Q, x_cut):
+    """Append one step (``y`` at ``t``, ``h``, coefficients ``Q`` cut at fraction ``x_cut``),
+    growing the arrays when full; returns the (possibly new) arrays."""
+    cap = store_y.shape[0]
+    n = y.size
+    if m >= cap:
+        cap *= 2
+        t_new = np.empty(cap + 1)
+        t_new[: m + 1] = store_t[: m + 1]
+        store_t = t_new
+        y_new = np.empty((cap, n))
+        y_new[:m] = store_y[:m]
+        store_y = y_new
+        q_new = np.empty((cap, n, 4))
+        q_new[:m] = store_q[:m]
+        store_q = q_new
+    scale = 1.0
+    for j in range(4):
+        for i in range(n):
+            store_q[m, i, j] = Q[i, j] * scale
+        scale *= x_cut       # y(t + x' h x_cut): the j-th coefficient gains x_cut^j
+    for i in range(n):
+        store_y[m, i] = y[i]
+    store_t[m + 1] = t + h * x_cut
+    return store_t, store_y, store_q
+
+
 def dopri5(rhs, y0, t_out, p, q, rtol, atol, max_step, max_steps):
     """Integrate ``y' = rhs(t, y)`` from ``t_out[0]`` to ``t_out[-1]`` [s].
 
@@ -331,15 +397,9 @@ def dopri5(rhs, y0, t_out, p, q, rtol, atol, max_step, max_steps):
     n = y0.size
     n_out = t_out.size
     y_out = np.empty((n_out, n))
-    cap = 256
-    t_steps = np.empty(cap + 1)
-    y_steps = np.empty((cap, n))
-    q_steps = np.empty((cap, n, 4))
-    K = np.empty((7, n))
-    y = y0.copy()
-    y_new = np.empty(n)
-    tmp = np.empty(n)
-    err = np.empty(n)
+    t_steps, y_steps, q_steps = _new_store(n)
+    y, K, y_new, tmp, err = _dopri5_work(y0)
+    Q = np.empty((n, 4))
     t = t_out[0]
     t_end = t_out[-1]
     rhs(t, y, p, q, K[0])
@@ -369,38 +429,21 @@ def dopri5(rhs, y0, t_out, p, q, rtol, atol, max_step, max_steps):
         if h < 10.0 * np.spacing(t):
             status = STATUS_STEP_TOO_SMALL
             break
-        if m >= cap:  # grow the step store
-            cap *= 2
-            t_new = np.empty(cap + 1)
-            t_new[: m + 1] = t_steps[: m + 1]
-            t_steps = t_new
-            ys_new = np.empty((cap, n))
-            ys_new[:m] = y_steps[:m]
-            y_steps = ys_new
-            qs_new = np.empty((cap, n, 4))
-            qs_new[:m] = q_steps[:m]
-            q_steps = qs_new
-        for i in range(n):
-            y_steps[m, i] = y[i]
-            for j in range(4):
-                acc = 0.0
-                for k in range(7):
-                    acc += K[k, i] * _P[k, j]
-                q_steps[m, i, j] = acc
-        t_next = t + h
+        _dopri5_poly(K, Q)
+        t_steps, y_steps, q_steps = _store_step(t_steps, y_steps, q_steps, m, t, y, h, Q, 1.0)
+        t_next = t_steps[m + 1]
         if t_next >= t_end:
             t_next = t_end
+            t_steps[m + 1] = t_end
         # dense-output samples inside this step
+        ys, qs = y_steps[m], q_steps[m]
         while j_out < n_out and t_out[j_out] <= t_next:
             x = (t_out[j_out] - t) / h
             for i in range(n):
-                qs = q_steps[m, i]
-                y_out[j_out, i] = y[i] + h * x * (qs[0] + x * (qs[1] + x * (qs[2]
-                                                                         + x * qs[3])))
+                y_out[j_out, i] = _poly_value(ys, h, qs, x, i)
             j_out += 1
         t = t_next
         m += 1
-        t_steps[m] = t
         for i in range(n):
             y[i] = y_new[i]
             K[0, i] = K[6, i]
@@ -429,9 +472,9 @@ def dense_state_into(t_steps, y_steps, q_steps, k, t, out):
     """
     h = t_steps[k + 1] - t_steps[k]
     x = (t - t_steps[k]) / h
-    for i in range(y_steps.shape[1]):
-        qs = q_steps[k, i]
-        out[i] = y_steps[k, i] + h * x * (qs[0] + x * (qs[1] + x * (qs[2] + x * qs[3])))
+    ys, qs = y_steps[k], q_steps[k]
+    for i in range(ys.size):
+        out[i] = _poly_value(ys, h, qs, x, i)
 
 
 def step_index(t_steps, t):
@@ -554,6 +597,7 @@ def dense_states(t_steps, y_steps, q_steps, times):
     return out
 
 
-for _fn in (_error_norm, _initial_step, dopri5_attempt, dopri5_controlled, dopri5, dense_state_into, step_index,
-            bracketed_max, dense_states):
+for _fn in (_error_norm, _initial_step, dopri5_attempt, dopri5_controlled, _new_store,
+            _dopri5_work, _dopri5_poly, _poly_value, _store_step, dopri5, dense_state_into,
+            step_index, bracketed_max, dense_states):
     jitable(_fn)

@@ -47,10 +47,10 @@ import math
 import numpy as np
 from scipy.integrate._ivp import radau as _radau
 
-from lgmodels.sim.integrate import (_BETA, _P,
-                                    STATUS_MAX_STEPS, STATUS_NOT_FINITE, STATUS_OK,
-                                    STATUS_STEP_TOO_SMALL, _error_norm, _initial_step, dopri5_attempt,
-                                    dopri5_controlled, jitable)
+from lgmodels.sim.integrate import (_BETA, STATUS_MAX_STEPS, STATUS_NOT_FINITE, STATUS_OK,
+                                    STATUS_STEP_TOO_SMALL, _dopri5_poly, _dopri5_work,
+                                    _error_norm, _initial_step, _new_store, _poly_value,
+                                    _store_step, dopri5_attempt, dopri5_controlled, jitable)
 
 __all__ = ["solve_with_stops", "dopri5_attempt", "lu_factor", "lu_solve",
            "finite_difference_jacobian", "EVENT_SAMPLES"]
@@ -164,22 +164,6 @@ def finite_difference_jacobian(rhs, t, y, f, p, q, rtol, atol, jac, y_work, f_wo
         rhs(t, y_work, p, q, f_work)
         for i in range(n):
             jac[i, j] = (f_work[i] - f[i]) / step
-
-
-def _dopri5_poly(K, Q):
-    """Dense-output coefficients ``Q = K^T P`` of a DOPRI5 step (Shampine 1986)."""
-    n = Q.shape[0]
-    for i in range(n):
-        for j in range(4):
-            acc = 0.0
-            for k in range(7):
-                acc += K[k, i] * _P[k, j]
-            Q[i, j] = acc
-
-
-def _poly_value(y0, h, Q, x, i):
-    """Component ``i`` of ``y0 + h x (Q0 + x (Q1 + x (Q2 + x Q3)))`` (one step's interpolant)."""
-    return y0[i] + h * x * (Q[i, 0] + x * (Q[i, 1] + x * (Q[i, 2] + x * Q[i, 3])))
 
 
 def _rms(x_sum_sq, count):
@@ -318,33 +302,6 @@ def _first_switch(y0, h, Q, rows, lower, upper, band, side):
     return best_x, best_k, best_side
 
 
-def _store_step(store_t, store_y, store_q, m, t, y, h, Q, x_cut):
-    """Append one step (``y`` at ``t``, ``h``, coefficients ``Q`` cut at fraction ``x_cut``),
-    growing the arrays when full; returns the (possibly new) arrays."""
-    cap = store_y.shape[0]
-    n = y.size
-    if m >= cap:
-        cap *= 2
-        t_new = np.empty(cap + 1)
-        t_new[: m + 1] = store_t[: m + 1]
-        store_t = t_new
-        y_new = np.empty((cap, n))
-        y_new[:m] = store_y[:m]
-        store_y = y_new
-        q_new = np.empty((cap, n, 4))
-        q_new[:m] = store_q[:m]
-        store_q = q_new
-    scale = 1.0
-    for j in range(4):
-        for i in range(n):
-            store_q[m, i, j] = Q[i, j] * scale
-        scale *= x_cut       # y(t + x' h x_cut): the j-th coefficient gains x_cut^j
-    for i in range(n):
-        store_y[m, i] = y[i]
-    store_t[m + 1] = t + h * x_cut
-    return store_t, store_y, store_q
-
-
 def solve_with_stops(rhs, set_stops, y0, t_out, p, q, rows, lower, upper, band, rtol, atol,
                      max_step, max_steps):
     """Integrate ``y' = rhs(t, y)`` from ``t_out[0]`` to ``t_out[-1]`` [s] with penalty stops.
@@ -378,15 +335,8 @@ def solve_with_stops(rhs, set_stops, y0, t_out, p, q, rows, lower, upper, band, 
     ns = rows.size
     n_out = t_out.size
     y_out = np.empty((n_out, n))
-    cap = 256
-    store_t = np.empty(cap + 1)
-    store_y = np.empty((cap, n))
-    store_q = np.empty((cap, n, 4))
-    K = np.empty((7, n))
-    y = y0.copy()
-    y_new = np.empty(n)
-    tmp = np.empty(n)
-    err = np.empty(n)
+    store_t, store_y, store_q = _new_store(n)
+    y, K, y_new, tmp, err = _dopri5_work(y0)
     f_work = np.empty(n)
     Q = np.zeros((n, 4))
     # Radau work arrays
@@ -672,7 +622,6 @@ def solve_with_stops(rhs, set_stops, y0, t_out, p, q, rows, lower, upper, band, 
             switches)
 
 
-for _fn in (lu_factor, lu_solve, finite_difference_jacobian, _dopri5_poly,
-            _poly_value, _rms, _radau_newton, _predict_factor, _stop_state, _first_switch,
-            _store_step, solve_with_stops):
+for _fn in (lu_factor, lu_solve, finite_difference_jacobian, _rms, _radau_newton,
+            _predict_factor, _stop_state, _first_switch, solve_with_stops):
     jitable(_fn)
