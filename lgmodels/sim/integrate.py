@@ -316,7 +316,7 @@ def _new_store(n):
     """An empty step store for an ``n``-state solution: ``(t_steps, y_steps, q_steps)``.
 
     Shaped ``(cap + 1,)``, ``(cap, n)``, ``(cap, n, 4)`` (:func:`dense_states`' format);
-    :func:`_store_step` appends a step and grows it.
+    :func:`_store_step` writes a step, :func:`_grow_store` makes room.
     """
     return (np.empty(_STORE_CAP + 1), np.empty((_STORE_CAP, n)),
             np.empty((_STORE_CAP, n, 4)))
@@ -342,27 +342,42 @@ def _dopri5_poly(K, Q):
             Q[i, j] = acc
 
 
+def _interpolant(y0, h, qs, x):
+    """One component of a step's interpolant, ``y0 + h x (q0 + x (q1 + x (q2 + x q3)))``.
+
+    ``y0`` at the step's start, ``h`` its length, ``qs`` the component's four
+    coefficients, ``x`` the fraction of the step.
+    """
+    return y0 + h * x * (qs[0] + x * (qs[1] + x * (qs[2] + x * qs[3])))
+
+
 def _poly_value(y0, h, Q, x, i):
-    """Component ``i`` of ``y0 + h x (Q0 + x (Q1 + x (Q2 + x Q3)))`` (one step's interpolant)."""
-    return y0[i] + h * x * (Q[i, 0] + x * (Q[i, 1] + x * (Q[i, 2] + x * Q[i, 3])))
+    """Component ``i`` of the interpolant of a step from ``y0`` with coefficients ``Q``."""
+    return _interpolant(y0[i], h, Q[i], x)
+
+
+def _grow_store(store_t, store_y, store_q, m):
+    """The step store with twice the room, its first ``m`` steps copied: ``(t, y, q)``.
+
+    Called only when step ``m`` does not fit (``m == cap``): a store that copied each
+    step's coefficients and returned the three arrays on every step made the drop's
+    compiled solve about 8 % slower (measured on ``benchmarks/bench_drop.py``'s drop).
+    """
+    cap = 2 * store_y.shape[0]
+    n = store_y.shape[1]
+    t_new = np.empty(cap + 1)
+    t_new[: m + 1] = store_t[: m + 1]
+    y_new = np.empty((cap, n))
+    y_new[:m] = store_y[:m]
+    q_new = np.empty((cap, n, 4))
+    q_new[:m] = store_q[:m]
+    return t_new, y_new, q_new
 
 
 def _store_step(store_t, store_y, store_q, m, t, y, h, Q, x_cut):
-    """Append one step (``y`` at ``t``, ``h``, coefficients ``Q`` cut at fraction ``x_cut``),
-    growing the arrays when full; returns the (possibly new) arrays."""
-    cap = store_y.shape[0]
+    """Write step ``m`` (``y`` at ``t``, ``h``, coefficients ``Q`` cut at fraction ``x_cut``)
+    into a store with room for it (:func:`_grow_store`)."""
     n = y.size
-    if m >= cap:
-        cap *= 2
-        t_new = np.empty(cap + 1)
-        t_new[: m + 1] = store_t[: m + 1]
-        store_t = t_new
-        y_new = np.empty((cap, n))
-        y_new[:m] = store_y[:m]
-        store_y = y_new
-        q_new = np.empty((cap, n, 4))
-        q_new[:m] = store_q[:m]
-        store_q = q_new
     scale = 1.0
     for j in range(4):
         for i in range(n):
@@ -371,7 +386,6 @@ def _store_step(store_t, store_y, store_q, m, t, y, h, Q, x_cut):
     for i in range(n):
         store_y[m, i] = y[i]
     store_t[m + 1] = t + h * x_cut
-    return store_t, store_y, store_q
 
 
 def dopri5(rhs, y0, t_out, p, q, rtol, atol, max_step, max_steps):
@@ -399,7 +413,6 @@ def dopri5(rhs, y0, t_out, p, q, rtol, atol, max_step, max_steps):
     y_out = np.empty((n_out, n))
     t_steps, y_steps, q_steps = _new_store(n)
     y, K, y_new, tmp, err = _dopri5_work(y0)
-    Q = np.empty((n, 4))
     t = t_out[0]
     t_end = t_out[-1]
     rhs(t, y, p, q, K[0])
@@ -429,18 +442,20 @@ def dopri5(rhs, y0, t_out, p, q, rtol, atol, max_step, max_steps):
         if h < 10.0 * np.spacing(t):
             status = STATUS_STEP_TOO_SMALL
             break
-        _dopri5_poly(K, Q)
-        t_steps, y_steps, q_steps = _store_step(t_steps, y_steps, q_steps, m, t, y, h, Q, 1.0)
-        t_next = t_steps[m + 1]
+        if m == y_steps.shape[0]:
+            t_steps, y_steps, q_steps = _grow_store(t_steps, y_steps, q_steps, m)
+        _dopri5_poly(K, q_steps[m])
+        for i in range(n):
+            y_steps[m, i] = y[i]
+        t_next = t + h
         if t_next >= t_end:
             t_next = t_end
-            t_steps[m + 1] = t_end
+        t_steps[m + 1] = t_next
         # dense-output samples inside this step
-        ys, qs = y_steps[m], q_steps[m]
         while j_out < n_out and t_out[j_out] <= t_next:
             x = (t_out[j_out] - t) / h
             for i in range(n):
-                y_out[j_out, i] = _poly_value(ys, h, qs, x, i)
+                y_out[j_out, i] = _interpolant(y[i], h, q_steps[m, i], x)
             j_out += 1
         t = t_next
         m += 1
@@ -472,9 +487,8 @@ def dense_state_into(t_steps, y_steps, q_steps, k, t, out):
     """
     h = t_steps[k + 1] - t_steps[k]
     x = (t - t_steps[k]) / h
-    ys, qs = y_steps[k], q_steps[k]
-    for i in range(ys.size):
-        out[i] = _poly_value(ys, h, qs, x, i)
+    for i in range(y_steps.shape[1]):
+        out[i] = _interpolant(y_steps[k, i], h, q_steps[k, i], x)
 
 
 def step_index(t_steps, t):
@@ -598,6 +612,6 @@ def dense_states(t_steps, y_steps, q_steps, times):
 
 
 for _fn in (_error_norm, _initial_step, dopri5_attempt, dopri5_controlled, _new_store,
-            _dopri5_work, _dopri5_poly, _poly_value, _store_step, dopri5, dense_state_into,
-            step_index, bracketed_max, dense_states):
+            _dopri5_work, _dopri5_poly, _interpolant, _poly_value, _grow_store, _store_step,
+            dopri5, dense_state_into, step_index, bracketed_max, dense_states):
     jitable(_fn)

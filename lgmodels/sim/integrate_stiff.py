@@ -49,8 +49,9 @@ from scipy.integrate._ivp import radau as _radau
 
 from lgmodels.sim.integrate import (_BETA, STATUS_MAX_STEPS, STATUS_NOT_FINITE, STATUS_OK,
                                     STATUS_STEP_TOO_SMALL, _dopri5_poly, _dopri5_work,
-                                    _error_norm, _initial_step, _new_store, _poly_value,
-                                    _store_step, dopri5_attempt, dopri5_controlled, jitable)
+                                    _error_norm, _grow_store, _initial_step, _new_store,
+                                    _poly_value, _store_step, dopri5_attempt,
+                                    dopri5_controlled, jitable)
 
 __all__ = ["solve_with_stops", "dopri5_attempt", "lu_factor", "lu_solve",
            "finite_difference_jacobian", "EVENT_SAMPLES"]
@@ -560,8 +561,9 @@ def solve_with_stops(rhs, set_stops, y0, t_out, p, q, rows, lower, upper, band, 
         x_cut, k_ev, new_side = _first_switch(y, h, Q, rows, lower, upper, band, side)
         if k_ev < 0:
             x_cut = 1.0
-        store_t, store_y, store_q = _store_step(store_t, store_y, store_q, m, t, y, h, Q,
-                                                x_cut)
+        if m == store_y.shape[0]:
+            store_t, store_y, store_q = _grow_store(store_t, store_y, store_q, m)
+        _store_step(store_t, store_y, store_q, m, t, y, h, Q, x_cut)
         t_next = store_t[m + 1]
         if k_ev < 0 and t + h >= t_end:
             t_next = t_end
