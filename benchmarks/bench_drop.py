@@ -35,6 +35,7 @@ import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _previous import previous_package  # noqa: E402
+from _timing import interleaved  # noqa: E402
 
 #: main before the compiled report (compiled DOPRI5, the report from 4,001 samples in Python)
 MAIN = "c138981"
@@ -53,17 +54,6 @@ def drop_test(package):
     gear = p004.Gear.build()
     return drop.DropTest(gear.strut(ORIFICE), gear.tyre, MASS_E - gear.mass_unsprung,
                          gear.mass_unsprung, 3.05, duration=0.8, rtol=1e-6)
-
-
-def interleaved(fns: dict, repeat: int) -> dict:
-    """Median wall time [s] of each function, called in turn ``repeat`` times."""
-    times = {name: [] for name in fns}
-    for _ in range(repeat):
-        for name, fn in fns.items():
-            t0 = time.perf_counter()
-            fn()
-            times[name].append(time.perf_counter() - t0)
-    return {name: statistics.median(ts) for name, ts in times.items()}
 
 
 def compare(previous: str, repeat: int, sweep: bool) -> None:

@@ -28,6 +28,9 @@ import numpy as np
 
 from lgmodels.papers import p002_transport as p002
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from _timing import interleaved  # noqa: E402
+
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 MODULE = "lgmodels/sim/trailing_arm.py"
 SERIES = ("y", "vy", "phi", "omega", "wheel_force", "strut_force", "stroke")
@@ -62,17 +65,6 @@ def largest_difference(a, b) -> float:
                for f in SERIES)
 
 
-def interleaved_cpu(fns: dict, repeat: int) -> dict:
-    """Median CPU time [s] of each of ``fns``, called in turn ``repeat`` times."""
-    times = {name: [] for name in fns}
-    for _ in range(repeat):
-        for name, fn in fns.items():
-            t0 = time.process_time()
-            fn()
-            times[name].append(time.process_time() - t0)
-    return {name: statistics.median(t) for name, t in times.items()}
-
-
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--old", metavar="REV", help="git revision of the previous code to compare")
@@ -89,7 +81,8 @@ def main() -> None:
         print(f"this code vs {args.old}: time histories within "
               f"{largest_difference(old_gear.run_pymunk(), gear.run_pymunk()):.1e} relative")
     # on a shared machine the CPU time is the steadier figure
-    cpu = {name: t / gear.duration for name, t in interleaved_cpu(fns, args.repeat).items()}
+    cpu = {name: t / gear.duration
+           for name, t in interleaved(fns, args.repeat, clock=time.process_time).items()}
     t_pm = median_time(gear.run_pymunk, args.repeat) / gear.duration
     t_ref = median_time(gear.run_reference, args.repeat) / gear.duration
     print(f"trailing-arm drop, dt = {gear.dt:.0e} s: pymunk {cpu['this']:.4f} s CPU "

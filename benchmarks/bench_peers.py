@@ -26,9 +26,7 @@ Prints medians of interleaved runs and their ratio. Run:
 from __future__ import annotations
 
 import argparse
-import statistics
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -40,6 +38,7 @@ from lgmodels.units import g0
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _previous import previous_package  # noqa: E402
+from _timing import interleaved  # noqa: E402
 
 #: main before the compiled report (compiled DOPRI5, the report from 4,001 samples in Python)
 MAIN = "c138981"
@@ -147,16 +146,6 @@ def dop853(rtol):
     sol = solve_ivp(rhs, (0.0, T_END), [0.0, -V, 0.0, -V], method="DOP853", rtol=rtol,
                     atol=rtol * 1e-3)
     return sol.y[:, -1]
-
-
-def interleaved(fns, repeat):
-    times = {name: [] for name in fns}
-    for _ in range(repeat):
-        for name, fn in fns.items():
-            t0 = time.perf_counter()
-            fn()
-            times[name].append(time.perf_counter() - t0)
-    return {name: statistics.median(ts) for name, ts in times.items()}
 
 
 #: the loosest tolerance that meets the accuracy is used; Exudyn runs at the issue's 1e-10
