@@ -7,22 +7,7 @@ import pytest
 
 from lgmodels import cli
 from lgmodels.paths import data_dir
-
-LINEAR = """
-[drop]
-name = "toy gear"
-mass_sprung = "800 kg"
-mass_unsprung = "80 kg"
-sink_speed = "2 m/s"
-duration = "0.3 s"
-[strut]
-type = "linear"
-stroke_max = "400 mm"
-stiffness = "100 N/mm"
-damping = "2500 N s/m"
-[tyre]
-stiffness = "1000 N/mm"
-"""
+from tests.toy_spec import LINEAR
 
 
 def spec(tmp_path, text=LINEAR, name="g.toml") -> str:

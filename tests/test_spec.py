@@ -6,22 +6,9 @@ from hypothesis import strategies as st
 from lgmodels import cli
 from lgmodels.spec import SpecError, parse, quantity, run_spec
 from lgmodels.paths import data_dir
+from tests.toy_spec import LINEAR
 
 EXAMPLES = sorted((data_dir() / "examples").glob("*.toml"))
-LINEAR = """
-[drop]
-mass_sprung = "800 kg"
-mass_unsprung = "80 kg"
-sink_speed = "2 m/s"
-duration = "0.3 s"
-[strut]
-type = "linear"
-stroke_max = "400 mm"
-stiffness = "100 N/mm"
-damping = "5 N*s/mm"
-[tyre]
-stiffness = "1000 N/mm"
-"""
 
 
 def test_quantities_with_units():
@@ -33,6 +20,7 @@ def test_quantities_with_units():
     with pytest.raises(SpecError, match="unknown unit 'blorp'"):
         quantity("strut", "stroke_max", "3 blorp")
     assert quantity("strut", "damping", "2500 N s/m") == 2500.0   # the unit it asks for
+    assert quantity("strut", "damping", "5 N*s/mm") == pytest.approx(5000.0, rel=1e-12)
     assert quantity("strut", "stiffness", "1 lbf/in") == pytest.approx(175.1268, rel=1e-6)
     with pytest.raises(SpecError, match="expected a number in m"):
         quantity("strut", "stroke_max", True)
