@@ -103,6 +103,13 @@ class _GasSpringLaws:
     float-only form for an integrator and the static stroke are one code for both.
     """
 
+    def _require_area_and_exponent(self):
+        """The checks every gas spring makes: a positive pneumatic area [m^2] and a
+        polytropic exponent from isothermal (1) to about an ideal gas's largest adiabatic
+        one (5/3) [-]."""
+        require_positive("area", self.area, "m^2")
+        require_in_range("n", self.n, "-", 1.0, 1.67)
+
     def pressure(self, stroke):
         """Pressure [Pa] acting on the pneumatic area (a two-stage spring's low chamber).
 
@@ -156,8 +163,7 @@ class GasSpring(_GasSpringLaws):
     def __post_init__(self):
         require_positive("p0", self.p0, "Pa")
         require_positive("v0", self.v0, "m^3")
-        require_positive("area", self.area, "m^2")
-        require_in_range("n", self.n, "-", 1.0, 1.67)
+        self._require_area_and_exponent()
 
     @property
     def max_stroke(self) -> float:
@@ -214,8 +220,7 @@ class TwoStageGasSpring(_GasSpringLaws):
         require_positive("v_low0", self.v_low0, "m^3")
         require_positive("p_high0", self.p_high0, "Pa")
         require_positive("v_high0", self.v_high0, "m^3")
-        require_positive("area", self.area, "m^2")
-        require_in_range("n", self.n, "-", 1.0, 1.67)
+        self._require_area_and_exponent()
         if self.p_high0 <= self.p_low0:
             raise ValueError(
                 f"p_high0 = {self.p_high0!r} [Pa] must exceed p_low0 = {self.p_low0!r} [Pa]")
