@@ -36,7 +36,7 @@ from lgmodels.sim.result import (EnergyAudit, Event, Peak, SimulationResult, Tou
 #: names of :mod:`lgmodels.sim.integrate` exported here on first access (see above)
 _LAZY_INTEGRATE = ("AVAILABLE", "available", "jitable", "njit", "dopri5", "dopri5_controlled",
                    "dense_states",
-                   "dense_state_into", "step_index", "bracketed_max", "STATUS_OK",
+                   "dense_state_into", "sample_rows", "step_index", "bracketed_max", "STATUS_OK",
                    "STATUS_MAX_STEPS", "STATUS_STEP_TOO_SMALL", "STATUS_NOT_FINITE")
 #: names of :mod:`lgmodels.sim.integrate_stiff` (the stop solver), lazy for the same reason
 _LAZY_STIFF = ("solve_with_stops", "dopri5_attempt", "lu_factor", "lu_solve",

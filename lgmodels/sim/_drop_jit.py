@@ -20,7 +20,7 @@ from lgmodels.laws import strut as strut_laws
 from lgmodels.laws import tyre as tyre_laws
 from lgmodels.sim import drop
 from lgmodels.sim.integrate import (bracketed_max, dense_state_into, dense_states, dopri5,
-                                    jitable, njit, step_index)
+                                    jitable, njit, sample_rows, step_index)
 
 for _fn in (gas.polytropic_pressure, gas.polytropic_work, gas.polytropic_work_at, gas.two_stage_engagement_volume,
             gas.two_stage_energy, hydraulics.orifice_pressure_drop,
@@ -60,10 +60,7 @@ def solve(y0, t_out, p, q, rtol, atol, max_step, max_steps):
 @njit
 def series(t, y, p, q):
     """:func:`~lgmodels.sim.drop.drop_series` at every sample: ``(len(t), 10)``."""
-    out = np.empty((t.size, _N_SERIES))
-    for j in range(t.size):
-        _series(t[j], y[j], p, q, out[j])
-    return out
+    return sample_rows(_series, t, y, p, q, _N_SERIES)
 
 
 @njit
@@ -175,10 +172,7 @@ def energies(y, p, q):
 @njit
 def peaked(t, y, p, q):
     """:func:`~lgmodels.sim.drop.drop_peaked` at every state ``y`` ``(n, 8)`` (for tests)."""
-    out = np.empty((t.size, _N_PEAKED))
-    for j in range(t.size):
-        drop.drop_peaked(t[j], y[j], p, q, out[j])
-    return out
+    return sample_rows(drop.drop_peaked, t, y, p, q, _N_PEAKED)
 
 
 @njit

@@ -50,7 +50,7 @@ else:
 
 __all__ = ["AVAILABLE", "available", "jitable", "njit", "dopri5", "dopri5_attempt", "dopri5_controlled",
            "dense_states",
-           "dense_state_into", "step_index", "bracketed_max",
+           "dense_state_into", "sample_rows", "step_index", "bracketed_max",
            "STATUS_OK", "STATUS_MAX_STEPS", "STATUS_STEP_TOO_SMALL", "STATUS_NOT_FINITE"]
 
 AVAILABLE = numba is not None
@@ -611,7 +611,28 @@ def dense_states(t_steps, y_steps, q_steps, times):
     return out
 
 
+def sample_rows(fn, t, y, p, q, width):
+    """``fn(t[j], y[j], p, q, row)`` at every sample, the rows stacked: ``(len(t), width)``.
+
+    A simulation's per-state quantities (its series, its peaked quantities) at
+    every sample of a solution, in one compiled loop.
+
+    Parameters
+    ----------
+    fn : callable, compiled ``fn(t [s], y, p, q, row)`` writing ``width`` values into ``row``
+    t : array [s]                 sample times
+    y : array [``y0``]            ``(len(t), n)`` states at ``t``, in the units of
+                                  :func:`dopri5`'s ``y0``
+    p, q : array [``fn``]         parameters passed through to ``fn``
+    width : int [-]               values ``fn`` writes per sample
+    """
+    out = np.empty((t.size, width))
+    for j in range(t.size):
+        fn(t[j], y[j], p, q, out[j])
+    return out
+
+
 for _fn in (_error_norm, _initial_step, dopri5_attempt, dopri5_controlled, _new_store,
             _dopri5_work, _dopri5_poly, _interpolant, _poly_value, _grow_store, _store_step,
-            dopri5, dense_state_into, step_index, bracketed_max, dense_states):
+            dopri5, dense_state_into, step_index, bracketed_max, dense_states, sample_rows):
     jitable(_fn)

@@ -312,3 +312,26 @@ def test_bracketed_max_on_a_smooth_peak_a_kink_and_an_end():
     (v_hi, x_hi), (v_lo, x_lo) = run(0.5, 1.0, 0.0)   # maxima at the bracket's ends
     assert x_hi == 1.0 and v_hi == -1.0 + math.cos(5.0)      # -x^2 + cos 5x rises to x = 1
     assert x_lo == 0.5 and v_lo == -0.5                      # -|x| falls from x = 0.5
+
+
+def test_sample_rows_writes_one_row_per_sample_in_order():
+    import numba
+
+    from lgmodels.sim.integrate import jitable, sample_rows
+
+    @jitable
+    def energy_and_time(t, y, p, q, row):
+        row[0] = 0.5 * p[0] * y[1] ** 2 + q[0] * y[0]   # kinetic + potential [J] per mass
+        row[1] = t
+
+    @numba.njit   # not cached: a function of this test's closure
+    def run(t, y, p, q):
+        return sample_rows(energy_and_time, t, y, p, q, 2)
+
+    t = np.array([0.0, 0.5, 2.0])
+    y = np.array([[1.0, 2.0], [3.0, -1.0], [0.25, 0.5]])
+    p, q = np.array([2.0]), np.array([9.81])
+    expected = [[4.0 + 9.81, 0.0], [1.0 + 3 * 9.81, 0.5], [0.25 + 0.25 * 9.81, 2.0]]
+    for out in (run(t, y, p, q), sample_rows(energy_and_time, t, y, p, q, 2)):
+        assert out.shape == (3, 2)
+        np.testing.assert_allclose(out, expected, rtol=1e-15)
