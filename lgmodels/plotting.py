@@ -160,7 +160,7 @@ def show(fig, path):
 
     The figure is drawn once: the inline backend would draw a figure left open a
     second time at the end of the cell (a 30-panel tornado chart costs about as much
-    to draw as to save). Outside a notebook this is :func:`save` and :func:`~matplotlib.pyplot.close`.
+    to draw as to save). Outside a notebook: :func:`save`, then the figure is closed.
 
     Parameters
     ----------

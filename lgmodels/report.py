@@ -31,8 +31,8 @@ from pathlib import Path
 import pandas as pd
 
 from lgmodels import paths
-from lgmodels.record import (BY_CONSTRUCTION, CALIBRATED_KIND, CHECK_KIND, CHECK_PREFIX, MODEL_KINDS,
-                             headline_text)
+from lgmodels.record import (BY_CONSTRUCTION, CALIBRATED_KIND, CHECK_KIND, CHECK_PREFIX,
+                             MODEL_KINDS, headline_text)
 
 __all__ = ["report", "write_summary", "update_readme", "readme_findings", "readme_block",
            "replace_block", "index_html", "manifest_html", "table_html", "range_bar", "caption",

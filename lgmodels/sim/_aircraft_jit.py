@@ -13,7 +13,7 @@ import numpy as np
 from lgmodels.laws import lift as lift_laws
 from lgmodels.sim import _drop_jit  # noqa: F401  (registers the shared laws)
 from lgmodels.sim import aircraft
-from lgmodels.sim.integrate import dense_states, dopri5, jitable, njit
+from lgmodels.sim.integrate import dense_states, dopri5, jitable, njit, sample_rows
 
 for _fn in (lift_laws.angle_of_attack, lift_laws.linear_lift, aircraft._lift,
             aircraft._gear_state, aircraft.aircraft_rhs, aircraft.aircraft_series):
@@ -32,22 +32,14 @@ def solve(y0, t_out, p, q, rtol, atol, max_step, max_steps):
 @njit
 def series(t, y, p, q):
     """:func:`~lgmodels.sim.aircraft.aircraft_series` at every sample."""
-    n = aircraft._N_GS * int(p[aircraft._N_GEARS]) + 1
-    out = np.empty((t.size, n))
-    for j in range(t.size):
-        _series(t[j], y[j], p, q, out[j])
-    return out
+    return sample_rows(_series, t, y, p, q, aircraft._N_GS * int(p[aircraft._N_GEARS]) + 1)
 
 
 @njit
 def window(t_steps, y_steps, q_steps, times, p, q):
     """States at ``times`` from the dense output and their series."""
     y = dense_states(t_steps, y_steps, q_steps, times)
-    n = aircraft._N_GS * int(p[aircraft._N_GEARS]) + 1
-    out = np.empty((times.size, n))
-    for j in range(times.size):
-        _series(times[j], y[j], p, q, out[j])
-    return y, out
+    return y, series(times, y, p, q)
 
 
 @njit
