@@ -91,6 +91,23 @@ class TrailingArmGeometry:
         dbx, dby = -self.strut_lever_point * np.sin(phi), self.strut_lever_point * np.cos(phi)
         return -((ax - bx) * dbx + (ay - by) * dby) / self.strut_length(phi)
 
+    def scalar_strut_kinematics(self):
+        """A float-only ``phi [rad] -> (strut_length [m], dl_dphi [m/rad])`` for an ODE's
+        right-hand side: :meth:`strut_length` and :meth:`dl_dphi` on ``math`` (tested equal
+        to them), the geometry bound once (numpy on a scalar costs more than the arithmetic).
+        """
+        r = float(self.strut_lever_point)
+        ax, ay = (float(v) for v in self.strut_top)
+        cos, sin, hypot = math.cos, math.sin, math.hypot
+
+        def kinematics(phi: float) -> tuple[float, float]:
+            c, s = cos(phi), sin(phi)
+            bx, by = r * c, r * s
+            length = hypot(ax - bx, ay - by)
+            return length, -((ax - bx) * (-r * s) + (ay - by) * (r * c)) / length
+
+        return kinematics
+
     def motion_ratio(self, phi=None):
         """Strut stroke per unit of vertical axle travel relative to the body, ``ds/dy`` [-].
 

@@ -183,27 +183,39 @@ class TrailingArmGear:
 
     # -- scipy reference -------------------------------------------------------------
     def _rhs(self, t, q):
-        y, phi, vy, w, _ = q
+        """The reference's right-hand side at ``t`` [s], ``q`` (see :meth:`_reference_rhs`)."""
+        return self._reference_rhs()(t, q)
+
+    def _reference_rhs(self):
+        """``rhs(t, q)`` of the two-coordinate reference, q = (y [m], phi [rad], vy [m/s],
+        w [rad/s], dissipated energy [J]): Lagrange's equations of the runner and the lever
+        with the strut's and the tyre's scalar laws (tested equal to their array forms) and
+        the lever kinematics on floats, all bound once per run."""
         g = self.geometry
         m_l, lc, i_c = self.lever_inertia
-        grav = self.gravity
-        m11 = self.mass + m_l
-        m12 = m_l * lc * math.cos(phi)
-        m22 = m_l * lc**2 + i_c
-        ell = float(g.strut_length(phi))
-        dl = float(g.dl_dphi(phi))
-        s = float(g.strut_length(g.lever_angle)) - ell
-        rate = -dl * w
-        f_s, p_diss = self.strut.force_and_dissipation(s, rate)
-        axle_y = y + g.lever_length * math.sin(phi)
-        f_t = float(self.tyre.force(self._ground() + g.wheel_radius - axle_y))
-        q_y = -(self.mass + m_l) * grav + f_t + m_l * lc * math.sin(phi) * w**2
-        q_phi = -m_l * grav * lc * math.cos(phi) + f_t * g.lever_length * math.cos(phi) \
-            + float(f_s) * dl
-        det = m11 * m22 - m12**2
-        ay = (q_y * m22 - m12 * q_phi) / det
-        aphi = (m11 * q_phi - m12 * q_y) / det
-        return [vy, w, ay, aphi, float(p_diss)]
+        grav, mass, la = self.gravity, self.mass, g.lever_length
+        m11, m22 = mass + m_l, m_l * lc**2 + i_c
+        s0 = float(g.strut_length(g.lever_angle))
+        surface = self._ground() + g.wheel_radius
+        kinematics = g.scalar_strut_kinematics()
+        strut_law = self.strut.scalar_force_and_dissipation()
+        tyre_force = self.tyre.scalar_force()
+        cos, sin = math.cos, math.sin
+
+        def rhs(t, q):
+            y, phi, vy, w, _ = q
+            c, s = cos(phi), sin(phi)
+            m12 = m_l * lc * c
+            ell, dl = kinematics(phi)
+            f_s, p_diss = strut_law(s0 - ell, -dl * w)
+            f_t = tyre_force(surface - (y + la * s))
+            q_y = -(mass + m_l) * grav + f_t + m_l * lc * s * w**2
+            q_phi = -m_l * grav * lc * c + f_t * la * c + f_s * dl
+            det = m11 * m22 - m12**2
+            return [vy, w, (q_y * m22 - m12 * q_phi) / det, (m11 * q_phi - m12 * q_y) / det,
+                    p_diss]
+
+        return rhs
 
     def run_reference(self, rtol: float = 1e-9) -> "LinkageResult":
         """Same gear as two generalised coordinates (runner height, lever angle), scipy.
@@ -214,7 +226,7 @@ class TrailingArmGear:
         """
         t = np.arange(int(round(self.duration / self.dt)) + 1) * self.dt
         q0 = [0.0, self.geometry.lever_angle, -self.sink_speed, 0.0, 0.0]
-        sol = solve_ivp(self._rhs, (0.0, float(t[-1])), q0, method="DOP853", t_eval=t,
+        sol = solve_ivp(self._reference_rhs(), (0.0, float(t[-1])), q0, method="DOP853", t_eval=t,
                         rtol=rtol, atol=1e-10)
         if not sol.success:
             raise RuntimeError(f"linkage reference failed: {sol.message}")

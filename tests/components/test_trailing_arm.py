@@ -69,3 +69,15 @@ def test_geometry_accepts_the_ends_of_its_ranges():
                                             0.37 * math.sin(phi) + 2e-3 * math.cos(phi)))
     assert short.strut_length(phi) == pytest.approx(2e-3, rel=1e-9)
     assert geo(wheel_radius=1.149).wheel_radius == 1.149
+
+
+def test_scalar_strut_kinematics_equal_the_array_forms_at_random_angles():
+    """The reference's float kinematics are strut_length and dl_dphi, not a copy that can drift."""
+    import numpy as np
+
+    g = geo()
+    kinematics = g.scalar_strut_kinematics()
+    for phi in np.random.default_rng(3).uniform(-1.2, 0.6, 50):
+        length, dl = kinematics(float(phi))
+        assert length == pytest.approx(float(g.strut_length(phi)), rel=1e-14)
+        assert dl == pytest.approx(float(g.dl_dphi(phi)), rel=1e-12, abs=1e-15)
