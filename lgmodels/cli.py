@@ -158,8 +158,8 @@ def warm_up(log=print) -> int:
     Runs a drop test of each example spec (``data/examples/``: the drop's DOPRI5,
     right-hand side, series and peak windows), one paper-003 landing (its compiled
     right-hand side under LSODA), paper 000's calibration and crash runs (the
-    rigid-crash RK4), and papers 001's and 004's nominal records (the skid's hinge,
-    soil and damper kernel; the planar aircraft's landing). numba writes the machine
+    rigid-crash RK4), and papers 001's, 002's and 004's nominal records (the skid's
+    hinge, soil and damper kernel; the trailing arm's step loop; the planar aircraft). numba writes the machine
     code into the ``__pycache__`` folders of the checkout. Returns 0 (also without
     numba: nothing to compile).
 
@@ -175,7 +175,7 @@ def warm_up(log=print) -> int:
         log("warm-up: numba is not importable; the simulations use their Python paths")
         return EXIT_OK
     from lgmodels import units as u
-    from lgmodels.papers import p000_acap, p001_skid, p003_uav, p004_parsifal
+    from lgmodels.papers import p000_acap, p001_skid, p002_transport, p003_uav, p004_parsifal
     from lgmodels.paths import data_dir
     from lgmodels.spec import load
 
@@ -184,8 +184,8 @@ def warm_up(log=print) -> int:
         load(spec).run()
     p003_uav.landing(40e3, 1.5e3, 8 * u.deg).run()
     p000_acap.simulate()
-    p001_skid.build_record()
-    p004_parsifal.build_record()
+    for paper in (p001_skid, p002_transport, p004_parsifal):
+        paper.build_record()
     log(f"warm-up: numba's kernels compiled or loaded from its cache in "
         f"{time.perf_counter() - t0:.1f} s")
     return EXIT_OK

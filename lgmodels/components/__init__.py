@@ -15,7 +15,7 @@ from lgmodels.components.strut import (LinearStrut, OleoStrut, Strut, StrutForce
                                        stop_elastic_force, strut_energy_at, strut_energy_scalar,
                                        strut_forces_scalar)
 from lgmodels.components.soil import SoilContact
-from lgmodels.components.trailing_arm import TrailingArmGeometry
+from lgmodels.components.trailing_arm import TrailingArmGeometry, strut_kinematics_scalar
 from lgmodels.components.tube import HingeLaw, Material, Tube
 from lgmodels.components.tube_chain import HingeSet, TubeChain
 from lgmodels.components.tyre import Tyre, tyre_energy_at, tyre_energy_scalar, tyre_force_scalar
@@ -26,6 +26,7 @@ __all__ = [
     "Orifice", "Strut", "StrutForces", "OleoStrut", "LinearStrut",
     "Tyre", "Wheel", "SpinUp", "Lift", "GearLeg", "LegForces",
     "Material", "Tube", "HingeLaw", "TubeChain", "HingeSet", "SoilContact", "TrailingArmGeometry",
+    "strut_kinematics_scalar",
     "ConstantCrush", "TwoStageCrashGear", "GearSpring", "GearState", "CrashGearLaw",
     # the components' float kernels (plain float code shared by the Python and the
     # compiled right-hand sides)

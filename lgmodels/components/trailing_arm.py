@@ -13,7 +13,25 @@ import numpy as np
 
 from lgmodels.validation import require_in_range, require_positive
 
-__all__ = ["TrailingArmGeometry"]
+__all__ = ["TrailingArmGeometry", "strut_kinematics_scalar"]
+
+
+def strut_kinematics_scalar(phi, r, ax, ay):
+    """Pin-to-pin strut length [m] and its derivative with the lever angle [m/rad], on floats.
+
+    :meth:`TrailingArmGeometry.strut_length` and :meth:`~TrailingArmGeometry.dl_dphi`
+    as plain float code (numpy on a scalar costs more than the arithmetic) that the
+    scipy reference's right-hand side and the compiled pymunk loop share.
+
+    Parameters
+    ----------
+    phi : float [rad] lever angle; r : float [m] pivot to the strut's lower pin
+    ax, ay : float [m] the strut's upper pin, from the pivot
+    """
+    c, s = math.cos(phi), math.sin(phi)
+    bx, by = r * c, r * s
+    length = math.hypot(ax - bx, ay - by)
+    return length, -((ax - bx) * (-r * s) + (ay - by) * (r * c)) / length
 
 
 @dataclass(frozen=True)
@@ -93,20 +111,11 @@ class TrailingArmGeometry:
 
     def scalar_strut_kinematics(self):
         """A float-only ``phi [rad] -> (strut_length [m], dl_dphi [m/rad])`` for an ODE's
-        right-hand side: :meth:`strut_length` and :meth:`dl_dphi` on ``math`` (tested equal
-        to them), the geometry bound once (numpy on a scalar costs more than the arithmetic).
-        """
+        right-hand side: :func:`strut_kinematics_scalar` (tested equal to
+        :meth:`strut_length` and :meth:`dl_dphi`), the geometry bound once."""
         r = float(self.strut_lever_point)
         ax, ay = (float(v) for v in self.strut_top)
-        cos, sin, hypot = math.cos, math.sin, math.hypot
-
-        def kinematics(phi: float) -> tuple[float, float]:
-            c, s = cos(phi), sin(phi)
-            bx, by = r * c, r * s
-            length = hypot(ax - bx, ay - by)
-            return length, -((ax - bx) * (-r * s) + (ay - by) * (r * c)) / length
-
-        return kinematics
+        return lambda phi: strut_kinematics_scalar(phi, r, ax, ay)
 
     def motion_ratio(self, phi=None):
         """Strut stroke per unit of vertical axle travel relative to the body, ``ds/dy`` [-].

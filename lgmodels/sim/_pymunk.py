@@ -23,7 +23,7 @@ import pymunk.batch as _batch
 
 __all__ = ["Space", "Body", "new_space", "add_body", "pin_joint", "pivot_joint", "groove_joint",
            "strut_spring", "fuselage_constraints", "BodyBatch", "STATE_COLUMNS", "body_struct",
-           "native_step", "BODY", "NativeLoop", "native_loop"]
+           "native_step", "BODY", "NativeLoop", "native_loop", "native_step_pointer"]
 
 #: pymunk's types, for annotations in the modules that build scenes
 Space = pymunk.Space
@@ -270,8 +270,7 @@ def native_loop(batch: "BodyBatch") -> "NativeLoop | None":
         return np.frombuffer(ffi.buffer(arr, ffi.sizeof(ffi.typeof(arr).item)), np.int32)[:2]
 
     u64 = ctypes.c_uint64
-    step = ctypes.CFUNCTYPE(None, u64, ctypes.c_double)(address(ffi.addressof(lib,
-                                                                             "cpSpaceStep")))
+    step, _ = native_step_pointer(space)
     each = ctypes.CFUNCTYPE(None, u64, u64, u64)(address(ffi.addressof(lib, "cpSpaceEachBody")))
     return NativeLoop(step, each, address(space._space), address(calls._getter),
                       address(calls._get_req), address(calls._setter), address(calls._set_req),
@@ -280,6 +279,24 @@ def native_loop(batch: "BodyBatch") -> "NativeLoop | None":
 
 
 # -- a few bodies read and written in place (the trailing arm) ----------------------------
+
+def native_step_pointer(space: pymunk.Space):
+    """``(cpSpaceStep, space)`` for compiled code: the C function as a ctypes pointer
+    ``step(space, dt)`` and the space's address (``uint64``), or None where pymunk's
+    internals (7.4) are not reachable or the space is threaded or has shapes (the
+    conditions of :func:`native_step`; call that once first, for its zero step)."""
+    import ctypes
+
+    try:
+        ffi, lib, handle = _batch.ffi, _batch.lib, space._space
+    except AttributeError:
+        return None
+    if space.threaded or space.shapes:
+        return None
+    step = ctypes.CFUNCTYPE(None, ctypes.c_uint64, ctypes.c_double)(
+        int(ffi.cast("uintptr_t", ffi.addressof(lib, "cpSpaceStep"))))
+    return step, int(ffi.cast("uintptr_t", handle))
+
 
 class BODY:
     """Indices of :func:`body_struct`: Chipmunk's ``struct cpBody`` as doubles (pymunk 7.4).

@@ -35,9 +35,9 @@ from typing import Callable
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from lgmodels.components.strut import LinearStrut, OleoStrut
-from lgmodels.components.trailing_arm import TrailingArmGeometry
-from lgmodels.components.tyre import Tyre
+from lgmodels.components.strut import LinearStrut, OleoStrut, strut_forces_scalar
+from lgmodels.components.trailing_arm import TrailingArmGeometry, strut_kinematics_scalar
+from lgmodels.components.tyre import Tyre, tyre_force_scalar
 from lgmodels.sim import _pymunk as pm
 from lgmodels.sim.result import EnergyAudit, Event, Peak, peak_of
 from lgmodels.units import g0
@@ -288,58 +288,108 @@ def _run_scene(gear: TrailingArmGear, sc: _Scene) -> "LinkageResult":
     impulse ``f dt`` would (equal to rounding: within 4e-13 relative of the
     callback version on paper 002's cases). ``elements`` parallel elements at one
     stroke and rate sum to ``elements`` times one.
+
+    The loop (:func:`_scene_loop`) runs compiled (numba, calling pymunk's C step on the
+    two bodies' ``cpBody`` memory) where it can, else in Python on the same source.
     """
     g = gear.geometry
     steps = int(round(gear.duration / gear.dt))
-    surface = gear._ground() + g.wheel_radius
     lc = gear.lever_inertia[1]
-    top_x, top_y = g.strut_top                   # strut's pin on the runner (c.g. at its origin)
     pin = g.strut_lever_point                    # strut's pin on the lever, from the pivot
-    arm = pin - lc                               # the same pin from the lever's c.g.
-    la, dt, n_el = g.lever_length, gear.dt, int(gear.elements)
-    strut = gear._split_strut()
-    strut_law = strut.scalar_force_and_dissipation()
-    tyre_force = gear.tyre.scalar_force()
-    body, lever, step, length0 = sc.body, sc.lever, sc.step, sc.length0
-    cos, sin, sqrt = math.cos, math.sin, math.sqrt
-    # the struct's indices as locals: a class attribute read per use costs more than the arithmetic
-    X, Y, OX, OY, VX, VY, A, W = (pm.BODY.X, pm.BODY.Y, pm.BODY.ORIGIN_X, pm.BODY.ORIGIN_Y,
-                                  pm.BODY.VX, pm.BODY.VY, pm.BODY.ANGLE, pm.BODY.OMEGA)
-    FX, FY, TORQUE = pm.BODY.FX, pm.BODY.FY, pm.BODY.TORQUE
+    p = np.array([steps, gear.dt, int(gear.elements), gear._ground() + g.wheel_radius, lc,
+                  g.strut_top[0], g.strut_top[1], pin, pin - lc, g.lever_length, sc.length0],
+                 dtype=float)
+    q_strut = np.array(gear._split_strut().kernel_params(), dtype=float)
+    q_tyre = np.array(gear.tyre.kernel_params(), dtype=float)
     out = np.empty((6, steps + 1))               # y, vy, φ, ω, tyre force, strut force
-    rec_y, rec_vy, rec_phi, rec_w, rec_ft, rec_fs = (memoryview(row) for row in out)
+    native = _compiled_loop(sc)
+    if native is not None:
+        kernel, body, lever, step_fn, space = native
+        kernel(body, lever, out, p, q_strut, q_tyre, step_fn, space)
+    else:
+        step = sc.step
+        _scene_loop(sc.body, sc.lever, out, p, tuple(q_strut), tuple(q_tyre),
+                   lambda space, dt: step(dt), 0)
+    t = np.arange(steps + 1) * gear.dt
+    return LinkageResult._build(gear, "pymunk", t, *out)
+
+
+def _compiled_loop(sc: _Scene):
+    """``(kernel, body, lever, step, space)`` for the compiled :func:`_scene_loop`, or None
+    without numba or where the bodies are not ``cpBody`` views or the step not native."""
+    from lgmodels.sim.integrate import AVAILABLE
+
+    if not AVAILABLE or not isinstance(sc.body, memoryview) or not isinstance(sc.lever, memoryview):
+        return None
+    pointer = pm.native_step_pointer(sc.space)
+    if pointer is None:
+        return None
+    from lgmodels.sim._trailing_arm_jit import loop_kernel
+
+    return (loop_kernel, np.frombuffer(sc.body, dtype=np.float64),
+            np.frombuffer(sc.lever, dtype=np.float64), *pointer)
+
+
+def _scene_loop(body, lever, out, p, q_strut, q_tyre, step_fn, space):
+    """The pymunk scene's steps (:func:`_run_scene`), as plain float code on the bodies'
+    states: compiled by :mod:`lgmodels.sim._trailing_arm_jit`, or run in Python.
+
+    Parameters
+    ----------
+    body, lever : array [-]  the two bodies' live ``cpBody`` states, indexed by
+        :class:`~lgmodels.sim._pymunk.BODY`
+    out : array (6, steps + 1)  y [m], vy [m/s], φ [rad], ω [rad/s], tyre force [N], strut
+        force [N] at each step, written here
+    p : array  steps [-], dt [s], elements [-], the tyre's surface height [m], the lever's
+        c.g. from the pivot [m], the strut's top pin (x, y) [m], its lever pin from the pivot
+        [m] and from the lever's c.g. [m], the lever length [m], the strut length at
+        touchdown [m]
+    q_strut : array [-]  the strut element's ``kernel_params()``
+    q_tyre : array [-]  the tyre's ``kernel_params()``
+    step_fn : callable [-]  ``step_fn(space, dt)``, pymunk's step
+    space : int [-]  its first argument (the space's address for the C step)
+    """
+    steps, dt, n_el, surface, lc = int(p[0]), p[1], p[2], p[3], p[4]
+    top_x, top_y, pin, arm, la, length0 = p[5], p[6], p[7], p[8], p[9], p[10]
+    count, load, ref, exponent = q_tyre[0], q_tyre[1], q_tyre[2], q_tyre[3]
     for k in range(steps + 1):
-        xb, yb, vxb, vyb = body[OX], body[OY], body[VX], body[VY]
-        al, xl, yl = lever[A], lever[OX], lever[OY]
-        vxl, vyl, wl = lever[VX], lever[VY], lever[W]
-        c, s = cos(al), sin(al)
+        xb, yb, vxb, vyb = body[_OX], body[_OY], body[_VX], body[_VY]
+        al, xl, yl = lever[_A], lever[_OX], lever[_OY]
+        vxl, vyl, wl = lever[_VX], lever[_VY], lever[_W]
+        c, s = math.cos(al), math.sin(al)
         axle_x, axle_y = c * la + xl, s * la + yl
-        ft = tyre_force(surface - axle_y)
+        ft = tyre_force_scalar(surface - axle_y, count, load, ref, exponent)
         # strut rate: pymunk's velocity_at_world_point of both pins (the lever's about its c.g.)
         ax, ay = top_x + xb, top_y + yb
         bx, by = c * pin + xl, s * pin + yl
         cx, cy = c * lc + xl, s * lc + yl
         vbx, vby = vxl - (by - cy) * wl, vyl + (bx - cx) * wl
         dx, dy = bx - ax, by - ay
-        rate = -((vbx - vxb) * dx + (vby - vyb) * dy) / sqrt(dx * dx + dy * dy)
+        rate = -((vbx - vxb) * dx + (vby - vyb) * dy) / math.sqrt(dx * dx + dy * dy)
         if k == steps:
-            fs = n_el * float(strut.force(length0 - float(g.strut_length(al)), rate))
+            length = strut_kinematics_scalar(al, pin, top_x, top_y)[0]
+            fs = n_el * strut_forces_scalar(length0 - length, rate, q_strut)[0]
         else:
             # the spring's pins after pymunk's position update (its preStep arithmetic)
             al1 = al + wl * dt
-            r2x, r2y = cos(al1) * arm, sin(al1) * arm
-            dx = (lever[X] + vxl * dt + r2x) - (body[X] + vxb * dt + top_x)
-            dy = (lever[Y] + vyl * dt + r2y) - (body[Y] + vyb * dt + top_y)
-            dist = sqrt(dx * dx + dy * dy)
-            fs = n_el * strut_law(length0 - dist, rate)[0]
+            r2x, r2y = math.cos(al1) * arm, math.sin(al1) * arm
+            dx = (lever[_X] + vxl * dt + r2x) - (body[_X] + vxb * dt + top_x)
+            dy = (lever[_Y] + vyl * dt + r2y) - (body[_Y] + vyb * dt + top_y)
+            dist = math.sqrt(dx * dx + dy * dy)
+            fs = n_el * strut_forces_scalar(length0 - dist, rate, q_strut)[0]
             fx, fy = fs * (dx * (1.0 / dist)), fs * (dy * (1.0 / dist))
-            body[FX], body[FY] = -fx, -fy
-            lever[FX], lever[FY] = fx, ft + fy
-            lever[TORQUE] = (axle_x - cx) * ft + (r2x * fy - r2y * fx)
-            step(dt)
-        rec_y[k], rec_vy[k], rec_phi[k], rec_w[k], rec_ft[k], rec_fs[k] = yb, vyb, al, wl, ft, fs
-    t = np.arange(steps + 1) * gear.dt
-    return LinkageResult._build(gear, "pymunk", t, *out)
+            body[_FX], body[_FY] = -fx, -fy
+            lever[_FX], lever[_FY] = fx, ft + fy
+            lever[_TORQUE] = (axle_x - cx) * ft + (r2x * fy - r2y * fx)
+            step_fn(space, dt)
+        out[0, k], out[1, k], out[2, k], out[3, k], out[4, k], out[5, k] = yb, vyb, al, wl, ft, fs
+
+
+# the cpBody indices as module constants: compile-time constants in the compiled loop
+_X, _Y, _OX, _OY = pm.BODY.X, pm.BODY.Y, pm.BODY.ORIGIN_X, pm.BODY.ORIGIN_Y
+_VX, _VY, _A, _W = pm.BODY.VX, pm.BODY.VY, pm.BODY.ANGLE, pm.BODY.OMEGA
+_FX, _FY, _TORQUE = pm.BODY.FX, pm.BODY.FY, pm.BODY.TORQUE
+
 
 @dataclass(frozen=True)
 class LinkageResult:

@@ -181,3 +181,21 @@ def test_the_public_property_fallback_gives_the_same_drop(monkeypatch):
     slow = g.run_pymunk()
     np.testing.assert_allclose(slow.wheel_force, fast.wheel_force, rtol=1e-9, atol=1e-6)
     np.testing.assert_allclose(slow.stroke, fast.stroke, rtol=1e-9, atol=1e-12)
+
+
+@pytest.mark.parametrize("elements", [1, 40])
+def test_the_compiled_step_loop_is_the_python_loop(monkeypatch, elements):
+    """The compiled scene loop (numba, pymunk's C step on the cpBody memory) gives the Python
+    loop's time series bit for bit: one source, two paths."""
+    from lgmodels.sim import integrate
+    from lgmodels.sim import trailing_arm as ta
+
+    if not integrate.AVAILABLE:
+        pytest.skip("numba is not importable")
+    g = gear(elements=elements)
+    assert ta._compiled_loop(ta._build_scene(g)) is not None
+    compiled = g.run_pymunk()
+    monkeypatch.setattr(ta, "_compiled_loop", lambda sc: None)
+    python = g.run_pymunk()
+    for name in ("y", "vy", "phi", "omega", "wheel_force", "strut_force"):
+        np.testing.assert_array_equal(getattr(compiled, name), getattr(python, name))
