@@ -1165,9 +1165,9 @@ SECTIONS = {
 
 
 #: the rows the tornado chart shows: every predicted row with a model value, and the design share
-#: (calibrated, but its simulated value moves); the nose and fuselage times close by construction
-TORNADO_ROWS = ("t_right", "design_share", "dv_crew", "dv_troop", "dv_upper", "direction_change",
-                "fig20_floor_095")
+#: (calibrated, but its simulated value moves); the nose and fuselage times close by construction;
+#: fig20_floor_095 restates dv_crew and dv_troop (derived since the second review of issue 12)
+TORNADO_ROWS = ("t_right", "design_share", "dv_crew", "dv_troop", "dv_upper", "direction_change")
 
 
 def build_record(assumptions: Assumptions = Assumptions(), runs: Runs | None = None,

@@ -117,11 +117,15 @@ def test_duplicates_compare_the_same_model_value(record):
     assert counts["rows"] == len(p.ROWS) - 4
 
 
-def test_the_papers_own_arithmetic(record):
+def test_the_papers_own_arithmetic(q, record):
     # 3118 + 3283 + 695 = 7096, + the 250 impact hexahedra: the quoted 7346, one row
     assert record.row("elements_with_impact_surface")["model"] == 7346
     assert [r.row_id for r in p.ROWS if r.paper == "statements/n_elements"] == [
         "elements_with_impact_surface"]
+    # the other reading, the parenthesis as the whole breakdown, does not add up to 7346
+    other = p.element_count(q, p.Assumptions(elements_reading=1))
+    assert other == 3118 + 3283 + 695
+    assert not p.CRITERIA["count"].passes(7346, other)
     assert record.row("cos_pitch")["model"] == pytest.approx(0.99406, abs=1e-5)
     assert record.row("cos_error_impact_pitch")["model"] == pytest.approx(0.00594, abs=1e-5)
     # Table 1's Diff column is test minus predicted
@@ -191,6 +195,51 @@ def test_direction_change_and_its_naive_estimate(q, runs, nominal):
     assert nominal["direction_change_null"] == pytest.approx(rate * nominal["t_fuse"], rel=1e-9)
     # the rotation between the body verticals: identity gives zero
     assert 0.0 < nominal["direction_change"] < q.si("text_values/pitch")
+
+
+def test_direction_readings_by_hand(q, nominal):
+    stated, one_deg = math.radians(6.25), math.radians(1.0)
+    bound, predicted = p.Assumptions(direction_reading=1), p.Assumptions(direction_reading=0)
+    crit = p.CRITERIA["direction"]
+    # the bound reading compares the rotation itself with 'at most 6.25 deg' (+ 1 deg)
+    assert p.direction_as_read(math.radians(2.0), stated, bound) == math.radians(2.0)
+    assert crit.passes(stated, p.direction_as_read(math.radians(7.0), stated, bound))
+    assert not crit.passes(stated, p.direction_as_read(math.radians(7.5), stated, bound))
+    # the predicted-rotation reading is |rotation - 6.25 deg| <= 1 deg, on both sides
+    for deg, ok in ((5.5, True), (7.0, True), (5.0, False), (7.5, False), (1.7, False)):
+        assert crit.passes(stated, p.direction_as_read(math.radians(deg), stated, predicted)) is ok
+    assert p.direction_as_read(math.radians(5.0), stated, predicted) == pytest.approx(
+        stated + one_deg + math.radians(0.25))
+    # nominal: the bound reading, so the row's value is the model's rotation; the naive
+    # estimate (0.94 deg) meets the bound too
+    assert p.Assumptions().direction_reading == 1
+    assert nominal["direction_change"] == nominal["direction_rotation"]
+    assert math.degrees(nominal["direction_change_null"]) == pytest.approx(0.94, abs=0.01)
+    with pytest.raises(ValueError, match="direction_reading"):
+        p.direction_as_read(0.0, stated, p.Assumptions(direction_reading=2))
+
+
+def test_the_direction_row_depends_on_its_reading(q, runs, record):
+    # the other reading: the verdict flips, the rotation does not move (a reading changes no run)
+    row = record.row("direction_change")
+    assert row["status"] == "reproduced" and row["discriminating"] is False
+    other = p.build_record(p.Assumptions(direction_reading=0), q=q).row("direction_change")
+    assert other["status"] == "differs"
+    assert other["model"] == pytest.approx(2 * row["paper"] - row["model"])
+
+
+def test_fig20_floor_row_restates_the_velocity_change_rows(q, runs, nominal, record):
+    # its test velocity is v0 + the text's stated change, its model velocity the floor velocity
+    # the dv rows compare (at 0.095 s): a derived restatement, not a second prediction
+    row = record.row("fig20_floor_095")
+    assert row["kind"] == "derived" and not row["duplicate_of"]
+    res = runs.test
+    worst = max(p.FLOOR, key=lambda n: abs(nominal[f"fig20_text_err_{n}"]))
+    assert worst in p.GROUPS["crew"][0]            # the crew seats: stated change 0
+    v0, v1 = (res.vertical_velocity_at(worst, t) for t in (0.0, p.FIG20_TIMES[1]))
+    assert row["model"] == pytest.approx(abs(1 - (v1 / v0) ** 2), rel=1e-12)
+    # a different number from dv_crew's (a change at fuselage contact, not a squared ratio)
+    assert row["model"] != record.row("dv_crew")["model"]
 
 
 def test_text_implied_errors_by_hand(q, runs):
