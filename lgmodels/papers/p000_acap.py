@@ -360,6 +360,14 @@ def _indexed(q: QuotedValues | None):
 
 
 # -- the model ---------------------------------------------------------------------------
+def _reading(a: Assumptions, name: str, readings: tuple) -> int:
+    """The index ``a.<name>`` into ``readings``, checked."""
+    i = getattr(a, name)
+    if isinstance(i, bool) or i not in range(len(readings)):
+        raise ValueError(f"{name} = {i!r} [-]: an index into {readings!r}")
+    return i
+
+
 def mass_properties(q: QuotedValues, a: Assumptions) -> tuple[float, float, float]:
     """Mass [kg], c.g. station [m] and c.g. water line [m] under ``a.mass_properties``.
 
@@ -367,9 +375,7 @@ def mass_properties(q: QuotedValues, a: Assumptions) -> tuple[float, float, floa
     ----------
     q : QuotedValues; a : Assumptions  (``mass_properties``: index into :data:`MASS_PROPERTIES`)
     """
-    i = a.mass_properties
-    if isinstance(i, bool) or i not in range(len(MASS_PROPERTIES)):
-        raise ValueError(f"mass_properties = {i!r} [-]: 0 (FE model) or 1 (test article)")
+    i = _reading(a, "mass_properties", tuple(name for name, _ in MASS_PROPERTIES))
     return tuple(q.si(key) for key in MASS_PROPERTIES[i][1])
 
 
@@ -408,18 +414,8 @@ def nose_force(q: QuotedValues, a: Assumptions) -> float:
     q : QuotedValues; a : Assumptions  (``nose_force_reading``: index into
         :data:`NOSE_FORCE_READINGS`)
     """
-    i = a.nose_force_reading
-    if isinstance(i, bool) or i not in range(len(NOSE_FORCE_READINGS)):
-        raise ValueError(f"nose_force_reading = {i!r} [-]: 0 ('8000 lbf') or 1 ('355000 N')")
+    i = _reading(a, "nose_force_reading", tuple(name for name, _ in NOSE_FORCE_READINGS))
     return q.si(NOSE_FORCE_READINGS[i][1])
-
-
-def _reading(a: Assumptions, name: str, readings: tuple) -> int:
-    """The index ``a.<name>`` into ``readings``, checked."""
-    i = getattr(a, name)
-    if isinstance(i, bool) or i not in range(len(readings)):
-        raise ValueError(f"{name} = {i!r} [-]: an index into {readings!r}")
-    return i
 
 
 def direction_as_read(rotation: float, stated: float, a: Assumptions) -> float:
