@@ -267,8 +267,15 @@ def _criteria(q: QuotedValues) -> dict[str, Criterion]:
         "reaction_3d": Criterion(reaction, f"the paper's own 3D-model-to-rig gap on the "
                                            f"reaction, (45 - 39.5)/45 = {100 * reaction:.1f} % "
                                            "(sec. 4)"),
-        "event_time": Criterion(0.1 * touchdown, "an event time within 10 % of the 0.2 s "
-                                "touchdown the paper quotes (sec. 4)", absolute=True),
+        "event_time": Criterion(0.1 * touchdown, "an event time within 0.02 s, a tenth of the "
+                                "paper's 0.2 s simulated window (sec. 4): the study's choice, "
+                                "the paper states no accuracy of its times", absolute=True),
+        "window": Criterion(0.0, "the paper's simulated window: 'a numerically copied test "
+                                 "corresponds to a real range of touchdown time equal to 0.2 s' "
+                                 "(sec. 4) and Figs. 13-19 run to it, its strut work largest at "
+                                 "0.18 s: the compression ends within it", check="at most"),
+        "exceeds": Criterion(0.0, "the paper's words: the 3D reaction 'exceeds 45 kN' (sec. 4), "
+                                  "a lower bound", check="at least"),
         "order": Criterion(0.5, "an analytic estimate from assumed oil and geometry: within "
                                 "50 %, the same factor of two"),
         "percent_point": Criterion(0.01, "a percentage the paper rounds ('approximately "
@@ -514,6 +521,26 @@ def analytic_damping(diameter: float, a: Assumptions = Assumptions()) -> dict:
     shear = annular_shear_damping(a.cylinder_diameter / 2, a.piston_length, a.viscosity,
                                   a.piston_gap)
     return {"nozzles": nozzle, "shear": shear, "total": nozzle + shear}
+
+
+#: the paper's likely unit slip: a viscosity in mPa s entered as Pa s multiplies it by this [-]
+VISCOSITY_SLIP = 1.0 / 1e-3
+
+
+def unit_slip_damping(diameter: float, a: Assumptions = Assumptions()) -> float:
+    """Sec. 3.1's laminar substitute damping [N s/m] with the viscosity read in the wrong unit.
+
+    Both terms (eqs. 9-11 and 13) are linear in the viscosity, so a value in mPa s entered
+    as Pa s scales the whole damping by :data:`VISCOSITY_SLIP`; computed through
+    :func:`analytic_damping` at that viscosity, not scaled by hand.
+
+    Parameters
+    ----------
+    diameter : float [m]  the flange orifice
+    a : Assumptions  the assumption set (its viscosity in Pa s)
+    """
+    return analytic_damping(diameter, dataclasses.replace(a, viscosity=a.viscosity
+                                                          * VISCOSITY_SLIP))["total"]
 
 
 def reynolds_number(density, speed, diameter, viscosity):
@@ -959,13 +986,25 @@ def _inputs_rows(rec, q, C):
 
 
 def _analytic_rows(rec, st, q, C):
-    an = st.analytic()
-    low_re, where = lowest_reynolds(an["strut rate"], q, st.assumptions)
+    a, an = st.assumptions, st.analytic()
+    low_re, where = lowest_reynolds(an["strut rate"], q, a)
     corner = ", ".join(f"{k} {v:.3g}" for k, v in where.items())
     rec.add(q.item(_tv("initial_c")), "analytic substitute damping (laminar nozzles + piston "
             "shear, eqs. 9-13)", "N s/m", q.si(_tv("initial_c")), an["total"], C["order"],
-            "predicted", f"orifice {an['orifice'] / u.mm:.1f} mm (orifice_reading)",
-            row_id="analytic_laminar_c")
+            "predicted", f"orifice {an['orifice'] / u.mm:.1f} mm (orifice_reading); follows "
+            f"the physical reading, the oil's viscosity in Pa s as assumed "
+            f"({a.viscosity:.3g} Pa s): the paper's 80000 is matched by the same formula with "
+            f"the viscosity x {VISCOSITY_SLIP:.0f} (analytic_unit_slip_c), a likely unit slip "
+            f"of the paper (mPa s entered as Pa s)", row_id="analytic_laminar_c")
+    slip = unit_slip_damping(an["orifice"], a)
+    rec.add(q.item(_tv("initial_c")), "the paper's analytic C against eqs. 9-13 with the "
+            "viscosity in mPa s entered as Pa s (x 1000): a unit-slip consistency check",
+            "N s/m", q.si(_tv("initial_c")), slip, C["order"], "derived",
+            f"added after the second review (issue 12): {a.viscosity / 1e-3:.3g} mPa s entered "
+            f"as {a.viscosity / 1e-3:.3g} Pa s gives {slip:.4g} N s/m at the nominal geometry; "
+            f"both terms are linear in the viscosity; the prediction row "
+            f"(analytic_laminar_c) follows the physical reading",
+            row_id="analytic_unit_slip_c")
     rec.add(q.item("premises/laminar_limit"), "nozzle Reynolds number at the touchdown strut rate "
             "(eq. 9 presumes laminar flow)", "1", q.si("premises/laminar_limit"), an["reynolds"],
             C["laminar"], "predicted",
@@ -992,17 +1031,20 @@ def _adjustment_rows(rec, st, q, C):
             f"K = 430000 N/m; the C the paper's own model needed for the same peak; the "
             f"{'lower (bottoming)' if _reading(a, 'damping_root_reading') else 'higher (rising)'} "
             f"of the two dampings that give it (damping_root_reading); the inverse of "
-            f"table1_row3_peak (Table 1's C on our model), not the same model value",
-            row_id="c_fitted", continuous=False, null_model=target / (st.adjust_speed * mr0**2),
+            f"table1_row3_peak (Table 1's C on our model), not the same model value; judged "
+            f"as continuous within each root (the straddle rule applies within the levels of "
+            f"the readings; continuous=False dropped after the second review)",
+            row_id="c_fitted", null_model=target / (st.adjust_speed * mr0**2),
             null_note="the damper alone carries the peak at touchdown, C = P / (V (ds/dy)^2)")
     rec.add(q.item(_tv("cz")), "fitted C referred to the wheel at touchdown, C (ds/dy)^2",
             "N s/m", q.si(_tv("cz")), st.damping * mr0**2, C["sim_test"], "predicted",
             "the same fitted C through the assumed linkage", row_id="cz_touchdown",
-            duplicate_of="c_fitted", continuous=False)
+            duplicate_of="c_fitted")
     rec.add(q.item(_tv("cz")), "wheel-referred damping over the adjustment drop (energy "
             "equivalent)", "N s/m", q.si(_tv("cz")), effective_wheel_damping(st.adjust),
-            C["sim_test"], "predicted", "the ratio ds/dy rises with the stroke",
-            row_id="cz_effective", null_model=st.damping * mr0**2, continuous=False,
+            C["sim_test"], "predicted", "the ratio ds/dy rises with the stroke; continuous "
+            "within each root (continuous=False dropped after the second review)",
+            row_id="cz_effective", null_model=st.damping * mr0**2,
             null_note="C (ds/dy)^2 at touchdown")
     step = q.si("table1/c3") / q.si("table1/c1")
     rec.add(q.item("table1/p3"), f"wheel-axis peak at K = 430000 N/m with the fitted C raised by "
@@ -1011,7 +1053,7 @@ def _adjustment_rows(rec, st, q, C):
             "with C (the strut does not bottom), so there this holds while the fit closes; on "
             "the bottoming root (1) the peak falls with C and it fails as surely: the row "
             "restates the reading, it tests neither the model nor the paper",
-            row_id="raised_damping_peak", by_construction=True, continuous=False)
+            row_id="raised_damping_peak", by_construction=True)
 
 
 def _verification_rows(rec, st, q, C):
@@ -1082,8 +1124,10 @@ def _drop_3d_rows(rec, st, q, C, a):
             "predicted", cut or "3750 kg, 2.13 m/s", row_id="shaft_travel_sim",
             duplicate_of="shaft_travel_rig")
     rec.add(q.item(_tv("reaction_sim")), "vertical reaction (3D simulation): our 2D peak", "N",
-            q.si(_tv("reaction_sim")), d3.peak_wheel_force, C["reaction_3d"], "predicted",
-            "3750 kg, 2.13 m/s", row_id="reaction_sim", null_model=adj_peak * math.sqrt(m_ratio),
+            q.si(_tv("reaction_sim")), d3.peak_wheel_force, C["exceeds"], "predicted",
+            "3750 kg, 2.13 m/s; an 'at least' check since the second review (it was within the "
+            "12.2 % 3D-to-rig gap, 'differs', before): the paper gives only a lower bound",
+            row_id="reaction_sim", null_model=adj_peak * math.sqrt(m_ratio),
             null_note="the adjustment peak scaled by sqrt(3750/2278) (linear spring)")
     rec.add(q.item(_tv("reaction_rig")), "vertical reaction (drop stand; registered "
             "statically): our 2D drop peak", "N", q.si(_tv("reaction_rig")), d3.peak_wheel_force,
@@ -1104,9 +1148,12 @@ def _drop_3d_rows(rec, st, q, C, a):
             _paper_gap(q, _tv("reaction_sim"), _tv("reaction_rig"), _tv("reaction_sim")),
             C["percent_point"], "derived", "the paper's own denominator (45 kN); of 39.5 kN "
             "it would be 13.9 %", row_id="reaction_gap")
-    rec.add(q.item(_tv("touchdown_time")), "touchdown (compression) time of the 3D drop: end "
-            "of compression (the strut rate's first zero)", "s", q.si(_tv("touchdown_time")),
-            end, C["event_time"], "predicted", cut or "", row_id="touchdown_time")
+    rec.add(q.item(_tv("touchdown_time")), "the 3D drop's compression ends within the 0.2 s "
+            "the numerical test covers (end of compression: the strut rate's first zero)", "s",
+            q.si(_tv("touchdown_time")), end, C["window"], "predicted",
+            cut or "the 0.2 s is the simulated window, not the end of compression: an 'at most' "
+            "check since the second review (it was within 0.02 s of 0.2 s, 'differs', before)",
+            row_id="touchdown_time")
     rec.add(q.item(_tv("work_max_time")), "time at which the strut work is largest (= end of "
             "compression)", "s", q.si(_tv("work_max_time")), end, C["event_time"], "predicted",
             cut or "", row_id="work_max_time", duplicate_of="touchdown_time")
@@ -1121,25 +1168,27 @@ def _fig19_rows(rec, st, q, C, a, end, phase, cut):
     whole = q.si("table1/k3") * q.si(_tv("shaft_sim"))
     spring = peak_of("spring force", forces["time"][phase], forces["spring"][phase], "N")
     damping = peak_of("damping force", forces["time"], forces["damping"], "N")
-    # the readings' values jump between the levels: no force between them is implied
+    # the readings' values jump by a factor of 40 between the levels; the robust record's
+    # straddle rule is judged within each level (robust._straddles_within_levels), so no
+    # force between them is implied and the rows need no continuous=False
     rec.add(q.item(_tv("fig19_spring")), "the paper's own K x shaft travel, 430 N/mm x 78 mm, "
             "against its largest spring force", "N", q.si(_tv("fig19_spring")),
             whole / per, C["spring_bound"], "derived",
             f"reading: {reading}; the whole strut gives {whole / u.kN:.3g} kN, one element "
             f"{whole / q.si(_tv('elements')):.3g} N (a lower bound of the largest spring "
             f"force: 'at most' the paper's)",
-            row_id="fig19_spring_arith", continuous=False)
+            row_id="fig19_spring_arith")
     rec.add(q.item(_tv("fig19_spring")), "largest spring force of our strut in the 3D drop",
             "N", q.si(_tv("fig19_spring")), spring.value / per if end is not None else None,
             C["reaction_3d"], "predicted", cut or f"preload + K s; reading: {reading}",
-            row_id="fig19_spring_peak", continuous=False)
+            row_id="fig19_spring_peak")
     rec.add(q.item(_tv("fig19_spring_time")), "time of the largest spring force in the 3D drop",
             "s", q.si(_tv("fig19_spring_time")), end, C["event_time"], "predicted",
             cut or "the spring force rises with the stroke: the end of compression",
             row_id="fig19_spring_time", duplicate_of="touchdown_time")
     rec.add(q.item(_tv("fig19_damping")), "largest damping force of our strut in the 3D drop",
             "N", q.si(_tv("fig19_damping")), damping.value / per, C["reaction_3d"], "predicted",
-            f"C ds/dt; reading: {reading}", row_id="fig19_damping_peak", continuous=False)
+            f"C ds/dt; reading: {reading}", row_id="fig19_damping_peak")
     rec.add(q.item(_tv("fig19_damping_time")), "time of the largest damping force in the 3D "
             "drop", "s", q.si(_tv("fig19_damping_time")), damping.time, C["event_time"],
             "predicted", row_id="fig19_damping_time")
@@ -1163,7 +1212,7 @@ SECTIONS = {
         "speed_from_height_283mm", "speed_from_height_383mm", "speed_from_height_231mm",
         "element_k_vs_table1", "element_c_vs_table1"],
     "Sec. 3.1: analytic substitute damping": [
-        "analytic_laminar_c", "nozzle_reynolds", "analytic_turbulent_c"],
+        "analytic_laminar_c", "analytic_unit_slip_c", "nozzle_reynolds", "analytic_turbulent_c"],
     "Sec. 3.3: adjustment drop": [
         "adjust_peak_pymunk", "c_fitted", "cz_touchdown", "cz_effective", "raised_damping_peak"],
     "Sec. 3.3: verification drop": ["verify_peak_test", "verify_peak_sim", "verify_gap"],

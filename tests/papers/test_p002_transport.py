@@ -242,7 +242,8 @@ def test_the_3d_drop_rows_are_events_and_fig19_has_two_readings():
     n = p.quoted().si("text_values/elements")
     for rid in ("fig19_spring_arith", "fig19_spring_peak", "fig19_damping_peak"):
         assert element.row(rid)["model"] == pytest.approx(whole.row(rid)["model"] / n)
-        assert rid in whole.discrete
+        # continuous within each fig19_reading level: the straddle rule judges within levels
+        assert rid not in whole.discrete
     assert element.row("fig19_spring_arith")["model"] == pytest.approx(4.3e5 / 40 * 0.078)
     # K x 78 mm is a lower bound of the largest spring force: 'at most' the paper's 3 kN
     # (printed to one digit), met by one element's 839 N, missed by the whole strut's 33.5 kN
@@ -259,7 +260,8 @@ def test_damping_root_reading_picks_the_bottoming_root_and_raised_peak_restates_
     assert c_bottom < 0.5 * c_rise
     for rec in (rising, bottoming):
         assert rec.row("adjust_peak_pymunk")["status"] == "reproduced"      # the fit closes
-        assert "c_fitted" in rec.discrete and "cz_effective" in rec.discrete
+        # continuous within each root: the robust straddle rule is judged within the levels
+        assert not {"c_fitted", "cz_touchdown", "cz_effective"} & rec.discrete
         raised = rec.row("raised_damping_peak")
         assert raised["kind"] == "derived" and raised["discriminating"] is False
         assert raised["note"].startswith("by construction")
@@ -285,3 +287,33 @@ def test_verification_row_has_the_speed_scaled_null_and_the_papers_own_gap():
     assert q.si("text_values/verify_speed") == pytest.approx(2.74)
     # 81544 N is within 5.6 % of 78570 N: the naive scaling meets the tolerance too
     assert row["discriminating"] is False
+
+
+def test_unit_slip_damping_is_the_laminar_formula_at_a_thousandfold_viscosity(q):
+    a = p.Assumptions()
+    d = q.si("text_values/orifice_small")
+    slip = p.unit_slip_damping(d, a)
+    # both terms (eqs. 9-11 and 13) are linear in the viscosity: x 1000 scales the sum
+    assert slip == pytest.approx(1e3 * p.analytic_damping(d, a)["total"], rel=1e-12)
+    # at the nominal geometry 17 mPa s read as 17 Pa s lands 4.5 % below the paper's 80000
+    assert slip == pytest.approx(76426.5, rel=1e-5)
+    assert slip / q.si("text_values/initial_c") - 1 == pytest.approx(-0.0447, abs=5e-4)
+    # the viscosity moves it: it is computed, not a typed constant
+    assert p.unit_slip_damping(d, dataclasses.replace(a, viscosity=0.034)) == pytest.approx(2 * slip)
+
+
+@pytest.mark.slow
+def test_second_review_rows_follow_the_papers_words():
+    rec = p.build_record(p.Assumptions())
+    slip = rec.row("analytic_unit_slip_c")
+    assert slip["kind"] == "derived" and slip["status"] == "reproduced"
+    assert "analytic_unit_slip_c" in rec.row("analytic_laminar_c")["note"]
+    assert rec.row("analytic_laminar_c")["status"] == "differs"
+    # 'exceeds 45 kN' is a lower bound: an 'at least' check
+    reaction = rec.row("reaction_sim")
+    assert reaction["check"] == "at least" and reaction["paper"] == pytest.approx(45000.0)
+    assert (reaction["status"] == "reproduced") == (reaction["model"] >= 45000.0)
+    # 0.2 s is the simulated window: the compression must end within it ('at most')
+    window = rec.row("touchdown_time")
+    assert window["check"] == "at most" and "window" in window["tolerance_reason"]
+    assert (window["status"] == "reproduced") == (window["model"] <= 0.2)
