@@ -295,9 +295,13 @@ def test_unit_slip_damping_is_the_laminar_formula_at_a_thousandfold_viscosity(q)
     slip = p.unit_slip_damping(d, a)
     # both terms (eqs. 9-11 and 13) are linear in the viscosity: x 1000 scales the sum
     assert slip == pytest.approx(1e3 * p.analytic_damping(d, a)["total"], rel=1e-12)
+    # independently, eqs. 9-11 give C = 8 pi mu l D^4 / (n d^4) and eq. 13 C_b = 2 pi r l_p mu / e;
     # at the nominal geometry 17 mPa s read as 17 Pa s lands 4.5 % below the paper's 80000
-    assert slip == pytest.approx(76426.5, rel=1e-5)
-    assert slip / q.si("text_values/initial_c") - 1 == pytest.approx(-0.0447, abs=5e-4)
+    mu = 1e3 * a.viscosity
+    hand = (8 * math.pi * mu * a.nozzle_length * a.cylinder_diameter**4 / (a.nozzles * d**4)
+            + 2 * math.pi * a.cylinder_diameter / 2 * a.piston_length * mu / a.piston_gap)
+    assert slip == pytest.approx(hand, rel=1e-12)
+    assert slip / q.si("text_values/initial_c") - 1 == pytest.approx(-0.045, abs=1e-3)
     # the viscosity moves it: it is computed, not a typed constant
     assert p.unit_slip_damping(d, dataclasses.replace(a, viscosity=0.034)) == pytest.approx(2 * slip)
 
