@@ -46,7 +46,7 @@ __all__ = ["SEED", "VARIABLES", "VARIABLE_UNITS", "ROW_PREFIX", "EQ18_READINGS",
            "CALIBRATION_KEY", "CRITERIA", "Assumptions", "PaperValues", "paper", "eq19_bounds",
            "table4_design", "printed_optimum", "table3", "fit_additive", "estimable",
            "null_space_spread", "BoxMinimum", "quadratic_box_minimum", "surface_minimum", "eq18",
-           "eq18_minimum", "refits", "table3_at", "table3_common_base", "common_base_stresses",
+           "eq18_minimum", "test_reduction_from_stresses", "reduction_gaps", "reduction_gap", "refits", "table3_at", "table3_common_base", "common_base_stresses",
            "common_base_r2", "point_deviation", "landing", "main_raise", "landing_summary",
            "landing_variants", "tube_section", "NoseLoads", "nose_loads", "nose_over_time",
            "calibrate_diameter", "nose_response", "model_table3", "build_record"]
@@ -1023,9 +1023,48 @@ CALIBRATION_KEY = "k04"
 
 # -- criteria, fixed before any comparison ------------------------------------------------------
 
+def test_reduction_from_stresses(p: PaperValues) -> float:
+    """Test stress reduction computed from Table 5's measured stresses, ``1 - post / pre`` [-].
+
+    Parameters
+    ----------
+    p : PaperValues  paper 003's quoted values
+    """
+    return 1.0 - p["text_values/test_post_stress"] / p["text_values/test_pre_stress"]
+
+
+def reduction_gaps(p: PaperValues) -> dict:
+    """The paper's simulation-test gap of the stress reduction in its two readings [-].
+
+    ``printed``: the printed test reduction (20.96 %) minus the simulated one (20.58 %);
+    ``stresses``: the test reduction from Table 5's stresses (:func:`test_reduction_from_stresses`)
+    minus the simulated one. Both absolute, as fractions.
+
+    Parameters
+    ----------
+    p : PaperValues  paper 003's quoted values
+    """
+    sim = p["text_values/sim_reduction"]
+    return {"printed": abs(p["text_values/test_reduction"] - sim),
+            "stresses": abs(test_reduction_from_stresses(p) - sim)}
+
+
+def reduction_gap(p: PaperValues) -> float:
+    """The tolerance of a stress reduction: the smaller reading of :func:`reduction_gaps` [-].
+
+    A tolerance not looser than the paper's own simulation-test agreement, whichever way
+    Table 5 is read.
+
+    Parameters
+    ----------
+    p : PaperValues  paper 003's quoted values
+    """
+    return min(reduction_gaps(p).values())
+
+
 def _criteria() -> dict:
     p = paper()
-    gap = abs(p["text_values/test_reduction"] - p["text_values/sim_reduction"])
+    gap = reduction_gap(p)
     return {
         "r2": Criterion(0.01, "R^2 refitted to the paper's own 30 points: within 0.01 (printed to "
                         "3 decimals; a different least-squares tool agrees to 1e-12)", absolute=True),
@@ -1034,16 +1073,24 @@ def _criteria() -> dict:
         "point": Criterion(0.005, "an optimum coordinate or stress recomputed from the paper's own "
                            "numbers: 0.5 %, the paper's own accuracy claim for its stress results "
                            "(sec. 6: 'within 0.5 % deviation in stress predictions'; Table 5's "
-                           "simulation-test gap is 0.38 percentage points). Changed from 5 % after "
+                           "simulation-test gap is 0.38 percentage points as printed, 0.26 from "
+                           "its stresses). Changed from 5 % after "
                            "the 22:00 review, which saw the verdicts: sec. 3.3's 5 % is about "
                            "inertial properties, not stress"),
         "stress": Criterion(0.005, "a simulated stress: 0.5 %, the paper's own accuracy claim for "
                             "its stress predictions (sec. 6: 'within 0.5 % deviation'; Table 5: a "
-                            "0.38 percentage-point simulation-test gap). Changed from 5 % after the "
+                            "0.38 percentage-point simulation-test gap as printed, 0.26 from its stresses). Changed from 5 % after the "
                             "22:00 review, which saw the verdicts: sec. 3.3's 5 % is about inertial "
                             "properties, not stress"),
         "reduction": Criterion(gap, "a stress reduction [fraction]: not looser than the paper's own "
-                               "simulation-test gap, |20.96 % - 20.58 %| (Table 5)", absolute=True),
+                               "simulation-test gap (Table 5), the smaller of its two readings: "
+                               f"the printed test reduction 20.96 % against 20.58 % (gap "
+                               f"{reduction_gaps(p)['printed'] * 100:.2f} points) and the test "
+                               "reduction from Table 5's stresses, 1 - 13.96/17.52 = "
+                               f"{test_reduction_from_stresses(p) * 100:.2f} % (gap "
+                               f"{reduction_gaps(p)['stresses'] * 100:.2f} points). Changed from "
+                               "the printed gap alone (0.38 points) after the second review of "
+                               "issue 12, which saw the verdicts", absolute=True),
         "sign": Criterion(0.0, "the same sign of the trend (Spearman rank correlation over the "
                           "row's 10 points)", absolute=True),
         "bound": Criterion(0.0, "the paper's own bound (sec. 6: 'within 0.5 %')", check="at most"),
@@ -1132,18 +1179,26 @@ def _record_part1(rec: ReproductionRecord, a: Assumptions) -> None:
              "the printed optimum's 10 deg, where that row prints "
              f"{table3_at('angle', opt[2]) / u.MPa:.3g} MPa; an optimum may lie below every "
              "sampled point, so this is no comparison)")
+    # sec. 4.2's claim is one: eq. (18) gives 55.01 MPa AT (25 N/mm, 1.5 N s/mm, 10 deg). It is
+    # judged where it is stated, the value at the printed point; the box minimum restates it (a
+    # reading's minimum near 55.01 MPa elsewhere in the box does not reproduce it)
+    rec.add(item["text_values/opt_stress"], "eq. (18) at the printed optimum", "Pa", opt_stress,
+            at_opt[reading], c["point"], "derived",
+            f"reading '{reading}'; all four: {readings(at_opt, 1 / u.MPa, 'MPa')}. The paper's "
+            "claim is that eq. (18)'s minimum is 55.01 MPa at this point: judged here, as one "
+            "claim (eq18_minimum restates it, eq18_optimum_point checks the location). Tolerance "
+            "'point' (0.5 %), like the other optimum rows; it was 1 % ('arith') and the row a "
+            "duplicate before the second review of issue 12, which saw the verdicts",
+            row_id="eq18_at_printed_optimum", continuous=False)
     rec.add(item["text_values/opt_stress"], "minimum of eq. (18) within (19)", "Pa", opt_stress,
-            minima[reading].value, c["arith"], "derived",
+            minima[reading].value, c["point"], "derived",
             f"reading '{reading}', at {_point_text(minima[reading].x)}; all four: "
             f"{readings({r: m.value for r, m in minima.items()}, 1 / u.MPa, 'MPa')} (global "
-            f"minima over the box by active sets; SLSQP agrees). {below}", row_id="eq18_minimum",
-            continuous=False)
-    rec.add(item["text_values/opt_stress"], "eq. (18) at the printed optimum", "Pa", opt_stress,
-            at_opt[reading], c["arith"], "derived",
-            f"reading '{reading}'; all four: {readings(at_opt, 1 / u.MPa, 'MPa')}; the same paper "
-            "number and the same surface as eq18_minimum (the paper's claim is that eq. (18)'s "
-            "minimum is 55.01 MPa at this point): counted there",
-            row_id="eq18_at_printed_optimum", continuous=False, duplicate_of="eq18_minimum")
+            f"minima over the box by active sets; SLSQP agrees). A restatement of "
+            "eq18_at_printed_optimum's claim, counted there: a reading whose minimum comes near "
+            "55.01 MPa away from the printed optimum (eq18_optimum_point) is a coincidence, not a "
+            f"reproduction. {below}", row_id="eq18_minimum", continuous=False,
+            duplicate_of="eq18_at_printed_optimum")
     rec.add(item["text_values/opt_stiffness"], "location of eq. (18)'s minimum within (19): the "
             "largest relative deviation of its coordinates from the printed optimum (25 N/mm, "
             "1.5 N s/mm, 10 deg)", "1", p["text_values/opt_point_deviation"], deviations[reading],
@@ -1213,7 +1268,7 @@ def _record_part1(rec: ReproductionRecord, a: Assumptions) -> None:
             f"(eq18_reduction includes the paper's own); for scale only, Table 3's one-factor "
             f"effects added ({nominal_positions}): {additive:.3g}",
             row_id="refit_additive_reduction")
-    test = 1.0 - p["text_values/test_post_stress"] / p["text_values/test_pre_stress"]
+    test = test_reduction_from_stresses(p)
     rec.add(item["text_values/test_reduction"], "test stress reduction from 17.52 and 13.96 MPa",
             "1", p["text_values/test_reduction"], test, c["arith"], "derived",
             row_id="test_reduction_arithmetic")

@@ -26,7 +26,7 @@ from lgmodels import units as u
 from lgmodels.calibrate import Calibration, calibrate_scalar
 from lgmodels.components import Lift, OleoStrut, Orifice, SpinUp, Tyre, TwoStageGasSpring
 from lgmodels.laws.energy import (equivalent_drop_mass, free_drop_height,
-                                  reaction_factor_from_stroke)
+                                  reaction_factor_from_stroke, required_stroke)
 from lgmodels.laws.systems import (brake_energy, heat_pack_mass, motor_corner_power,
                                    screw_motor_speed, screw_motor_torque)
 from lgmodels.paths import data_dir
@@ -48,7 +48,7 @@ __all__ = ["SEED", "G", "ORIFICE_BOUNDS", "ORIFICE_POINTS", "ORIFICE_START", "OR
            "tyre_deflection", "drop_height_and_mass", "final_stroke", "final_ground_load",
            "settled", "end_state", "final_wheel_load", "landing_end_state", "landing_below_drop",
            "FINAL_WINDOW", "gas_stroke", "peak_load_bound", "reaction_factor_bound",
-           "n_reference_mass", "effective_impact_mass", "comparison_drop_mass",
+           "n_reference_mass", "reserve_stroke_orifice_scaling", "effective_impact_mass", "comparison_drop_mass",
            "Study", "run_study", "build_record", "record"]
 
 SEED = "004"
@@ -1209,6 +1209,32 @@ def n_reference_mass(gear: Gear) -> float:
     return gear.aircraft_mass("mtow" if gear.assumptions.n_reference else "mlw")
 
 
+def reserve_stroke_orifice_scaling(gear: Gear) -> float:
+    """Stroke [m] the paper's own strut needs in the reserve-energy drop: a naive estimate.
+
+    The paper's ``N = 0.9`` at the limit sink speed (sec. 4.1, over the ``n_reference``
+    weight, referred here to the MLW share) is scaled by ``(V_reserve / V_limit)^2``, the peak
+    load of a turbulent orifice (force ~ stroke rate^2), and the work-energy theorem
+    (:func:`lgmodels.laws.energy.required_stroke`, sec. 4.1's method) gives the stroke at
+    3.7 m/s with the assumed efficiencies and the tyre deflection at that load. ``V^2 / N`` is
+    unchanged by the scaling, so the estimate is the limit drop's energy-method stroke at
+    ``N = 0.9`` less what the harder-loaded tyre takes.
+
+    Parameters
+    ----------
+    gear : Gear  the main gear (its assumptions give the efficiencies and ``n_reference``)
+    """
+    q, a = gear.quoted, gear.assumptions
+    v_limit = q.si("text_values/limit_sink_speed")
+    v_reserve = q.si("text_values/reserve_sink_speed")
+    weight = gear.aircraft_mass("mlw") * G
+    n_limit = q.si("text_values/reaction_factor") * n_reference_mass(gear) \
+        / gear.aircraft_mass("mlw")
+    n_reserve = n_limit * (v_reserve / v_limit) ** 2
+    return required_stroke(v_reserve, n_reserve, a.strut_efficiency, a.tyre_efficiency,
+                           tyre_deflection(gear.tyre, n_reserve * weight), G)
+
+
 def effective_impact_mass(gear: Gear, weight: str = "mlw") -> float:
     """Aircraft mass per main gear that a main-gear impact with pitch decelerates [kg]:
     ``M / (1 + x^2/k^2) / gears`` (``M`` at ``weight``; ``x`` the main gear's distance from
@@ -1404,17 +1430,18 @@ def _rows_table3(rec: ReproductionRecord, st: Study) -> None:
     static = gear.static_gas
     s_static = gas_stroke(static, static_load(q, a, "mtow"), gear.stroke_max)
     note = ("geometry solved from Table 3 (static curve with the assumed n_static): a closure "
-            "that cannot fail by construction, so derived, not a prediction")
+            "that cannot fail by construction, so derived, not a prediction; flagged by_construction "
+            "(not discriminating, counted apart) after the second review of issue 12")
     k = "table3_shock_absorber"
     rec.add(q.item(f"{k}/static_stroke_ratio"), "static stroke at MTOW / maximum stroke", "1",
             q.si(f"{k}/static_stroke_ratio"), s_static / gear.stroke_max, CRITERIA["closure"],
-            "derived", note, row_id="t3_static_stroke")
+            "derived", note, row_id="t3_static_stroke", by_construction=True)
     rec.add(q.item(f"{k}/p_static"), "static gas pressure at MTOW", "Pa", q.si(f"{k}/p_static"),
             static.pressure(s_static), CRITERIA["closure"], "derived", note,
-            row_id="t3_p_static")
+            row_id="t3_p_static", by_construction=True)
     rec.add(q.item(f"{k}/p_max"), "end-stroke gas pressure (static)", "Pa", q.si(f"{k}/p_max"),
             static.pressure(gear.stroke_max), CRITERIA["closure"], "derived", note,
-            row_id="t3_p_max")
+            row_id="t3_p_max", by_construction=True)
 
 
 def _rows_energy_and_conversions(rec: ReproductionRecord, st: Study) -> None:
@@ -1512,8 +1539,15 @@ def _rows_drop(rec: ReproductionRecord, st: Study) -> None:
     rec.add(q.item(f"{t}/reserve_sink_speed"),
             "reserve-energy drop (3.7 m/s): maximum stroke within the 550 mm (must not fail)",
             "m", q.si("table3_shock_absorber/stroke_max"), reserve.max_stroke, CRITERIA["at most"],
-            "predicted", "'the shock absorber must not fail' read as: no bottoming",
-            row_id="s661_reserve_stroke")
+            "predicted", "'the shock absorber must not fail' read as: no bottoming. Our strut "
+            "is stiffer than the paper's (s41_n_drop: N "
+            f"{drop_mlw.peak_ground_load / n_ref_w:.3g} at 3.05 m/s against the paper's 0.9), "
+            "so it strokes less; the null model is the paper's own strut (N = 0.9 scaled by "
+            "(3.7/3.05)^2 for an orifice law, energy method): added after the second review of "
+            "issue 12, which saw the verdict", row_id="s661_reserve_stroke",
+            null_model=reserve_stroke_orifice_scaling(gear),
+            null_note="energy-method stroke at 3.7 m/s of the paper's N = 0.9 scaled by "
+                      "(3.7/3.05)^2 (turbulent orifice)")
     # at rest the drop-test strut carries the reduced mass: referred to the aircraft it is
     # W_e x gears / share (Fig. 14's loop ends there)
     supported = drop_mlw.test.total_mass * a.main_gears / a.main_gear_share

@@ -178,7 +178,10 @@ def test_review_rows_one_observation_counted_once():
     assert dup["t3_base_angle"] == dup["implied_pre_stress"] == "t3_base_damping"
     assert dup["r2_first_common_base"] == "r2_first"
     assert dup["r2_second_common_base"] == "r2_second"
-    assert dup["eq18_at_printed_optimum"] == "eq18_minimum"
+    # second review of issue 12: the claim is the value AT the printed optimum, the box minimum
+    # restates it
+    assert dup["eq18_minimum"] == "eq18_at_printed_optimum"
+    assert not dup["eq18_at_printed_optimum"]
     assert dup["refit_additive_minimum"] == dup["refit_additive_at_printed_optimum"] \
         == "refit_full_minimum"
     assert "table3_lowest" not in dup
@@ -188,7 +191,17 @@ def test_review_rows_one_observation_counted_once():
     # the 55.01 MPa is compared in one counted Part-1 row
     counted = [r["row_id"] for r in rec.rows if not r["duplicate_of"]
                and r["paper"] == pytest.approx(55.01e6) and r["status"] != "not reproducible"]
-    assert counted == ["eq18_minimum"]
+    assert counted == ["eq18_at_printed_optimum"]
+
+
+def test_eq18_claim_is_judged_at_the_printed_optimum_with_the_optimum_tolerance():
+    rec = p.ReproductionRecord(p.SEED)
+    p._record_part1(rec, p.Assumptions())
+    for row_id in ("eq18_at_printed_optimum", "eq18_minimum", "eq18_optimum_point"):
+        assert rec.row(row_id)["tolerance"] == p.CRITERIA["point"].tolerance == 0.005, row_id
+    # eq. (18) at (25 N/mm, 1.5 N s/mm, 10 deg), every unit reading: none within 0.5 % of 55.01
+    at_opt = [float(p.eq18(*p.printed_optimum(p.paper()), reading=r)) for r in p.EQ18_READINGS]
+    assert not any(p.CRITERIA["point"].passes(55.01e6, v) for v in at_opt)
 
 
 def test_stress_tolerances_are_the_papers_own_half_percent():
@@ -263,9 +276,17 @@ def test_ranges_are_valid_and_sourced():
 
 
 def test_criteria_tolerances_follow_the_papers_own_gap():
-    # Table 5: simulation 20.58 %, test 20.96 %: the reduction tolerance is that gap
-    assert p.CRITERIA["reduction"].tolerance == pytest.approx(0.0038)
+    # Table 5: simulation 20.58 %, test 20.96 % printed but 1 - 13.96/17.52 = 20.32 % from its
+    # stresses: the reduction tolerance is the smaller gap, 0.26 points (second review, issue 12)
+    values = p.paper()
+    assert p.test_reduction_from_stresses(values) == pytest.approx(1 - 13.96 / 17.52)
+    gaps = p.reduction_gaps(values)
+    assert gaps["printed"] == pytest.approx(0.0038)
+    assert gaps["stresses"] == pytest.approx(0.2058 - (1 - 13.96 / 17.52))
+    assert p.CRITERIA["reduction"].tolerance == pytest.approx(gaps["stresses"]) \
+        == pytest.approx(0.00260, abs=1e-5)
     assert p.CRITERIA["reduction"].absolute
+    assert "20.32" in p.CRITERIA["reduction"].reason and "after" in p.CRITERIA["reduction"].reason
 
 
 @pytest.mark.slow

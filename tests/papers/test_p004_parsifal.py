@@ -258,6 +258,13 @@ def test_n_rows_share_one_tolerance_and_closures_are_derived(nominal_study):
     assert set(df.loc[["t3_static_stroke", "t3_p_static", "t3_p_max", "f14_steady_below_static"],
                       "kind"]) == {"derived"}
     assert not any(r.startswith(("s41_n_drop_m", "s41_n_bound_m")) for r in df.index)
+    # the closures cannot fail: flagged by construction (second review of issue 12)
+    for row in ("t3_static_stroke", "t3_p_static", "t3_p_max", "f14_steady_below_static"):
+        assert df.loc[row, "discriminating"] is False or df.loc[row, "discriminating"] == 0, row
+        assert df.loc[row, "note"].startswith("by construction"), row
+    # the reserve drop carries the paper's own strut as its null model
+    assert df.loc["s661_reserve_stroke", "null_model"] == pytest.approx(
+        p.reserve_stroke_orifice_scaling(nominal_study.gear))
     # the naive estimates that make the lift-dump and spin-up rows non-discriminating
     for row in ("s67_lift_dump_peak", "s67_lift_dump_final_stroke", "s67_lift_dump_final_load",
                 "s67_spin_up_similar"):
@@ -303,3 +310,20 @@ def test_every_run_of_the_study_closes_its_energy_audit(nominal_study):
     audits = nominal_study.audits()
     assert "landing mtow limit case" in audits and "drop comparison" in audits
     assert all(err < 1e-4 for err in audits.values()), audits
+
+
+def test_reserve_stroke_null_keeps_v2_over_n_of_the_limit_drop(gear):
+    # an orifice law scales the peak load by (3.7/3.05)^2, so V^2 / N is the limit drop's: the
+    # energy-method stroke (Raymer ch. 11: S = V^2/(2 g eta N) - eta_t/eta S_t) at 3.05 m/s and
+    # N = 0.9, less the extra tyre deflection at the harder load
+    a, w = gear.assumptions, gear.aircraft_mass("mlw") * p.G
+    n_reserve = 0.9 * (3.7 / 3.05) ** 2
+    expected = 3.05**2 / (2 * p.G * a.strut_efficiency * 0.9) \
+        - a.tyre_efficiency / a.strut_efficiency * p.tyre_deflection(gear.tyre, n_reserve * w)
+    null = p.reserve_stroke_orifice_scaling(gear)
+    assert null == pytest.approx(expected, rel=1e-9)
+    # the paper's strut bottoms at the nominal efficiencies (the reviewer's ~0.59 m at eta 0.8)
+    assert null > gear.stroke_max
+    # N over the MTOW share (n_reference = 1) is a harder strut: a shorter stroke
+    mtow = p.Gear.build(dataclasses.replace(a, n_reference=1.0))
+    assert p.reserve_stroke_orifice_scaling(mtow) < null
