@@ -81,8 +81,13 @@ CRITERIA = {
                                "judged within 1 %"),
     "cg": Criterion(0.0112, "not looser than the paper's own model-test gap on the maximum "
                             "c.g. displacement (Table 1: +1.12 %)"),
-    "moment": Criterion(0.10, "the paper reports no model-test gap for moments; 10 %, twice "
-                              "its largest stated gap (5 %, cond. C peak deceleration)"),
+    # restated after the second issue-12 review with the verdicts seen: before, 10 % ("twice
+    # its largest stated gap"), looser than that gap, which issue 12 does not allow
+    "moment": Criterion(0.05, "the paper reports no model-test gap for moments; not looser than "
+                              "its largest stated one, Sec. 4 (Fig. 15): 'the error on the "
+                              "maximum value of deceleration is limited to 5%' (cond. C), the gap "
+                              "itself (restated from 10 %, twice that gap, after the second "
+                              "issue-12 review with the verdicts seen)"),
     "table1": Criterion(0.017, "Table 1 (Sec. 4) gives the paper's model-test errors "
                                "'+1.12%', '+0.5%', '-1.7%': ours within its largest, 1.7 "
                                "points, of each", absolute=True),
@@ -655,6 +660,52 @@ def _lever_ratio(a: Assumptions) -> float:
     return (h - c) / (h + c)
 
 
+def _leg_statics_ratio(a: Assumptions) -> float:
+    """Naive location-B moment over the yield moment [-]: statics with A at its yield moment.
+
+    The forward tube loaded only by a vertical load ``P`` at each skid ``x = +-h`` (no
+    friction, no spreading) carries ``P (h - x)`` outboard of its clamps at ``x = +-c`` and
+    ``P (h - c)`` between them; with A (between the clamps) at the yield moment (Fig. 20),
+    the leg node of location B at ``x_B`` carries ``(h - x_B) / (h - c)`` of it.
+
+    Parameters
+    ----------
+    a : Assumptions
+    """
+    nodes = tube_nodes(a)
+    c, h = float(nodes[_clamp_nodes(a, nodes)[1], 0]), a.half_track
+    x_b = float(nodes[_leg_node(a, nodes, a.probe_b), 0])
+    return (h - x_b) / (h - c)
+
+
+def _linear_gear_force_ratio(weight_ratio: float) -> float:
+    """Peak force at ``weight_ratio`` of the weight over that at the weight [-], linear gear.
+
+    A gear of unchanged linear stiffness ``k`` absorbing the kinetic energy at one sink
+    speed ``v`` peaks at ``F = v sqrt(k m)`` (``k d^2 / 2 = m v^2 / 2``, the weight's work
+    neglected), so the ratio is ``sqrt(weight_ratio)``: the naive estimate of the paper's own
+    explanation, 'the landing gear stiffness remains unchanged' (Sec. 5).
+
+    Parameters
+    ----------
+    weight_ratio : float [-]  the lower landing weight over the design weight, in (0, 1)
+    """
+    if not 0.0 < weight_ratio < 1.0:
+        raise ValueError(f"weight_ratio = {weight_ratio!r} [-] must be in (0, 1)")
+    return float(np.sqrt(weight_ratio))
+
+
+def _falling_trend(n_full: float, n_light: float, weight_ratio: float) -> float:
+    """Minus the slope of the load factor against the landing weight [-] (per design weight).
+
+    Parameters
+    ----------
+    n_full, n_light : float [-]  peak load factor at the design weight and at ``weight_ratio``
+    weight_ratio : float [-]
+    """
+    return -(n_full - n_light) / (1.0 - weight_ratio)
+
+
 def _dt_uncertainty(row_id: str, criterion: Criterion) -> str:
     """The note on a row's numerical uncertainty (:data:`DT_ERROR`) in units of its tolerance."""
     err = DT_ERROR[row_id]
@@ -742,7 +793,12 @@ def build_record(a: Assumptions = Assumptions()) -> ReproductionRecord:
             null_note="the whole reaction on one skid doubles the clamp load")
     rec.add(q.item("text_values/other_clamp_c"), q.quantity("text_values/other_clamp_c"), "1",
             q.si("text_values/other_clamp_c"), right_c / left_c, C["order"], "predicted",
-            "the right clamp is the forward tube's slider", row_id="other_clamp_c",
+            "the right clamp is the forward tube's slider; the model's ratio is not monotonic in "
+            "half_track, top_half_width, clamp_fraction (the clamps sit on grid nodes, and it "
+            "rises as the track narrows, against the statics), so the statics' lowest corner "
+            "(half_track low, the other two high) is no extreme of the model and is not passed "
+            "as an extra value: evaluated there it is far above the limit "
+            "(tests/papers/test_p001_skid.py)", row_id="other_clamp_c",
             null_model=_lever_ratio(cal), null_note="statics of the forward tube on its two "
             "clamps with the left skid alone loaded: the right clamp pulls (h - c)/(h + c) of "
             "the left clamp's load")
@@ -752,7 +808,11 @@ def build_record(a: Assumptions = Assumptions()) -> ReproductionRecord:
             row_id="plastic_a")
     rec.add(q.item("text_values/elastic_b"), q.quantity("text_values/elastic_b"), "1",
             q.si("text_values/elastic_b"), probe_moment(lvl, cal, "B") / my["B"],
-            C["at_most"], "predicted", row_id="elastic_b")
+            C["at_most"], "predicted", row_id="elastic_b", null_model=_leg_statics_ratio(cal),
+            null_note="statics of the forward tube under vertical skid loads with A at its "
+            "yield moment: B carries (h - x_B)/(h - c) of it, below 1 wherever B is outboard "
+            "of the clamps, so the paper's 'not experienced plastic strain' follows from the "
+            "geometry alone")
 
     # Sec. 5, Table 2: c.g. travel and moments at three frictions
     cg = {k: r.max_cg_displacement for k, r in runs.level.items()}
@@ -801,11 +861,17 @@ def build_record(a: Assumptions = Assumptions()) -> ReproductionRecord:
     w_light = NUMERICS["light_weight"]
     n_full = load_factor(lvl, cal.design_mass)
     n_light = load_factor(runs.light, w_light * cal.design_mass)
+    linear = _linear_gear_force_ratio(w_light)
+    # the paper explains the trend by the unchanged stiffness itself: no sharper claim to test
     rec.add(q.item("text_values/load_factor_trend"), "load factor falls as landing weight rises "
             "(minus the slope)", "1", q.si("text_values/load_factor_trend"),
-            -(n_full - n_light) / (1.0 - w_light), C["at_least"], "predicted",
-            f"peak c.g. load factor at {w_light} and 1.0 of the design weight",
-            row_id="load_factor_trend")
+            _falling_trend(n_full, n_light, w_light), C["at_least"], "predicted",
+            f"peak c.g. load factor at {w_light} and 1.0 of the design weight; the paper's own "
+            "reason is the naive estimate's ('the landing gear stiffness remains unchanged')",
+            row_id="load_factor_trend",
+            null_model=_falling_trend(n_full, n_full * linear / w_light, w_light),
+            null_note="a linear gear of unchanged stiffness, load factor ~ 1/sqrt(weight), "
+            "from the model's design-weight load factor")
     rec.add(q.item("text_values/ground_reaction_trend"),
             q.quantity("text_values/ground_reaction_trend"), "1",
             q.si("text_values/ground_reaction_trend"),
@@ -813,12 +879,18 @@ def build_record(a: Assumptions = Assumptions()) -> ReproductionRecord:
             f"ground reaction from the c.g. load factor, {w_light} of the design weight",
             row_id="ground_reaction_trend")
     t_l = compression_phase(runs.light)
+    clamp_ratio = _clamp_peak(runs.light, 1, t_l) / _clamp_peak(lvl, 1, t_a)
+    # a sharper reading (at least the linear gear's sqrt(w)) would put the limit on the naive
+    # estimate itself, which then meets it at equality: the row keeps the data's reading and
+    # the note gives the model's ratio over the linear gear's
     rec.add(q.item("text_values/fwd_clamp_saturation"),
             q.quantity("text_values/fwd_clamp_saturation"), "1",
-            q.si("text_values/fwd_clamp_saturation"),
-            _clamp_peak(runs.light, 1, t_l) / _clamp_peak(lvl, 1, t_a) / w_light,
-            C["at_least"], "predicted", "right forward clamp (Fig. 24), compression phase",
-            row_id="fwd_clamp_saturation")
+            q.si("text_values/fwd_clamp_saturation"), clamp_ratio / w_light,
+            C["at_least"], "predicted", "right forward clamp (Fig. 24), compression phase; "
+            f"the clamp ratio over the linear gear's sqrt({w_light}): "
+            f"{clamp_ratio / linear:.3f}", row_id="fwd_clamp_saturation",
+            null_model=linear / w_light, null_note="a linear gear of unchanged stiffness: "
+            "peak force ~ sqrt(weight)")
     rec.add(q.item("text_values/obstruction_side_accel"),
             q.quantity("text_values/obstruction_side_accel"), "1",
             q.si("text_values/obstruction_side_accel"), None, C["at_least"], "predicted",

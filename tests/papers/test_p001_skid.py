@@ -151,6 +151,9 @@ def test_each_tolerance_reason_quotes_the_paper_values_it_comes_from():
         assert f"limited to {q.si('text_values/err_accel_' + cond) * 100:g}%" in \
             c[f"accel_{cond}"].reason
     assert c["damper"].tolerance == pytest.approx(q.si("text_values/err_accel_c"))
+    # the moments: the paper's largest stated gap itself (issue 12: never looser than it)
+    assert c["moment"].tolerance == pytest.approx(q.si("text_values/err_accel_c"))
+    assert "limited to 5%" in c["moment"].reason and "restated from 10 %" in c["moment"].reason
 
 
 def test_rows_use_the_criteria_of_their_own_sentences(nominal):
@@ -225,3 +228,53 @@ def test_a_level_drop_whose_moment_still_rises_where_it_stopped_is_run_to_its_du
     n = len(short.time)
     np.testing.assert_array_equal(whole.time[:n], short.time)
     assert whole.max_cg_displacement == pytest.approx(short.max_cg_displacement, rel=1e-12)
+
+
+def test_naive_gear_estimates_by_hand():
+    # a linear gear at one sink speed: F = v sqrt(k m), so F(0.7 W) / F(W) = sqrt(0.7)
+    assert p._linear_gear_force_ratio(0.7) == pytest.approx(0.8366600265340756, rel=1e-12)
+    for bad in (0.0, 1.0, 1.2, -0.5):
+        with pytest.raises(ValueError, match="weight_ratio"):
+            p._linear_gear_force_ratio(bad)
+    # minus the slope per design weight: load factor 3.0 at W, 3.6 at 0.7 W -> 0.6 / 0.3
+    assert p._falling_trend(3.0, 3.6, 0.7) == pytest.approx(2.0, rel=1e-12)
+    assert p._falling_trend(3.0, 2.4, 0.7) == pytest.approx(-2.0, rel=1e-12)
+    # leg statics, nominal: skid at 1.10 m, clamps on the node at 0.465 m, B (mid-leg) on
+    # the node at x = 0.812 m: (1.10 - 0.812) / (1.10 - 0.465)
+    a = p.Assumptions()
+    assert p._leg_statics_ratio(a) == pytest.approx(0.288 / 0.635, rel=1e-9)
+    # B at the corner (0.62 m): (1.10 - 0.62) / (1.10 - 0.465), still below the yield moment
+    corner = dataclasses.replace(a, probe_b=0.0)
+    assert p._leg_statics_ratio(corner) == pytest.approx(0.48 / 0.635, rel=1e-9)
+
+
+def test_rows_a_linear_gear_or_leg_statics_also_pass_are_flagged(nominal):
+    """Issue 12 second review: these rows' claims follow from a naive estimate too."""
+    w = p.NUMERICS["light_weight"]
+    sat = nominal.row("fwd_clamp_saturation")
+    assert sat["null_model"] == pytest.approx(w ** -0.5, rel=1e-12)
+    trend = nominal.row("load_factor_trend")
+    # the naive trend from the model's own design-weight load factor n: n (w^-0.5 - 1) / (1 - w)
+    n_full = p.load_factor(p.study_runs(p.Assumptions()).level["040"], p.Assumptions().design_mass)
+    assert trend["null_model"] == pytest.approx(n_full * (w ** -0.5 - 1) / (1 - w), rel=1e-12)
+    assert nominal.row("elastic_b")["null_model"] == pytest.approx(
+        p._leg_statics_ratio(p.study_runs(p.Assumptions()).assumptions), rel=1e-12)
+    for rid in ("fwd_clamp_saturation", "load_factor_trend", "elastic_b"):
+        row = nominal.row(rid)
+        assert row["status"] == "reproduced" and row["discriminating"] is False, rid
+        assert "naive estimate" in row["note"], rid
+    # the model's clamp ratio over the linear gear's, stated in the note
+    assert f"{sat['model'] * w / w ** 0.5:.3f}" in sat["note"]
+
+
+@pytest.mark.slow
+def test_other_clamp_at_the_statics_lowest_corner_is_still_above_the_limit():
+    """The reviewer's corner (half_track low, top_half_width and clamp_fraction high), where
+    statics fall below 10^-0.5: the model's ratio there, calibration inside, stays above it
+    (it rises as the track narrows), so the corner is no extreme of the model."""
+    r = dataclasses.replace(p.Assumptions(), half_track=1.0, top_half_width=0.75,
+                            clamp_fraction=0.90)
+    row = p.build_record(r).row("other_clamp_c")
+    limit = 10 ** -0.5
+    assert row["null_model"] < limit < row["model"]
+    assert row["model"] > p.build_record(p.Assumptions()).row("other_clamp_c")["model"]
