@@ -46,7 +46,7 @@ from lgmodels.sim.skid import SkidGear, SkidResult
 __all__ = ["SEED", "CRITERIA", "NUMERICS", "DT_ERROR", "AUDIT_LIMIT", "Assumptions", "StudyRuns",
            "quoted", "tube_nodes", "gear", "calibrate", "study_runs", "build_record",
            "static_curve", "probe_moment", "load_factor", "compression_phase", "section_table",
-           "plot_bending_laws", "plot_condition_c", "plot_friction", "plot_moments", "plot_weight"]
+           "other_clamp_low_point", "plot_bending_laws", "plot_condition_c", "plot_friction", "plot_moments", "plot_weight"]
 
 SEED = "001"
 
@@ -551,18 +551,65 @@ def study_runs(a: Assumptions) -> StudyRuns:
     frictions = {k: mu * a.friction_reduction for k, mu in _friction_labels().items()}
     level = {"040": level40, **{k: _level(cal, scale, frictions[k]) for k in ("025", "010")}}
     level = {k: _whole_peaks(cal, r, scale, frictions[k]) for k, r in level.items()}
-    v = q.si("text_values/sink_speed")
-    # roll < 0 and a leftward speed: the side of the pinned (left) clamp goes down first
-    cond_c = _drop(_drop_key(cal), frictions["040"], cal.design_mass, -a.roll_c,
-                   -a.lateral_c * v, 0.0)
+    cond_c = _cond_c(cal, frictions["040"])
     light = _drop(_drop_key(cal), frictions["040"], NUMERICS["light_weight"] * cal.design_mass,
                   0.0, 0.0, 0.0)
     for name, r in (*level.items(), ("cond_c", cond_c), ("light", light)):
-        # an energy audit that does not close makes the scenario fail visibly
-        if not r.audit.rel_error < AUDIT_LIMIT:
-            raise ValueError(f"drop {name}: energy audit residual {r.audit.rel_error:.3g} [-] "
-                             f"exceeds {AUDIT_LIMIT}")
+        _check_audit(name, r)
     return StudyRuns(cal, frictions, level, cond_c, light)
+
+
+def _check_audit(name: str, r: SkidResult) -> None:
+    """Raise ValueError when drop ``r``'s energy audit does not close (the scenario fails
+    visibly, never a silent row)."""
+    if not r.audit.rel_error < AUDIT_LIMIT:
+        raise ValueError(f"drop {name}: energy audit residual {r.audit.rel_error:.3g} [-] "
+                         f"exceeds {AUDIT_LIMIT}")
+
+
+def _cond_c(cal: Assumptions, mu: float) -> SkidResult:
+    """The condition-C drop at the calibrated assumptions ``cal``, friction ``mu`` [-]."""
+    v = quoted().si("text_values/sink_speed")
+    # roll < 0 and a leftward speed: the side of the pinned (left) clamp goes down first
+    return _drop(_drop_key(cal), mu, cal.design_mass, -cal.roll_c, -cal.lateral_c * v, 0.0)
+
+
+def _cond_c_clamps(r: SkidResult) -> tuple[float, float]:
+    """Left and right forward-clamp peaks [N] of a cond. C drop, up to the rebound."""
+    t = compression_phase(r)
+    return _clamp_peak(r, 0, t), _clamp_peak(r, 1, t)
+
+
+def other_clamp_low_point() -> Assumptions:
+    """The point of the plausible ranges where the cond. C right/left clamp ratio is lowest
+    among those this study evaluated (the second issue-12 review).
+
+    Every assumption the ratio falls with monotonically (one at a time, five points across
+    each range at the nominal: half_track, top_height, roll_gyration, cg_height, roll_c,
+    lateral_c) at the end it falls towards; top_half_width and clamp_fraction, in which it
+    is not monotonic (the clamps sit on grid nodes), at the best of a 5 x 3 grid over their
+    ranges at that corner: a quarter of the way up top_half_width's, clamp_fraction low.
+    Found by that search after the row's "differs" was seen; no range was changed.
+    """
+    r = Assumptions.ranges()
+    low = ("top_height", "roll_gyration", "cg_height", "clamp_fraction")
+    high = ("half_track", "roll_c", "lateral_c")
+    thw = r["top_half_width"]
+    return dataclasses.replace(Assumptions(), **{n: r[n].low for n in low},
+                               **{n: r[n].high for n in high},
+                               top_half_width=thw.low + 0.25 * (thw.high - thw.low))
+
+
+def _other_clamp_at(a: Assumptions) -> float:
+    """Cond. C right over left clamp peak [-] at ``a``, the wall scale re-calibrated there
+    (one calibration, 1-4 level drops, and one cond. C drop)."""
+    scale, level40 = calibrate(_drop_key(a))
+    cal = dataclasses.replace(a, wall_scale=scale)
+    r = _cond_c(cal, _friction_labels()["040"] * a.friction_reduction)
+    for name, run in (("calibration", level40), ("cond_c", r)):
+        _check_audit(name, run)
+    left, right = _cond_c_clamps(r)
+    return right / left
 
 
 study_runs.cache_info = lambda: {"drops": _drop_run.cache_info(),  # noqa: E731 - the memo
@@ -783,9 +830,12 @@ def build_record(a: Assumptions = Assumptions()) -> ReproductionRecord:
             row_id="damper_fig9")
 
     # Sec. 4, cond. A and C: clamp loads up to the rebound ("up to" twice in the text)
-    t_a, t_c = compression_phase(lvl), compression_phase(runs.cond_c)
+    t_a = compression_phase(lvl)
     left_a = _clamp_peak(lvl, 0, t_a)
-    left_c, right_c = _clamp_peak(runs.cond_c, 0, t_c), _clamp_peak(runs.cond_c, 1, t_c)
+    left_c, right_c = _cond_c_clamps(runs.cond_c)
+    # the robust record reads extra values from the nominal record only
+    # (lgmodels.robust.evaluate), so the scenarios skip this calibration and drop
+    other_low = (_other_clamp_at(other_clamp_low_point()),) if a == Assumptions() else ()
     rec.add(q.item("text_values/lateral_load_ratio"), "left forward clamp peak, cond. C over "
             "cond. A, up to the rebound", "1", q.si("text_values/lateral_load_ratio"),
             left_c / left_a, C["ratio"], "predicted", "cond. C attitude assumed (roll_c, "
@@ -793,12 +843,13 @@ def build_record(a: Assumptions = Assumptions()) -> ReproductionRecord:
             null_note="the whole reaction on one skid doubles the clamp load")
     rec.add(q.item("text_values/other_clamp_c"), q.quantity("text_values/other_clamp_c"), "1",
             q.si("text_values/other_clamp_c"), right_c / left_c, C["order"], "predicted",
-            "the right clamp is the forward tube's slider; the model's ratio is not monotonic in "
-            "half_track, top_half_width, clamp_fraction (the clamps sit on grid nodes, and it "
-            "rises as the track narrows, against the statics), so the statics' lowest corner "
-            "(half_track low, the other two high) is no extreme of the model and is not passed "
-            "as an extra value: evaluated there it is far above the limit "
-            "(tests/papers/test_p001_skid.py)", row_id="other_clamp_c",
+            "the right clamp is the forward tube's slider; the ratio rises as the track "
+            "narrows, against the statics, so the statics' lowest corner (half_track low, "
+            "top_half_width and clamp_fraction high) is no extreme of the model (far above the "
+            "limit there, tests/papers/test_p001_skid.py); extra value: the model at "
+            "other_clamp_low_point(), the lowest point this study evaluated (found after the "
+            "'differs' was seen, no range changed), evaluated in the nominal record only",
+            row_id="other_clamp_c", extra_values=other_low,
             null_model=_lever_ratio(cal), null_note="statics of the forward tube on its two "
             "clamps with the left skid alone loaded: the right clamp pulls (h - c)/(h + c) of "
             "the left clamp's load")

@@ -278,3 +278,16 @@ def test_other_clamp_at_the_statics_lowest_corner_is_still_above_the_limit():
     limit = 10 ** -0.5
     assert row["null_model"] < limit < row["model"]
     assert row["model"] > p.build_record(p.Assumptions()).row("other_clamp_c")["model"]
+
+
+def test_other_clamp_low_point_lies_in_the_ranges_and_only_the_nominal_record_evaluates_it(nominal):
+    point, ranges = p.other_clamp_low_point(), p.Assumptions.ranges()
+    for name, rng in ranges.items():
+        assert rng.low <= getattr(point, name) <= rng.high, name
+    assert point.top_half_width == pytest.approx(0.5625) and point.half_track == 1.2
+    (extra,) = nominal.extra["other_clamp_c"]
+    # the same model, re-calibrated at the point: not the nominal's value, below the limit
+    assert extra == pytest.approx(p._other_clamp_at(point), rel=1e-12)
+    assert extra < 10 ** -0.5 < nominal.row("other_clamp_c")["model"]
+    scenario = p.build_record(dataclasses.replace(p.Assumptions(), probe_a=0.1))
+    assert "other_clamp_c" not in scenario.extra
