@@ -589,7 +589,9 @@ def other_clamp_low_point() -> Assumptions:
     lateral_c) at the end it falls towards; top_half_width and clamp_fraction, in which it
     is not monotonic (the clamps sit on grid nodes), at the best of a 5 x 3 grid over their
     ranges at that corner: a quarter of the way up top_half_width's, clamp_fraction low.
-    Found by that search after the row's "differs" was seen; no range was changed.
+    Found by that search after the row's "differs" was seen; no range was changed. Its
+    numerical uncertainty (measured 2026-12-15): 0.3044 at the study's dt, 0.3091 at dt/2,
+    0.3094 at dt/4, all below the row's limit 10^-0.5 = 0.3162.
     """
     r = Assumptions.ranges()
     low = ("top_height", "roll_gyration", "cg_height", "clamp_fraction")
