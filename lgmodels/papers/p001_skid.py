@@ -46,7 +46,8 @@ from lgmodels.sim.skid import SkidGear, SkidResult
 __all__ = ["SEED", "CRITERIA", "NUMERICS", "DT_ERROR", "AUDIT_LIMIT", "Assumptions", "StudyRuns",
            "quoted", "tube_nodes", "gear", "calibrate", "study_runs", "build_record",
            "static_curve", "probe_moment", "load_factor", "compression_phase", "section_table",
-           "other_clamp_low_point", "plot_bending_laws", "plot_condition_c", "plot_friction", "plot_moments", "plot_weight"]
+           "other_clamp_low_point", "plot_bending_laws", "plot_condition_c", "plot_friction",
+           "plot_moments", "plot_weight"]
 
 SEED = "001"
 
