@@ -942,7 +942,9 @@ def build_record(a: Assumptions = Assumptions()) -> ReproductionRecord:
             q.si("text_values/fwd_clamp_saturation"), clamp_ratio / w_light,
             C["at_least"], "predicted", "right forward clamp (Fig. 24), compression phase; "
             f"the clamp ratio over the linear gear's sqrt({w_light}): "
-            f"{clamp_ratio / linear:.3f}", row_id="fwd_clamp_saturation",
+            f"{clamp_ratio / linear:.3f} (the sharper reading 'at least the linear gear's', "
+            "weighed after the second issue-12 review, was not adopted: its limit would be the "
+            "naive estimate itself, which meets it at equality)", row_id="fwd_clamp_saturation",
             null_model=linear / w_light, null_note="a linear gear of unchanged stiffness: "
             "peak force ~ sqrt(weight)")
     rec.add(q.item("text_values/obstruction_side_accel"),
