@@ -46,7 +46,7 @@ from lgmodels.sim.result import peak_of
 __all__ = ["SEED", "CRITERIA", "SECTIONS", "FE_STRESSES", "Assumptions", "Study", "quoted",
            "implied_motion_ratio", "lever_angle_at_stroke", "motion_ratio_at_stroke", "geometry",
            "preload", "linkage_travel", "bump_stop", "strut", "gear", "reference", "pymunk_run",
-           "adjustment_speed", "analytic_orifice", "analytic_damping", "reynolds_number",
+           "adjustment_speed", "analytic_orifice", "analytic_damping", "unit_slip_damping", "reynolds_number",
            "nozzle_reynolds", "FLOW_ASSUMPTIONS", "lowest_reynolds", "turbulent_damping",
            "calibrate_damping", "strut_rate",
            "effective_wheel_damping", "end_of_compression", "compression", "static_wheel_force",
