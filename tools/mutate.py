@@ -95,8 +95,11 @@ MODULE_TESTS: dict[str, list[str]] = {
     "lgmodels/sim/crash.py": ["tests/sim/test_crash.py", "tests/sim/test_crash_mutants.py"],
     "lgmodels/sim/trailing_arm.py": ["tests/sim/test_trailing_arm.py",
                                      "tests/sim/test_trailing_arm_reference.py"],
-    "lgmodels/sim/drop.py": ["tests/sim/test_drop.py", "tests/sim/test_drop_mutants.py",
-                             "tests/sim/test_integrate.py"],
+    # the drop's own checks only: its kernels at a hand-valued state, the sampled efficiency,
+    # audit and reaction factor, the free-fall start, the closed form through the rebound
+    # (test_drop.py and test_integrate.py under NUMBA_DISABLE_JIT, instrumented, took more than
+    # mutmut's whole 1500 s budget before the first mutant: 0 of 537 reached, twice)
+    "lgmodels/sim/drop.py": ["tests/sim/test_drop_mutants.py"],
     "lgmodels/sim/landing.py": ["tests/sim/test_landing.py", "tests/sim/test_landing_mutants.py",
                                 "tests/sim/test_integrate.py"],
     "lgmodels/sim/skid.py": ["tests/sim/test_skid.py", "tests/sim/test_skid_mutants.py"],

@@ -234,3 +234,33 @@ def test_record_is_sampled_at_the_record_step():
     each = dataclasses.replace(gear, record_step=gear.dt, duration=20 * gear.dt).run()
     np.testing.assert_allclose(np.diff(each.time), gear.dt, rtol=1e-9)
     assert len(each.time) == 21
+
+
+def test_a_gear_without_probes_runs_and_hands_the_kernel_integer_indices(monkeypatch):
+    """A gear with no probed hinge (every tube's ``probes`` empty) runs and reports no
+    moments. The sample kernel indexes the hinges' moments with the probes' hinge numbers and
+    numba types it by its arguments: an empty list made into an array without an int dtype
+    is float64, which the compiled kernel rejects (a TypingError at ``moment[probe_hinges[i]]``,
+    measured). On the Python path (NUMBA_DISABLE_JIT) the loop would not run, so the kernel's
+    documented contract is checked directly: every index array it is handed is integer."""
+    import dataclasses
+
+    from lgmodels.papers import p001_skid as p
+    from lgmodels.sim import _skid_jit
+
+    gear = p.gear(duration=0.004)
+    gear = dataclasses.replace(gear, tubes=tuple(dataclasses.replace(t, probes={})
+                                                 for t in gear.tubes))
+    store = _skid_jit.store_kernel
+    seen = []
+
+    def checked(r, state, fus_row, skid_rows, out, work, moment, stiffness, accumulated,
+                probe_hinges, hinge_tube, *rest):
+        seen.append((skid_rows.dtype, probe_hinges.dtype, hinge_tube.dtype))
+        return store(r, state, fus_row, skid_rows, out, work, moment, stiffness, accumulated,
+                     probe_hinges, hinge_tube, *rest)
+
+    monkeypatch.setattr(_skid_jit, "store_kernel", checked)
+    r = gear.run()
+    assert r.moments == {} and len(r.time) == round(0.004 / gear.record_step) + 1
+    assert seen and all(np.issubdtype(d, np.integer) for row in seen for d in row)
