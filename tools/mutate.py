@@ -160,6 +160,18 @@ SCOPE: dict[str, list[str]] = {
 _NO_DTYPE = ("no float dtype: integer or list input gives the same values (every result "
              "passes through float() or a true division)")
 
+_SAME_LAW = ("the strut's has_kernel test mutated (or its unused default): a strut with kernel "
+             "parameters then takes the other branch, its scalar_force_and_dissipation (that "
+             "same strut_forces_scalar) or its array force law (tested equal to it; the same "
+             "touchdown stroke to the last bit for the three test struts): one law, another "
+             "speed")
+_F0_NONNEG = ("the first branch (and its xtol) only at f(0) = 0: f(0) = F(0) + L m2/(m1 + m2) "
+              ">= 0 (no strut pulls at zero stroke and rest), and at f(0) = 0 brentq returns "
+              "the bracket end 0.0 in either branch; F(1 m) >= F(0), so f(1) <= 0 only where "
+              "f(0) = 0 too")
+_MONOTONE = ("a wider bracket for the touchdown stroke: the force rises with the stroke, so it "
+             "holds the same single root (found within 4e-15 m of the nominal bracket's)")
+
 #: surviving mutant -> why it cannot change any result (reviewed by hand; a name no longer
 #: produced, after a source change, simply drops out, and a new survivor shows unexplained)
 EQUIVALENT: dict[str, str] = {
@@ -444,6 +456,30 @@ EQUIVALENT: dict[str, str] = {
     "lgmodels.components.crash_gear.xǁTwoStageCrashGearǁforce_rate__mutmut_5":
         "`oleo <= 1.0` for `<= 0.0` when stroke <= 0: stroke = oleo + crushed with crushed "
         ">= 0, so stroke <= 0 already means oleo <= 0",
+    # drop.py (measured 14 Dec 2026: the roots below by both branches and brackets, for the
+    # three test struts of tests/sim/test_drop_mutants.py)
+    "lgmodels.sim.drop.x__drag__mutmut_1":
+        "the spin-up's law without a spin-up: its parameters are then all 0, mu_peak = 0 gives "
+        "mu = 0 and a drag of exactly 0.0 N",
+    "lgmodels.sim.drop.xǁDropTestǁkernel_params__mutmut_9":
+        "spin-up flag 2.0 for 1.0: the kernels read it only as `== 0.0`",
+    **{f"lgmodels.sim.drop.xǁDropTestǁinitial_stroke__mutmut_{i}": _SAME_LAW for i in
+       (10, 12, 15, 16, 17, 18, 19)},
+    **{f"lgmodels.sim.drop.xǁDropTestǁrhs_function__mutmut_{i}": _SAME_LAW for i in
+       (3, 5, 8, 9, 10, 11, 12)},
+    "lgmodels.sim.drop.xǁDropTestǁinitial_stroke__mutmut_42": _F0_NONNEG,
+    "lgmodels.sim.drop.xǁDropTestǁinitial_stroke__mutmut_43": _F0_NONNEG,
+    "lgmodels.sim.drop.xǁDropTestǁinitial_stroke__mutmut_52": _F0_NONNEG,
+    "lgmodels.sim.drop.xǁDropTestǁinitial_stroke__mutmut_54": _F0_NONNEG,
+    "lgmodels.sim.drop.xǁDropTestǁinitial_stroke__mutmut_62":
+        "xtol dropped: brentq's default 2e-12 m for 1e-12 m (the same root to the last bit for "
+        "the three test struts)",
+    "lgmodels.sim.drop.xǁDropTestǁinitial_stroke__mutmut_64": _MONOTONE,
+    "lgmodels.sim.drop.xǁDropTestǁinitial_stroke__mutmut_65": _MONOTONE,
+    "lgmodels.sim.drop.xǁDropTestǁrhs_function__mutmut_16":
+        "dy starting at 1.0 for 0.0: drop_rhs writes all eight rows",
+    "lgmodels.sim.drop.xǁDropTestǁrhs_function__mutmut_31":
+        "dy starting at 1.0 for 0.0: drop_motion writes all eight rows",
 }
 
 #: mutmut's exit-code statuses counted as killed

@@ -91,7 +91,9 @@ def test_linear_drop_follows_the_closed_form_through_compression_and_rebound():
 # A state off every special point: stroke 0.11 m (mid-stroke, compressing at 0.9 m/s), the tyre
 # deflected 4 cm (not its rated 6 cm, exponent 1.2), the lift half-way down its dumping ramp
 # while the aircraft decelerates, the wheel half spun up, a touchdown stroke s0 that is not 0,
-# two masses of different size and a lift weight that is not the drop's weight.
+# two masses of different size and a lift weight that is not the drop's weight. No two
+# parameters next to each other in the kernel's vector are equal (a wheel radius of 0.3 m beside
+# a dump time of 0.3 s would hide an index off by one).
 S0 = -3e-4
 STATE = [-0.15, -1.2, -0.04, -0.3, 123.0, -45.0, 80.0, 7.0]  # z1, v1, z2, v2, E_d, W_L, ω, E_s
 T = 0.17
@@ -110,7 +112,7 @@ def two_stage_oleo():
 def kernel_test():
     lift = Lift(0.9, 0.2, 0.05, 0.3, touchdown_speed=60.0, deceleration=3.0)
     return DropTest(two_stage_oleo(), tyre(), 900.0, 90.0, 2.5, lift=lift, lift_weight=W_LIFT,
-                    spin_up=SpinUp(inertia=2.0, radius=0.3, forward_speed=60.0), gravity=9.7)
+                    spin_up=SpinUp(inertia=2.0, radius=0.35, forward_speed=60.0), gravity=9.7)
 
 
 def by_hand(test):
@@ -154,17 +156,20 @@ def test_drop_rhs_at_a_deflected_mid_stroke_state_by_hand():
 
 def test_rhs_function_of_a_strut_without_kernel_parameters_by_hand():
     """A metering pin (no float kernel parameters): rhs_function assembles the strut's own
-    float law with the same equations of motion; no spin-up (its rows are 0)."""
+    float law with the same equations of motion, at the time it is given (the lift being
+    dumped); no spin-up (its rows are 0)."""
     gas = GasSpring(p0=20e5, v0=0.012, area=0.01, n=1.3)
     pin = Orifice(2e-4, pin_stroke=(0.0, 0.4), pin_factor=(1.0, 0.4))
     strut = OleoStrut(gas=gas, area_inner=0.008, area_recoil=0.002, main_orifice=pin,
                       recoil_orifice=Orifice(1e-4, 5e-6), stroke_max=0.4)
     assert not strut.has_kernel()
-    test = DropTest(strut, tyre(), 900.0, 90.0, 2.5, lift=Lift(0.5), gravity=9.7)
+    test = DropTest(strut, tyre(), 900.0, 90.0, 2.5, lift=Lift(0.5, 0.1, 0.05, 0.3),
+                    gravity=9.7)
     z1, v1, z2, v2 = STATE[:4]
     s, rate = S0 + z2 - z1, v2 - v1
     f, power = (float(x) for x in strut.force_and_dissipation(s, rate))
-    f_tyre, lift = 2 * 6e4 * (-z2 / 0.06) ** 1.2, 0.5 * 990.0 * 9.7
+    # the lift at t = 0.17 s, 0.4 of the way down its ramp from 0.5 to 0.1
+    f_tyre, lift = 2 * 6e4 * (-z2 / 0.06) ** 1.2, (0.5 - 0.4 * 0.4) * 990.0 * 9.7
     want = [v1, (f + lift) / 900.0 - 9.7, v2, (f_tyre - f) / 90.0 - 9.7, power, lift * v1,
             0.0, 0.0]
     np.testing.assert_allclose(test.rhs_function(S0)(T, STATE), want, rtol=1e-12)
@@ -200,18 +205,23 @@ def test_drop_series_peaked_and_energy_at_the_state_by_hand():
               w_lift, strut.stored_energy(h["s"]) - e0, h["e_tyre"], e_diss], rtol=1e-12)
 
 
-def test_no_spin_up_no_drag():
-    """Without a spin-up the drag series and peak are 0 (the magic formula would give
-    μ F_tyre = 0.8 F_tyre at the state's wheel speed)."""
+def test_no_spin_up_no_drag_and_a_dumped_lift_without_the_speed_law():
+    """Without a spin-up the drag series and peak are 0; a dumped lift without a touchdown
+    speed is the ramp alone, 0.9 + (0.2 - 0.9) 0.4 of W at t = 0.17 s (the dumping flag and
+    the speed are separate parameters: either one alone changes the lift)."""
     from lgmodels.sim.drop import drop_peaked, drop_series
 
-    test = dataclasses.replace(kernel_test(), spin_up=None)
+    test = dataclasses.replace(kernel_test(), spin_up=None, lift=Lift(0.9, 0.2, 0.05, 0.3))
     p, q = test.kernel_params(S0), test.strut.kernel_params()
     out = [1.0] * 10
     drop_series(T, STATE, p, q, out)
     peaked = [1.0] * 6
     drop_peaked(T, STATE, p, q, peaked)
     assert out[7] == 0.0 and peaked[5] == 0.0 and out[5] > 1e4
+    assert out[6] == pytest.approx(W_LIFT * (0.9 - 0.7 * 0.4), rel=1e-12)
+    constant = dataclasses.replace(test, lift=Lift(0.9, touchdown_speed=60.0, deceleration=3.0))
+    drop_series(T, STATE, constant.kernel_params(S0), q, out)
+    assert out[6] == pytest.approx(W_LIFT * 0.9 * ((60.0 - 3.0 * T) / 60.0) ** 2, rel=1e-12)
 
 
 @pytest.mark.parametrize("lift_ratio", [0.0, 0.6])
@@ -234,19 +244,26 @@ def test_initial_stroke_of_a_strut_without_kernel_holds_the_free_fall_force(lift
 def test_initial_stroke_of_an_unloaded_linear_strut_is_zero_and_a_preloaded_one_in_its_stop():
     """A linear strut without preload in free fall without lift carries nothing at s = 0;
     with preload F0 and lift L it sits in its top-out stop (k_stop 1e7 N/m) at
-    (-L m2/(m1 + m2) - F0) / (k + k_stop)."""
+    (-L m2/(m1 + m2) - F0) / (k + k_stop), L the lift at touchdown (0.8 W here, dumped to
+    0.1 W later); a preload of 0.5 N (below 1 N: no threshold but zero) too."""
     free = DropTest(LinearStrut(1e5, 4e3, stroke_max=0.5), tyre(), 900.0, 90.0, 2.0)
     assert free.initial_stroke() == 0.0
     strut = LinearStrut(1e5, 4e3, stroke_max=0.5, preload=3e3, stop_stiffness=1e7)
-    test = DropTest(strut, tyre(), 900.0, 90.0, 2.0, lift=Lift(0.8))
+    test = DropTest(strut, tyre(), 900.0, 90.0, 2.0, lift=Lift(0.8, 0.1, 0.05, 0.3))
     want = (-0.8 * 990.0 * G * 90.0 / 990.0 - 3e3) / (1e5 + 1e7)
     assert test.initial_stroke() == pytest.approx(want, rel=1e-9)
+    light = DropTest(LinearStrut(1e5, 4e3, stroke_max=0.5, preload=0.5, stop_stiffness=1e7),
+                     tyre(), 900.0, 90.0, 2.0)
+    assert light.initial_stroke() == pytest.approx(-0.5 / (1e5 + 1e7), rel=1e-9)
+
+
+S0_SYNTHETIC = 0.005
 
 
 def synthetic_result():
     """A made-up state history of a linear spring strut (k 1e5 N/m, no damping) on an
     undeflected tyre: the stroke goes 0.02 -> 0.2 -> 0.1 m over 7 samples (z2 = 0, so
-    s = s0 + 0 - z1). By hand: work to the maximum (trapezoids of a linear F(s): exact)
+    s = s0 + 0 - z1, with s0 = 0.005 m). By hand: work to the maximum (trapezoids of a linear F(s): exact)
     k (0.2^2 - 0.02^2)/2, F_max = k 0.2, stroke from the first sample 0.18 m: efficiency
     (0.2 + 0.02)/(2 0.2) = 0.55."""
     from lgmodels.sim.drop import DropResult
@@ -255,25 +272,28 @@ def synthetic_result():
     stroke = np.array([0.02, 0.08, 0.14, 0.2, 0.17, 0.13, 0.1])
     t = np.arange(stroke.size) * 0.01
     y = np.zeros((8, t.size))
-    y[0] = -stroke                              # z1 (s0 = 0)
+    y[0] = S0_SYNTHETIC - stroke               # z1
     y[1] = np.gradient(y[0], t)
     y[4] = np.linspace(0.0, 50.0, t.size)       # dissipated, as integrated
     y[5] = np.linspace(0.0, -5.0, t.size)       # lift work
-    return DropResult.from_states(test, t, y, 0.0), stroke
+    return DropResult.from_states(test, t, y, S0_SYNTHETIC), stroke, test, t
 
 
 def test_efficiency_of_a_sampled_history_by_hand():
     """The LSODA branch of the efficiency (trapezoids on the samples, from the first sample
     to the maximum stroke) and the series and audit of DropResult.from_states."""
-    r, stroke = synthetic_result()
-    assert r.solution is None
+    r, stroke, test, t = synthetic_result()
+    assert r.solution is None and r.test is test and r.s0 == S0_SYNTHETIC
+    np.testing.assert_array_equal(r.time, t)
     assert r.efficiency == pytest.approx(0.55, rel=1e-12)
     np.testing.assert_allclose(r.stroke, stroke, rtol=1e-12)
     np.testing.assert_allclose(r.strut_force, 1e5 * stroke, rtol=1e-12)
-    np.testing.assert_allclose(r.audit.stored["strut"], 0.5 * 1e5 * stroke**2, rtol=1e-12)
+    np.testing.assert_allclose(r.audit.stored["strut"],
+                               0.5 * 1e5 * (stroke**2 - S0_SYNTHETIC**2), rtol=1e-12)
     np.testing.assert_allclose(r.audit.dissipated["strut"], np.linspace(0.0, 50.0, 7))
     np.testing.assert_allclose(r.audit.work_external, np.linspace(0.0, -5.0, 7))
-    np.testing.assert_allclose(r.audit.work_gravity, -G * 900.0 * -stroke, rtol=1e-12)
+    np.testing.assert_allclose(r.audit.work_gravity, -G * 900.0 * (S0_SYNTHETIC - stroke),
+                               rtol=1e-12)
 
 
 def test_compiled_run_efficiency_reaction_factor_and_audit_from_the_samples():
@@ -302,6 +322,10 @@ def test_compiled_run_efficiency_reaction_factor_and_audit_from_the_samples():
     assert r.efficiency == pytest.approx(work / (f_max * (r.stroke[i] - s0)), rel=2e-4)
     assert r.reaction_factor == pytest.approx(np.max(r.tyre_force) / 9e3, rel=1e-5)
     a = r.audit
+    np.testing.assert_array_equal(a.time, r.time)
+    # a constant lift's work is L z1 (the integrated state row against the position)
+    np.testing.assert_allclose(a.work_external, 0.6 * 880.0 * G * r.z_sprung, rtol=1e-5,
+                               atol=1e-6)
     np.testing.assert_allclose(a.kinetic, 0.5 * 800.0 * r.v_sprung**2
                                + 0.5 * 80.0 * r.v_unsprung**2, rtol=1e-12)
     np.testing.assert_allclose(a.work_gravity, -G * (800.0 * r.z_sprung
@@ -320,3 +344,16 @@ def test_compiled_run_efficiency_reaction_factor_and_audit_from_the_samples():
     diss = np.trapezoid(f_nc[lo:hi + 1] * r.stroke_rate[lo:hi + 1], r.time[lo:hi + 1])
     got = a.dissipated["strut"][hi] - a.dissipated["strut"][lo]
     assert diss > 1e3 and got == pytest.approx(diss, rel=1e-4)
+
+
+def test_each_recorded_attribute_reads_its_series_and_says_so():
+    """DropResult's series attributes are properties made by _recorded_attribute (at import,
+    where mutmut cannot switch a mutant on: called here again): each returns the run's series
+    of that name and its docstring names it."""
+    from lgmodels.sim.drop import _recorded_attribute, _Recorded
+
+    r = synthetic_result()[0]
+    for name in _Recorded._fields:
+        prop = _recorded_attribute(name)
+        assert prop.__get__(r) is getattr(r._recorded, name)
+        assert f"``{name}``" in prop.__doc__
