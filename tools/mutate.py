@@ -15,7 +15,8 @@ survivor, marking those argued equivalent in :data:`EQUIVALENT`. The score is
 goes to ``.mutmut/report.md``; ``--report-only`` rebuilds it from the last run.
 
 Extend it by adding ``"lgmodels/<module>.py": ["tests/<its tests>.py"]`` to
-:data:`MODULE_TESTS` (a listed test file that does not exist stops the run). A
+:data:`MODULE_TESTS` (files, folders or pytest node ids ``file::test``; a listed test file
+that does not exist stops the run). A
 simulation module's session can be limited to its force and energy code by
 mutant-name patterns in :data:`SCOPE`; its score then counts those mutants only.
 
@@ -100,8 +101,13 @@ MODULE_TESTS: dict[str, list[str]] = {
     # (test_drop.py and test_integrate.py under NUMBA_DISABLE_JIT, instrumented, took more than
     # mutmut's whole 1500 s budget before the first mutant: 0 of 537 reached, twice)
     "lgmodels/sim/drop.py": ["tests/sim/test_drop_mutants.py"],
-    "lgmodels/sim/landing.py": ["tests/sim/test_landing.py", "tests/sim/test_landing_mutants.py",
-                                "tests/sim/test_integrate.py"],
+    # test_integrate.py's landing tests only: its drop tests ran the compiled report in pure
+    # Python for most of a 600 s budget (261 landing mutants not reached)
+    "lgmodels/sim/landing.py": [
+        "tests/sim/test_landing.py", "tests/sim/test_landing_mutants.py",
+        "tests/sim/test_integrate.py::test_compiled_landing_rhs_equals_the_python_laws",
+        "tests/sim/test_integrate.py::"
+        "test_landing_without_numba_runs_the_python_rhs_to_the_same_result"],
     "lgmodels/sim/skid.py": ["tests/sim/test_skid.py", "tests/sim/test_skid_mutants.py"],
     "lgmodels/sim/_skid_jit.py": ["tests/sim/test_skid.py", "tests/sim/test_skid_mutants.py"],
 }
@@ -513,7 +519,8 @@ def staged_pyproject(module: str, tests: list[str]) -> str:
 
 def stage(module: str, tests: list[str], keep: bool) -> Path:
     """A fresh copy of the package, the tests and the narrowed pyproject for one module."""
-    missing = [t for t in tests if not (ROOT / t).exists()]
+    # a test may be named by its pytest node id (file::test): the file must exist
+    missing = [t for t in tests if not (ROOT / t.split("::")[0]).exists()]
     if missing:
         raise SystemExit(f"{module}: MODULE_TESTS lists missing tests {missing}")
     work = staged(module)
