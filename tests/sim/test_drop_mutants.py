@@ -299,10 +299,10 @@ def test_efficiency_of_a_sampled_history_by_hand():
 def test_compiled_run_efficiency_reaction_factor_and_audit_from_the_samples():
     """A preloaded oleo whose top-out stop (1e7 N/m) holds it 2.5 mm in (s0 far from 0) under
     a lift of 0.6: the efficiency (work to the maximum stroke over F_max (s_max - s0)) against
-    trapezoids of the sampled force over the sampled stroke (5e-5 s apart: their error is
-    about 1e-5 of the work, the s0 term 1.2 % of the stroke); the reaction factor against
-    the largest sampled tyre force over the given reference weight (the peak's grid error
-    is below 1e-5 relative); the audit's terms against the masses' energies, the tyre's
+    trapezoids of the sampled force over the sampled stroke (5e-5 s apart: measured 5e-6
+    apart, the tolerance 2e-4, while s0 is 4.5 % of the 5.4 cm stroke); the reaction factor
+    against the largest sampled tyre force over the given reference weight (measured 7e-7
+    apart, the tolerance 1e-5); the audit's terms against the masses' energies, the tyre's
     F δ / (m + 1) and the strut's energy from s0, and its dissipation against trapezoids of
     the sampled damping and friction forces times the stroke rate (away from the stops,
     the strut's non-conservative force), not the integrated state."""
