@@ -486,6 +486,17 @@ EQUIVALENT: dict[str, str] = {
         "dy starting at 1.0 for 0.0: drop_rhs writes all eight rows",
     "lgmodels.sim.drop.xǁDropTestǁrhs_function__mutmut_31":
         "dy starting at 1.0 for 0.0: drop_motion writes all eight rows",
+    "lgmodels.sim.landing.xǁPlanarLandingǁ_kernel_params__mutmut_10":
+        "lift-law flag 2.0 for 1.0: landing_rhs reads it only as `> 0.0`",
+    **{f"lgmodels.sim.landing.xǁPlanarLandingǁ_kernel_params__mutmut_{i}":
+       "an angle handed with the lift law off: landing_rhs reads the two angles only when "
+       "the flag p[4] is on" for i in (13, 14, 18)},
+    "lgmodels.sim.landing.x_landing_stops__mutmut_9":
+        "stop stiffness 1 N/m for 0 outside the stops: a leg there has no bump or top-out "
+        "penetration, and end_stop_force multiplies by (p > 0): 0 N either way, 0 J stored",
+    "lgmodels.sim.landing.xǁLandingResultǁ_build__mutmut_12":
+        "a window also on a fine window's legs: LegSeries.peak reads a window's LegSeries "
+        "only for its time and series arrays, never its own window",
 }
 
 #: mutmut's exit-code statuses counted as killed

@@ -8,7 +8,8 @@ import pytest
 
 from lgmodels.components import GearLeg, Tyre, Wheel
 from lgmodels.sim.landing import LegSeries
-from tests.sim.test_landing import landing
+from lgmodels.units import g0
+from tests.sim.test_landing import landing, leg
 
 
 def test_leg_root_stress_is_axial_plus_bending_by_hand():
@@ -135,3 +136,47 @@ def test_landing_series_hand_values_raked_leg_in_its_bump_stop():
                 f_t * 0.02 / 2.5,
                 0.5 * 300.0 * (vx * vx + vz * vz) + 0.5 * 250.0 * q * q + 0.5 * 0.01 * omega ** 2]
     np.testing.assert_allclose(out, expected, rtol=1e-9)
+
+
+def test_lift_law_applies_at_a_negative_touchdown_angle_of_attack():
+    """A nose-down touchdown (pitch -0.1 rad, sinking 2 m/s at 30 m/s: alpha_td = -0.1 +
+    atan(2/30) = -0.033 rad) with the zero-lift angle at -0.2 rad: the law is on although
+    alpha_td < 0. With the legs 1 m above the ground (no leg force) at pitch 0.05 rad, vx 30,
+    vz -1 m/s: alpha = 0.05 + atan(1/30), L = 2000 (alpha + 0.2)/(alpha_td + 0.2) = 3.4 kN, so
+    vz' = L/m - g; the pitch, the strokes and the wheels feel nothing."""
+    # nose down: the nose leg touches first (the first leg is the one that touches at t = 0)
+    one = landing(pitch=-0.1, lift_zero_aoa=-0.2,
+                  legs=(("nose", leg(0.5)), ("main", leg(-1.0))))
+    a_td = -0.1 + math.atan(2.0 / 30.0)
+    assert one.touchdown_aoa == pytest.approx(a_td, rel=1e-12) and a_td < 0.0
+    y = list(one._initial_state())
+    y[1] += 1.0                                   # 1 m up: every tyre in the air
+    y[2], y[3], y[4] = 0.05, 30.0, -1.0
+    alpha = 0.05 + math.atan(1.0 / 30.0)
+    lift = 2000.0 * (alpha + 0.2) / (a_td + 0.2)
+    dy = np.asarray(one.rhs_function()(0.1, y), float)
+    assert lift > 3e3
+    assert dy[4] == pytest.approx(lift / 300.0 - g0, rel=1e-12)
+    assert dy[3] == 0.0 and dy[5] == 0.0
+
+
+def test_a_level_touchdown_puts_both_legs_down_at_once():
+    """At zero pitch both legs (the same length at the same attachment height) touch at
+    t = 0: a leg exactly on the ground is not below it."""
+    res = landing(pitch=0.0, duration=0.05).run()
+    assert res.touchdown_time("main") == 0.0 and res.touchdown_time("nose") == 0.0
+    assert res.legs["main"].tyre_force[0] == 0.0 and res.legs["nose"].tyre_force[0] == 0.0
+
+
+def test_result_pitch_and_sink_speed_are_their_own_state_rows():
+    """The result's pitch starts at the landing's pitch (5 deg) and its vertical speed at the
+    sink speed (-2 m/s; vx is 30 m/s and the pitch rate 0 there), and vz is the derivative of
+    z: against central differences of the samples (1e-3 s apart over 0.3 s: measured 2e-4
+    m/s apart, the tolerance 2e-3 m/s, while vz changes by 3 m/s)."""
+    res = landing(duration=0.3, output_step=1e-3).run()
+    assert res.pitch[0] == pytest.approx(math.radians(5), rel=1e-12)
+    assert res.vz[0] == pytest.approx(-2.0, rel=1e-12)
+    np.testing.assert_array_equal(res.pitch, res.states[2])
+    dz = np.gradient(res.z, res.time)
+    np.testing.assert_allclose(res.vz[1:-1], dz[1:-1], atol=2e-3)
+    assert np.ptp(res.vz) > 1.0
