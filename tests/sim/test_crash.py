@@ -238,6 +238,8 @@ def test_compiled_integrator_equals_the_same_functions_run_as_python():
 
     if not AVAILABLE:
         pytest.skip("numba not importable: the Python functions are the only path")
+    if not hasattr(crash_module._integrate, "py_func"):
+        pytest.skip("NUMBA_DISABLE_JIT: nothing is compiled, the Python functions run")
     law = TwoStageCrashGear(stiffness=1e5, damping=2e4, oleo_stroke=0.3, pin_force=60e3,
                             crush_force=50e3, crush_stroke=0.4, relief_force=7e4)
     gears = (GearSpring("main", (0.3, 0.2, -0.2), (0.0, -0.2, -1.0), 0.8, law),
