@@ -69,3 +69,28 @@ def test_gear_kinematics_by_hand_on_a_pitched_rolling_body():
     stroke, rate = c.gear_kinematics(c.initial_state())[0]
     assert stroke == pytest.approx(1.1 + a_z / d_z, rel=1e-12)
     assert rate == pytest.approx(v_a[2] / d_z, rel=1e-12)
+
+
+def test_pin_times_are_the_first_step_at_the_pin_force_and_none_for_pins_that_hold():
+    """Two gears at 8 m/s (spring 1e5 N/m, damping 2e3 N s/m: 16 kN at touchdown): the front
+    one's pins (30 kN) shear at the first step whose gear force reaches 30 kN (the threshold
+    is inclusive), well after the first step; the rear one's (1 GN) never do, its pin time is
+    None, and only the front gear has a shear-pin event, at its pin time."""
+    from lgmodels.components.crash_gear import GearSpring, TwoStageCrashGear
+    from tests.sim.test_crash import crash
+
+    def law(pin_force):
+        return TwoStageCrashGear(stiffness=1e5, damping=2e3, oleo_stroke=0.3,
+                                 pin_force=pin_force, crush_force=50e3, crush_stroke=0.4)
+
+    gears = (GearSpring("front", (0.4, 0.0, -0.2), (0.0, 0.0, -1.0), 0.8, law(30e3)),
+             GearSpring("rear", (-0.4, 0.0, -0.2), (0.0, 0.0, -1.0), 0.8, law(1e9)))
+    res = crash(gears, velocity=(0.0, 0.0, -8.0), lower_surface=np.zeros((0, 3)),
+                duration=0.1).run()
+    f = res.gear_force[:, 0]
+    first = int(np.flatnonzero(f >= 30e3)[0])
+    assert first > 10
+    assert res.pin_times[0] == res.time[first] and res.pin_times[1] is None
+    pin_events = [e for e in res.events if "shear pins" in e.name]
+    assert [e.name for e in pin_events] == ["front shear pins"]
+    assert pin_events[0].time == res.time[first]
