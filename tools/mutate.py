@@ -486,6 +486,33 @@ EQUIVALENT: dict[str, str] = {
         "dy starting at 1.0 for 0.0: drop_rhs writes all eight rows",
     "lgmodels.sim.drop.xǁDropTestǁrhs_function__mutmut_31":
         "dy starting at 1.0 for 0.0: drop_motion writes all eight rows",
+    # crash.py's compiled loop (measured 15 Dec 2026, 00:17-00:30)
+    **{f"lgmodels.sim.crash.x__integrate__mutmut_{i}":
+       "one row more in an output array: _integrate returns the first n <= steps + 1 rows"
+       for i in (7, 11, 15, 19)},
+    **{f"lgmodels.sim.crash.x__integrate__mutmut_{i}":
+       "pins as 0.0/1.0 for False/True: read only as truth values and compared with the "
+       "bool of packed_after_step (True == 1.0)" for i in (22, 24)},
+    **{f"lgmodels.sim.crash.x__integrate__mutmut_{i}":
+       "pin steps as floats: _run turns each into int(k) (or None for k < 0), the same step"
+       for i in (28, 31)},
+    "lgmodels.sim.crash.x__integrate__mutmut_33":
+        "a never-sheared mark of -2 for -1: read only as `< 0`",
+    **{f"lgmodels.sim.crash.x__integrate__mutmut_{i}":
+       "the pin-step guard `<= 0` / `< 1` for `< 0`: the pins change once (False to True, "
+       "never back), so the step is written once either way" for i in (118, 119)},
+    **{f"lgmodels.sim.crash.xǁRigidCrashǁderivatives__mutmut_{i}":
+       "no float dtype on the state: every caller hands a float state (initial_state, the "
+       "integrator's stages)" for i in (4, 6)},
+    **{f"lgmodels.sim.crash.xǁRigidCrashǁgear_kinematics__mutmut_{i}":
+       "no float dtype on the state: every caller hands a float state (initial_state, the "
+       "integrator's stages)" for i in (3, 5)},
+    **{f"lgmodels.sim.crash.xǁRigidCrashǁderivatives__mutmut_{i}":
+       "no bool dtype on the pins: a list of Python bools is a bool array already (a crash "
+       "has at least one gear)" for i in (11, 13)},
+    **{f"lgmodels.sim.crash.x__normalised__mutmut_{i}":
+       "a quaternion component times n for over n: after an RK4 step of a unit quaternion "
+       "n = 1 to about 1e-13, and the next step normalises again" for i in (11, 13)},
     "lgmodels.sim.landing.xǁPlanarLandingǁ_kernel_params__mutmut_10":
         "lift-law flag 2.0 for 1.0: landing_rhs reads it only as `> 0.0`",
     **{f"lgmodels.sim.landing.xǁPlanarLandingǁ_kernel_params__mutmut_{i}":
