@@ -508,8 +508,8 @@ EQUIVALENT: dict[str, str] = {
        "no float dtype on the state: every caller hands a float state (initial_state, the "
        "integrator's stages)" for i in (3, 5)},
     **{f"lgmodels.sim.crash.xǁRigidCrashǁderivatives__mutmut_{i}":
-       "no bool dtype on the pins: a list of Python bools is a bool array already (a crash "
-       "has at least one gear)" for i in (11, 13)},
+       "no bool dtype on the pins: a list of Python bools is a bool array already (and a "
+       "crash without gears never reads the empty one)" for i in (11, 13)},
     **{f"lgmodels.sim.crash.x__normalised__mutmut_{i}":
        "a quaternion component times n for over n: after an RK4 step of a unit quaternion "
        "n = 1 to about 1e-13, and the next step normalises again" for i in (11, 13)},
