@@ -496,6 +496,9 @@ EQUIVALENT: dict[str, str] = {
     **{f"lgmodels.sim.crash.x__integrate__mutmut_{i}":
        "pin steps as floats: _run turns each into int(k) (or None for k < 0), the same step"
        for i in (28, 31)},
+    "lgmodels.sim.crash.x__gear_stroke__mutmut_54":
+        "`>` for `>=` at an axis component of exactly -1e-9 toward the ground: a tie of a "
+        "computed float, degenerate either way",
     "lgmodels.sim.crash.x__integrate__mutmut_33":
         "a never-sheared mark of -2 for -1: read only as `< 0`",
     **{f"lgmodels.sim.crash.x__integrate__mutmut_{i}":

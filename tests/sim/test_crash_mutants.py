@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 from lgmodels.components.crash_gear import ConstantCrush, GearSpring
-from tests.sim.test_crash import M, crash
+from lgmodels import units as u
+from tests.sim.test_crash import J, M, crash
 
 
 def two_gears():
@@ -94,3 +95,46 @@ def test_pin_times_are_the_first_step_at_the_pin_force_and_none_for_pins_that_ho
     pin_events = [e for e in res.events if "shear pins" in e.name]
     assert [e.name for e in pin_events] == ["front shear pins"]
     assert pin_events[0].time == res.time[first]
+
+
+def test_derivatives_in_general_position_by_hand():
+    """One crush column (30 kN) on an axis (0.2, -0.3, -1)/|.| at (0.6, 0.4, -0.2) in body
+    axes, the fuselage rolled, pitched and yawed (a unit quaternion off every axis), turning
+    at (0.3, -0.5, 0.2) rad/s and moving at (4, -2, -5) m/s: by hand with numpy, the c.g.
+    rows are the velocity; the stroke is L - ℓ with ℓ = -(z + (R a)_z)/(R d)_z and its rate
+    (v + R (ω × a))_z / (R d)_z; the force -F R d and the body moment a × (-F d) give the
+    accelerations (Euler: J ω̇ = M - ω × J ω); the gear's work rate is F (R d) · v_attach. A
+    gear whose axis lies level in ground axes does not touch: stroke -1 m, rate 0."""
+    from lgmodels.components.crash_gear import GearState
+    from lgmodels.laws.rotation import quat_to_matrix
+
+    q = np.array([0.9, 0.2, -0.3, 0.25])
+    q /= np.linalg.norm(q)
+    a, axis = np.array([0.6, 0.4, -0.2]), np.array([0.2, -0.3, -1.0])
+    d = axis / np.linalg.norm(axis)
+    gear = GearSpring("g", tuple(a), tuple(axis), 0.8, ConstantCrush(30e3, 0.6))
+    model = crash((gear,), attitude=q, height=0.9)
+    y = model.initial_state().astype(float)
+    v, w = np.array([4.0, -2.0, -5.0]), np.array([0.3, -0.5, 0.2])
+    y[7:10], y[10:13] = v, w
+    rot = quat_to_matrix(q)
+    dw = rot @ d
+    y[2] = -0.6 * dw[2] - (rot @ a)[2]                    # the c.g. height at 0.2 m stroke
+    ell = -(y[2] + (rot @ a)[2]) / dw[2]
+    v_att = v + rot @ np.cross(w, a)
+    stroke, rate = 0.8 - ell, v_att[2] / dw[2]
+    assert 0.0 < stroke < 0.6 and rate > 0.0                 # crushing
+    np.testing.assert_allclose(model.gear_kinematics(y)[0], (stroke, rate), rtol=1e-12)
+    out = model.derivatives(y, [GearState()])
+    np.testing.assert_allclose(out[0:3], v, rtol=1e-12)
+    f_world = np.array([0.0, 0.0, -M * u.g0]) - 30e3 * dw
+    np.testing.assert_allclose(out[7:10], f_world / M, rtol=1e-12, atol=1e-9)
+    moment = np.cross(a, -30e3 * d)
+    jw = J @ w
+    np.testing.assert_allclose(out[10:13], np.linalg.solve(J, moment - np.cross(w, jw)),
+                               rtol=1e-10, atol=1e-9)
+    assert out[13] == pytest.approx(30e3 * dw @ v_att, rel=1e-12)
+    level = GearSpring("level", tuple(a), tuple(rot.T @ np.array([1.0, 0.0, 0.0])), 0.8,
+                       ConstantCrush(30e3, 0.6))
+    flat = crash((level,), attitude=q, height=0.9)
+    assert flat.gear_kinematics(y[:13].tolist() + [0.0, 0.0])[0] == (-1.0, 0.0)
