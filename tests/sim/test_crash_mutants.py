@@ -138,3 +138,30 @@ def test_derivatives_in_general_position_by_hand():
                        ConstantCrush(30e3, 0.6))
     flat = crash((level,), attitude=q, height=0.9)
     assert flat.gear_kinematics(y[:13].tolist() + [0.0, 0.0])[0] == (-1.0, 0.0)
+
+
+def test_each_gear_reads_and_writes_its_own_work_and_oleo_rows():
+    """Two two-stage gears in general position (turning, moving sideways), the second one's
+    oleo 5 cm in and 123 J of work done (not equal, so rows cannot be swapped unseen): the
+    two-gear model's work and oleo rates of each gear are those of a model with that gear
+    alone at the same body state, gear work and oleo stroke."""
+    from lgmodels.components.crash_gear import GearState, TwoStageCrashGear
+
+    law = TwoStageCrashGear(stiffness=1e5, damping=2e4, oleo_stroke=0.3, pin_force=60e3,
+                            crush_force=50e3, crush_stroke=0.4)
+    q = np.array([0.98, 0.05, -0.08, 0.15])              # tilted less: both gears touch
+    q /= np.linalg.norm(q)
+    gears = (GearSpring("a", (0.6, 0.4, -0.2), (0.2, -0.3, -1.0), 0.8, law),
+             GearSpring("b", (-0.5, -0.3, -0.2), (-0.1, 0.2, -1.0), 0.8, law))
+    both = crash(gears, attitude=q)
+    body = both.initial_state()[:13].astype(float)
+    body[2], body[7:10], body[10:13] = 0.7, (4.0, -2.0, -5.0), (0.3, -0.5, 0.2)
+    work, oleo = (10.0, 123.0), (0.02, 0.05)
+    out = both.derivatives(np.concatenate([body, work, oleo]), [GearState(), GearState()])
+    assert all(s > 0.0 for s, _ in both.gear_kinematics(np.concatenate([body, work, oleo])))
+    for i, g in enumerate(gears):
+        alone = crash((g,), attitude=q).derivatives(
+            np.concatenate([body, [work[i]], [oleo[i]]]), [GearState()])
+        assert out[13 + i] == pytest.approx(alone[13], rel=1e-12)
+        assert out[15 + i] == pytest.approx(alone[14], rel=1e-12)
+        assert abs(alone[14]) > 1e-3
