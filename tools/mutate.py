@@ -15,7 +15,8 @@ survivor, marking those argued equivalent in :data:`EQUIVALENT`. The score is
 goes to ``.mutmut/report.md``; ``--report-only`` rebuilds it from the last run.
 
 Extend it by adding ``"lgmodels/<module>.py": ["tests/<its tests>.py"]`` to
-:data:`MODULE_TESTS` (a listed test file that does not exist stops the run). A
+:data:`MODULE_TESTS` (files, folders or pytest node ids ``file::test``; a listed test file
+that does not exist stops the run). A
 simulation module's session can be limited to its force and energy code by
 mutant-name patterns in :data:`SCOPE`; its score then counts those mutants only.
 
@@ -95,10 +96,18 @@ MODULE_TESTS: dict[str, list[str]] = {
     "lgmodels/sim/crash.py": ["tests/sim/test_crash.py", "tests/sim/test_crash_mutants.py"],
     "lgmodels/sim/trailing_arm.py": ["tests/sim/test_trailing_arm.py",
                                      "tests/sim/test_trailing_arm_reference.py"],
-    "lgmodels/sim/drop.py": ["tests/sim/test_drop.py", "tests/sim/test_drop_mutants.py",
-                             "tests/sim/test_integrate.py"],
-    "lgmodels/sim/landing.py": ["tests/sim/test_landing.py", "tests/sim/test_landing_mutants.py",
-                                "tests/sim/test_integrate.py"],
+    # the drop's own checks only: its kernels at a hand-valued state, the sampled efficiency,
+    # audit and reaction factor, the free-fall start, the closed form through the rebound
+    # (test_drop.py and test_integrate.py under NUMBA_DISABLE_JIT, instrumented, took more than
+    # mutmut's whole 1500 s budget before the first mutant: 0 of 537 reached, twice)
+    "lgmodels/sim/drop.py": ["tests/sim/test_drop_mutants.py"],
+    # test_integrate.py's landing tests only: its drop tests ran the compiled report in pure
+    # Python for most of a 600 s budget (261 landing mutants not reached)
+    "lgmodels/sim/landing.py": [
+        "tests/sim/test_landing.py", "tests/sim/test_landing_mutants.py",
+        "tests/sim/test_integrate.py::test_compiled_landing_rhs_equals_the_python_laws",
+        "tests/sim/test_integrate.py::"
+        "test_landing_without_numba_runs_the_python_rhs_to_the_same_result"],
     "lgmodels/sim/skid.py": ["tests/sim/test_skid.py", "tests/sim/test_skid_mutants.py"],
     "lgmodels/sim/_skid_jit.py": ["tests/sim/test_skid.py", "tests/sim/test_skid_mutants.py"],
 }
@@ -156,6 +165,18 @@ SCOPE: dict[str, list[str]] = {
 
 _NO_DTYPE = ("no float dtype: integer or list input gives the same values (every result "
              "passes through float() or a true division)")
+
+_SAME_LAW = ("the strut's has_kernel test mutated (or its unused default): a strut with kernel "
+             "parameters then takes the other branch, its scalar_force_and_dissipation (that "
+             "same strut_forces_scalar) or its array force law (tested equal to it; the same "
+             "touchdown stroke to the last bit for the three test struts): one law, another "
+             "speed")
+_F0_NONNEG = ("the first branch (and its xtol) only at f(0) = 0: f(0) = F(0) + L m2/(m1 + m2) "
+              ">= 0 (no strut pulls at zero stroke and rest), and at f(0) = 0 brentq returns "
+              "the bracket end 0.0 in either branch; F(1 m) >= F(0), so f(1) <= 0 only where "
+              "f(0) = 0 too")
+_MONOTONE = ("a wider bracket for the touchdown stroke: the force rises with the stroke, so it "
+             "holds the same single root (found within 4e-15 m of the nominal bracket's)")
 
 #: surviving mutant -> why it cannot change any result (reviewed by hand; a name no longer
 #: produced, after a source change, simply drops out, and a new survivor shows unexplained)
@@ -441,6 +462,71 @@ EQUIVALENT: dict[str, str] = {
     "lgmodels.components.crash_gear.xǁTwoStageCrashGearǁforce_rate__mutmut_5":
         "`oleo <= 1.0` for `<= 0.0` when stroke <= 0: stroke = oleo + crushed with crushed "
         ">= 0, so stroke <= 0 already means oleo <= 0",
+    # drop.py (measured 14 Dec 2026: the roots below by both branches and brackets, for the
+    # three test struts of tests/sim/test_drop_mutants.py)
+    "lgmodels.sim.drop.x__drag__mutmut_1":
+        "the spin-up's law without a spin-up: its parameters are then all 0, mu_peak = 0 gives "
+        "mu = 0 and a drag of exactly 0.0 N",
+    "lgmodels.sim.drop.xǁDropTestǁkernel_params__mutmut_9":
+        "spin-up flag 2.0 for 1.0: the kernels read it only as `== 0.0`",
+    **{f"lgmodels.sim.drop.xǁDropTestǁinitial_stroke__mutmut_{i}": _SAME_LAW for i in
+       (10, 12, 15, 16, 17, 18, 19)},
+    **{f"lgmodels.sim.drop.xǁDropTestǁrhs_function__mutmut_{i}": _SAME_LAW for i in
+       (3, 5, 8, 9, 10, 11, 12)},
+    "lgmodels.sim.drop.xǁDropTestǁinitial_stroke__mutmut_42": _F0_NONNEG,
+    "lgmodels.sim.drop.xǁDropTestǁinitial_stroke__mutmut_43": _F0_NONNEG,
+    "lgmodels.sim.drop.xǁDropTestǁinitial_stroke__mutmut_52": _F0_NONNEG,
+    "lgmodels.sim.drop.xǁDropTestǁinitial_stroke__mutmut_54": _F0_NONNEG,
+    "lgmodels.sim.drop.xǁDropTestǁinitial_stroke__mutmut_62":
+        "xtol dropped: brentq's default 2e-12 m for 1e-12 m (the same root to the last bit for "
+        "the three test struts)",
+    "lgmodels.sim.drop.xǁDropTestǁinitial_stroke__mutmut_64": _MONOTONE,
+    "lgmodels.sim.drop.xǁDropTestǁinitial_stroke__mutmut_65": _MONOTONE,
+    "lgmodels.sim.drop.xǁDropTestǁrhs_function__mutmut_16":
+        "dy starting at 1.0 for 0.0: drop_rhs writes all eight rows",
+    "lgmodels.sim.drop.xǁDropTestǁrhs_function__mutmut_31":
+        "dy starting at 1.0 for 0.0: drop_motion writes all eight rows",
+    # crash.py's compiled loop (measured 15 Dec 2026, 00:17-00:30)
+    **{f"lgmodels.sim.crash.x__integrate__mutmut_{i}":
+       "one row more in an output array: _integrate returns the first n <= steps + 1 rows"
+       for i in (7, 11, 15, 19)},
+    **{f"lgmodels.sim.crash.x__integrate__mutmut_{i}":
+       "pins as 0.0/1.0 for False/True: read only as truth values and compared with the "
+       "bool of packed_after_step (True == 1.0)" for i in (22, 24)},
+    **{f"lgmodels.sim.crash.x__integrate__mutmut_{i}":
+       "pin steps as floats: _run turns each into int(k) (or None for k < 0), the same step"
+       for i in (28, 31)},
+    "lgmodels.sim.crash.x__gear_stroke__mutmut_54":
+        "`>` for `>=` at an axis component of exactly -1e-9 toward the ground: a tie of a "
+        "computed float, degenerate either way",
+    "lgmodels.sim.crash.x__integrate__mutmut_33":
+        "a never-sheared mark of -2 for -1: read only as `< 0`",
+    **{f"lgmodels.sim.crash.x__integrate__mutmut_{i}":
+       "the pin-step guard `<= 0` / `< 1` for `< 0`: the pins change once (False to True, "
+       "never back), so the step is written once either way" for i in (118, 119)},
+    **{f"lgmodels.sim.crash.xǁRigidCrashǁderivatives__mutmut_{i}":
+       "no float dtype on the state: every caller hands a float state (initial_state, the "
+       "integrator's stages)" for i in (4, 6)},
+    **{f"lgmodels.sim.crash.xǁRigidCrashǁgear_kinematics__mutmut_{i}":
+       "no float dtype on the state: every caller hands a float state (initial_state, the "
+       "integrator's stages)" for i in (3, 5)},
+    **{f"lgmodels.sim.crash.xǁRigidCrashǁderivatives__mutmut_{i}":
+       "no bool dtype on the pins: a list of Python bools is a bool array already (and a "
+       "crash without gears never reads the empty one)" for i in (11, 13)},
+    **{f"lgmodels.sim.crash.x__normalised__mutmut_{i}":
+       "a quaternion component times n for over n: after an RK4 step of a unit quaternion "
+       "n = 1 to about 1e-13, and the next step normalises again" for i in (11, 13)},
+    "lgmodels.sim.landing.xǁPlanarLandingǁ_kernel_params__mutmut_10":
+        "lift-law flag 2.0 for 1.0: landing_rhs reads it only as `> 0.0`",
+    **{f"lgmodels.sim.landing.xǁPlanarLandingǁ_kernel_params__mutmut_{i}":
+       "an angle handed with the lift law off: landing_rhs reads the two angles only when "
+       "the flag p[4] is on" for i in (13, 14, 18)},
+    "lgmodels.sim.landing.x_landing_stops__mutmut_9":
+        "stop stiffness 1 N/m for 0 outside the stops: a leg there has no bump or top-out "
+        "penetration, and end_stop_force multiplies by (p > 0): 0 N either way, 0 J stored",
+    "lgmodels.sim.landing.xǁLandingResultǁ_build__mutmut_12":
+        "a window also on a fine window's legs: LegSeries.peak reads a window's LegSeries "
+        "only for its time and series arrays, never its own window",
 }
 
 #: mutmut's exit-code statuses counted as killed
@@ -474,7 +560,8 @@ def staged_pyproject(module: str, tests: list[str]) -> str:
 
 def stage(module: str, tests: list[str], keep: bool) -> Path:
     """A fresh copy of the package, the tests and the narrowed pyproject for one module."""
-    missing = [t for t in tests if not (ROOT / t).exists()]
+    # a test may be named by its pytest node id (file::test): the file must exist
+    missing = [t for t in tests if not (ROOT / t.split("::")[0]).exists()]
     if missing:
         raise SystemExit(f"{module}: MODULE_TESTS lists missing tests {missing}")
     work = staged(module)

@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 from lgmodels.components.crash_gear import ConstantCrush, GearSpring
-from tests.sim.test_crash import M, crash
+from lgmodels import units as u
+from tests.sim.test_crash import J, M, crash
 
 
 def two_gears():
@@ -69,3 +70,98 @@ def test_gear_kinematics_by_hand_on_a_pitched_rolling_body():
     stroke, rate = c.gear_kinematics(c.initial_state())[0]
     assert stroke == pytest.approx(1.1 + a_z / d_z, rel=1e-12)
     assert rate == pytest.approx(v_a[2] / d_z, rel=1e-12)
+
+
+def test_pin_times_are_the_first_step_at_the_pin_force_and_none_for_pins_that_hold():
+    """Two gears at 8 m/s (spring 1e5 N/m, damping 2e3 N s/m: 16 kN at touchdown): the front
+    one's pins (30 kN) shear at the first step whose gear force reaches 30 kN (the threshold
+    is inclusive), well after the first step; the rear one's (1 GN) never do, its pin time is
+    None, and only the front gear has a shear-pin event, at its pin time."""
+    from lgmodels.components.crash_gear import GearSpring, TwoStageCrashGear
+    from tests.sim.test_crash import crash
+
+    def law(pin_force):
+        return TwoStageCrashGear(stiffness=1e5, damping=2e3, oleo_stroke=0.3,
+                                 pin_force=pin_force, crush_force=50e3, crush_stroke=0.4)
+
+    gears = (GearSpring("front", (0.4, 0.0, -0.2), (0.0, 0.0, -1.0), 0.8, law(30e3)),
+             GearSpring("rear", (-0.4, 0.0, -0.2), (0.0, 0.0, -1.0), 0.8, law(1e9)))
+    res = crash(gears, velocity=(0.0, 0.0, -8.0), lower_surface=np.zeros((0, 3)),
+                duration=0.1).run()
+    f = res.gear_force[:, 0]
+    first = int(np.flatnonzero(f >= 30e3)[0])
+    assert first > 10
+    assert res.pin_times[0] == res.time[first] and res.pin_times[1] is None
+    pin_events = [e for e in res.events if "shear pins" in e.name]
+    assert [e.name for e in pin_events] == ["front shear pins"]
+    assert pin_events[0].time == res.time[first]
+
+
+def test_derivatives_in_general_position_by_hand():
+    """One crush column (30 kN) on an axis (0.2, -0.3, -1)/|.| at (0.6, 0.4, -0.2) in body
+    axes, the fuselage rolled, pitched and yawed (a unit quaternion off every axis), turning
+    at (0.3, -0.5, 0.2) rad/s and moving at (4, -2, -5) m/s: by hand with numpy, the c.g.
+    rows are the velocity; the stroke is L - ℓ with ℓ = -(z + (R a)_z)/(R d)_z and its rate
+    (v + R (ω × a))_z / (R d)_z; the force -F R d and the body moment a × (-F d) give the
+    accelerations (Euler: J ω̇ = M - ω × J ω); the gear's work rate is F (R d) · v_attach. A
+    gear whose axis lies level in ground axes does not touch: stroke -1 m, rate 0."""
+    from lgmodels.components.crash_gear import GearState
+    from lgmodels.laws.rotation import quat_to_matrix
+
+    q = np.array([0.9, 0.2, -0.3, 0.25])
+    q /= np.linalg.norm(q)
+    a, axis = np.array([0.6, 0.4, -0.2]), np.array([0.2, -0.3, -1.0])
+    d = axis / np.linalg.norm(axis)
+    gear = GearSpring("g", tuple(a), tuple(axis), 0.8, ConstantCrush(30e3, 0.6))
+    model = crash((gear,), attitude=q, height=0.9)
+    y = model.initial_state().astype(float)
+    v, w = np.array([4.0, -2.0, -5.0]), np.array([0.3, -0.5, 0.2])
+    y[7:10], y[10:13] = v, w
+    rot = quat_to_matrix(q)
+    dw = rot @ d
+    y[2] = -0.6 * dw[2] - (rot @ a)[2]                    # the c.g. height at 0.2 m stroke
+    ell = -(y[2] + (rot @ a)[2]) / dw[2]
+    v_att = v + rot @ np.cross(w, a)
+    stroke, rate = 0.8 - ell, v_att[2] / dw[2]
+    assert 0.0 < stroke < 0.6 and rate > 0.0                 # crushing
+    np.testing.assert_allclose(model.gear_kinematics(y)[0], (stroke, rate), rtol=1e-12)
+    out = model.derivatives(y, [GearState()])
+    np.testing.assert_allclose(out[0:3], v, rtol=1e-12)
+    f_world = np.array([0.0, 0.0, -M * u.g0]) - 30e3 * dw
+    np.testing.assert_allclose(out[7:10], f_world / M, rtol=1e-12, atol=1e-9)
+    moment = np.cross(a, -30e3 * d)
+    jw = J @ w
+    np.testing.assert_allclose(out[10:13], np.linalg.solve(J, moment - np.cross(w, jw)),
+                               rtol=1e-10, atol=1e-9)
+    assert out[13] == pytest.approx(30e3 * dw @ v_att, rel=1e-12)
+    level = GearSpring("level", tuple(a), tuple(rot.T @ np.array([1.0, 0.0, 0.0])), 0.8,
+                       ConstantCrush(30e3, 0.6))
+    flat = crash((level,), attitude=q, height=0.9)
+    assert flat.gear_kinematics(y[:13].tolist() + [0.0, 0.0])[0] == (-1.0, 0.0)
+
+
+def test_each_gear_reads_and_writes_its_own_work_and_oleo_rows():
+    """Two two-stage gears in general position (turning, moving sideways), the second one's
+    oleo 5 cm in and 123 J of work done (not equal, so rows cannot be swapped unseen): the
+    two-gear model's work and oleo rates of each gear are those of a model with that gear
+    alone at the same body state, gear work and oleo stroke."""
+    from lgmodels.components.crash_gear import GearState, TwoStageCrashGear
+
+    law = TwoStageCrashGear(stiffness=1e5, damping=2e4, oleo_stroke=0.3, pin_force=60e3,
+                            crush_force=50e3, crush_stroke=0.4)
+    q = np.array([0.98, 0.05, -0.08, 0.15])              # tilted less: both gears touch
+    q /= np.linalg.norm(q)
+    gears = (GearSpring("a", (0.6, 0.4, -0.2), (0.2, -0.3, -1.0), 0.8, law),
+             GearSpring("b", (-0.5, -0.3, -0.2), (-0.1, 0.2, -1.0), 0.8, law))
+    both = crash(gears, attitude=q)
+    body = both.initial_state()[:13].astype(float)
+    body[2], body[7:10], body[10:13] = 0.7, (4.0, -2.0, -5.0), (0.3, -0.5, 0.2)
+    work, oleo = (10.0, 123.0), (0.02, 0.05)
+    out = both.derivatives(np.concatenate([body, work, oleo]), [GearState(), GearState()])
+    assert all(s > 0.0 for s, _ in both.gear_kinematics(np.concatenate([body, work, oleo])))
+    for i, g in enumerate(gears):
+        alone = crash((g,), attitude=q).derivatives(
+            np.concatenate([body, [work[i]], [oleo[i]]]), [GearState()])
+        assert out[13 + i] == pytest.approx(alone[13], rel=1e-12)
+        assert out[15 + i] == pytest.approx(alone[14], rel=1e-12)
+        assert abs(alone[14]) > 1e-3
