@@ -130,6 +130,8 @@ SCOPE: dict[str, list[str]] = {
     "lgmodels/sim/trailing_arm.py": [
         "lgmodels.sim.trailing_arm.xǁTrailingArmGearǁlever_inertia*",
         "lgmodels.sim.trailing_arm.xǁTrailingArmGearǁ_rhs*",
+        "lgmodels.sim.trailing_arm.xǁTrailingArmGearǁ_reference_rhs*",
+        "lgmodels.sim.trailing_arm.x__scene_loop*",
         "lgmodels.sim.trailing_arm.xǁTrailingArmGearǁ_ground*",
         "lgmodels.sim.trailing_arm.xǁTrailingArmGearǁ_split_strut*",
         "lgmodels.sim.trailing_arm.x__build_scene*", "lgmodels.sim.trailing_arm.x__run_scene*",
