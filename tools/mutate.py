@@ -506,6 +506,21 @@ EQUIVALENT: dict[str, str] = {
     **{f"lgmodels.sim.crash.x__integrate__mutmut_{i}":
        "the pin-step guard `<= 0` / `< 1` for `< 0`: the pins change once (False to True, "
        "never back), so the step is written once either way" for i in (118, 119)},
+    # (15 Dec 2026, 00:41-00:43: the last four of its loop; the other 11 are killed by
+    # tests/sim/test_crash_mutants.py's loop tests)
+    "lgmodels.sim.crash.x__integrate__mutmut_42":
+        "n = 1 for 0 before the loop: the loop runs at least once (range(steps + 1), steps >= 0)"
+        " and sets n = k + 1 before either break, so the initial n is never read",
+    "lgmodels.sim.crash.x__integrate__mutmut_44":
+        "a no-mismatch mark of -2 for -1: read only as `>= 0`, here and in run() (its only "
+        "caller besides the compiled-equals-Python test, which compares both paths alike)",
+    "lgmodels.sim.crash.x__integrate__mutmut_47":
+        "range(steps + 2) for steps + 1: every pass that does not break earlier reaches "
+        "`k == steps` and breaks, so k = steps + 1 never runs",
+    "lgmodels.sim.crash.x__integrate__mutmut_147":
+        "an RK4 step also at k = taken - 2: at k = taken - 1 y[:] = start_states[k] overwrites "
+        "the whole state, and _rk4_step writes only y and its scratch rows (each written "
+        "before it is read), never the pins (the restart test's states stay bit-equal)",
     **{f"lgmodels.sim.crash.xǁRigidCrashǁderivatives__mutmut_{i}":
        "no float dtype on the state: every caller hands a float state (initial_state, the "
        "integrator's stages)" for i in (4, 6)},

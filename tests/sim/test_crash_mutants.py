@@ -165,3 +165,109 @@ def test_each_gear_reads_and_writes_its_own_work_and_oleo_rows():
         assert out[13 + i] == pytest.approx(alone[13], rel=1e-12)
         assert out[15 + i] == pytest.approx(alone[14], rel=1e-12)
         assert abs(alone[14]) > 1e-3
+
+
+# -- the integration loop (_integrate): its record, its bounds and its restart ---------------
+def test_a_steady_spin_records_the_closed_form_unit_quaternion_every_step():
+    """Torque-free spin of a spherical body (J = 1000 I kg m^2: every axis principal) at
+    ω = (8, -5, 4) rad/s, |ω| h = 0.1 per step (h = 10 ms): the attitude is the closed form
+    q(t) = (cos(|ω| t / 2), sin(|ω| t / 2) ω / |ω|), all four components away from 0 (RK4's
+    phase error measured 1.0e-7 after 50 steps, band 1e-6); the recorded quaternion is the
+    normalised one, unit to 1e-14 at every step (an RK4 step alone drifts the norm by about
+    1.3e-10, measured), and the c.g. flies on at its 1.5 m/s forward speed without gravity."""
+    w = np.array([8.0, -5.0, 4.0])
+    r = crash((), inertia=np.eye(3) * 1000.0, omega=tuple(w), velocity=(1.5, -0.5, -5.0),
+              gravity=0.0, lower_surface=np.zeros((0, 3)), duration=0.5, dt=1e-2).run()
+    q = r.quaternion
+    np.testing.assert_allclose(np.linalg.norm(q, axis=1), 1.0, rtol=0, atol=1e-14)
+    th = np.linalg.norm(w) * r.time
+    closed = np.column_stack([np.cos(th / 2), np.outer(np.sin(th / 2), w / np.linalg.norm(w))])
+    np.testing.assert_allclose(q, closed, rtol=0, atol=1e-6)
+    np.testing.assert_allclose(r.body_rates, np.broadcast_to(w, r.body_rates.shape), atol=1e-12)
+    np.testing.assert_allclose(r.cg_velocity, np.broadcast_to([1.5, -0.5, -5.0], (len(q), 3)),
+                               rtol=0, atol=1e-12)
+
+
+def test_the_recorded_stroke_is_the_hand_stroke_of_each_recorded_state():
+    """A gear off every axis on a fuselage rolled, pitched and yawed (no two quaternion
+    components equal) and turning: at every recorded step the gear stroke is L - ℓ, with
+    ℓ = -(z + (R a)_z) / (R d)_z from that step's state and numpy's rotation
+    (lgmodels.laws.rotation.quat_to_matrix; measured equal to 4e-16 m)."""
+    from lgmodels.laws.rotation import quat_to_matrix
+
+    q = np.array([0.95, 0.1, -0.2, 0.15])
+    q /= np.linalg.norm(q)
+    a, axis = np.array([0.6, 0.4, -0.2]), np.array([0.2, -0.3, -1.0])
+    d = axis / np.linalg.norm(axis)
+    gear = GearSpring("g", tuple(a), tuple(axis), 0.8, ConstantCrush(30e3, 0.6))
+    r = crash((gear,), attitude=q, omega=(0.3, -0.5, 0.2), velocity=(4.0, -2.0, -5.0),
+              duration=0.05).run()
+    assert len(r.time) == 501
+    hand = [0.8 + (y[2] + (quat_to_matrix(y[3:7]) @ a)[2]) / (quat_to_matrix(y[3:7]) @ d)[2]
+            for y in r.states]
+    np.testing.assert_allclose(r.gear_stroke[:, 0], hand, rtol=0, atol=1e-12)
+    assert np.ptp(hand) > 0.2                              # the body falls 0.25 m meanwhile
+
+
+def test_a_run_without_contact_ends_at_its_duration_with_every_step():
+    """No fuselage contact (no lower-surface points): the record holds t = 0, h, ..., the
+    duration, steps + 1 rows (0.3 s at 1 ms: 301)."""
+    r = crash((), lower_surface=np.zeros((0, 3)), duration=0.3, dt=1e-3).run()
+    assert len(r.time) == 301 and r.time[-1] == pytest.approx(0.3, rel=1e-12)
+    assert not r.reached_fuselage_contact
+    np.testing.assert_allclose(r.cg_vertical_velocity, -5.0 - u.g0 * r.time, rtol=1e-12)
+
+
+def test_a_point_exactly_on_the_plane_is_contact_and_ends_the_run_there():
+    """Constant descent at 1 m/s without gravity and h = 0.75 s (h / 6 = 0.125 exact, so
+    every RK4 step moves the c.g. by exactly -0.75 m): the lowest point starts 2.25 m up
+    and reaches Z = 0 exactly at the third step; the plane itself is contact (as the
+    record's own test z <= 0), so the run ends at that step: 4 rows, t = 2.25 s."""
+    r = crash((), gravity=0.0, velocity=(0.0, 0.0, -1.0), height=2.75, dt=0.75, duration=7.5,
+              lower_surface=np.array([[0.0, 0.0, -0.5]])).run()
+    np.testing.assert_array_equal(r.time, [0.0, 0.75, 1.5, 2.25])
+    np.testing.assert_array_equal(r.cg_position[:, 2], [2.75, 2.0, 1.25, 0.5])
+    assert r.reached_fuselage_contact and r.fuselage_contact == 2.25
+    assert r.contact_point == 0
+
+
+def test_the_recorded_force_after_the_pins_shear_is_the_crush_strength():
+    """A two-stage gear at 8 m/s (oleo damping 2e4 N s/m: 160 kN at touchdown, pins at
+    60 kN): once the pins have sheared, every recorded step at which the honeycomb goes on
+    crushing (stroke - oleo grows to the next step, short of its 0.4 m) records the crush
+    strength 50 kN exactly (954 such steps, measured); the law with the pins intact would
+    give the oleo's force there, about 160 kN."""
+    from lgmodels.components.crash_gear import TwoStageCrashGear
+
+    law = TwoStageCrashGear(stiffness=1e5, damping=2e4, oleo_stroke=0.3, pin_force=60e3,
+                            crush_force=50e3, crush_stroke=0.4)
+    gear = GearSpring("main", (0.0, 0.0, -0.2), (0.0, 0.0, -1.0), 0.8, law)
+    res = crash((gear,), velocity=(0.0, 0.0, -8.0), lower_surface=np.zeros((0, 3))).run()
+    f = res.gear_force[:, 0]
+    crushed = res.gear_stroke[:, 0] - res.oleo_stroke("main")
+    k_pin = int(round(res.pin_times[0] / res.crash.dt))
+    step = np.arange(len(f) - 1)
+    crushing = (step > k_pin) & (np.diff(crushed) > 1e-9) & (crushed[:-1] < 0.39)
+    assert crushing.sum() > 500
+    np.testing.assert_array_equal(f[:-1][crushing], 50e3)
+
+
+def test_a_restart_names_the_first_step_whose_gear_forces_differ():
+    """A restart from a run whose second gear was 1 mm long: with that gear 0.9 m long it
+    touches at t = 0 (its attachment 0.8 m above the plane), so the forces differ from the
+    first step on (t = 0 s); 0.7 m long it first carries load at step 209 (t = 0.0209 s),
+    the step the error names when steps past it are taken."""
+    main = GearSpring("centre", (0.0, 0.0, -0.2), (0.0, 0.0, -1.0), 0.8, ConstantCrush(30e3, 0.7))
+
+    def side(length):
+        return GearSpring("side", (1.0, 0.0, -0.2), (0.0, 0.0, -1.0), length,
+                          ConstantCrush(10e3, 0.3))
+
+    probe = crash((main, side(1e-3)), duration=0.05).run()
+    with pytest.raises(ValueError, match=r"differ from the start run at t = 0 s "):
+        crash((main, side(0.9))).run(start=probe, until=0.02)
+    model = crash((main, side(0.7)))
+    first = int(np.flatnonzero(model.run().gear_force[:, 1] > 0.0)[0])
+    assert first == 209
+    with pytest.raises(ValueError, match=r"differ from the start run at t = 0\.0209 s "):
+        model.run(start=probe, until=0.03)
