@@ -112,7 +112,9 @@ def test_shear_pins_then_crush():
     assert res.gear_states[0] == GearState(pins_sheared=True)
     f = res.gear_force[:, 0]
     crushing = (res.cg_vertical_velocity < -1.0) & (np.arange(len(f)) > 5)
-    assert np.allclose(f[crushing & (f < 55e3)], 50e3, rtol=1e-9)
+    crush_steps = crushing & (f < 55e3)
+    assert crush_steps.sum() > 100        # not an empty selection (np.allclose of nothing is True)
+    assert np.allclose(f[crush_steps], 50e3, rtol=1e-9)
     assert res.audit.rel_error < 1e-6
 
 
