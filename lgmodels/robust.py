@@ -31,6 +31,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
+import time
 import zlib
 from dataclasses import dataclass
 
@@ -125,12 +126,17 @@ def evaluate(build, assumptions, *, lhs: int, seed: int, scheduler: str | None =
     """
     from lgmodels.sweep import run_sweep
 
+    t0 = time.process_time()
     record = build(assumptions)
     design = scenario_design(assumptions, lhs=lhs, seed=seed)
+    # shortest sweep first where several studies share one cluster (lgmodels reproduce, nbval):
+    # a queued scenario of the study whose sweep should cost least (its scenarios times the
+    # nominal build's CPU time) is taken first, which shortens the mean notebook's wait
+    expected = len(design) * (time.process_time() - t0)
     # one scenario per task: the scheduler gives a free worker the next one (scenarios differ
     # up to 10x in cost, and one batch per worker left one of two with the costly half)
     sweep = run_sweep(functools.partial(_run_scenario, build, assumptions), design,
-                      scheduler=scheduler, progress=progress, batch_size=1)
+                      scheduler=scheduler, progress=progress, batch_size=1, priority=-expected)
     robust = RobustRecord(record, sweep.table, type(assumptions).ranges(), assumptions)
     robust.judge()
     return robust

@@ -355,7 +355,7 @@ def _run_synchronous(model, inputs: list[dict], progress: bool) -> list[dict]:
 
 
 def _run_on_cluster(client, model, inputs: list[dict], batch_size: int, timeout: float | None,
-                    progress: bool) -> list[dict]:
+                    progress: bool, priority: float = 0.0) -> list[dict]:
     """Every run's output; a batch whose worker dies or that overruns is re-run one run at a
     time, so only the run that kills its worker or hangs is recorded as failed."""
     import collections
@@ -390,7 +390,8 @@ def _run_on_cluster(client, model, inputs: list[dict], batch_size: int, timeout:
     suspects = collections.deque()   # single runs whose worker died: re-run each alone
 
     def submit(runs: list[int]) -> None:
-        fut = client.submit(_run_batch, model, [inputs[i] for i in runs], pure=False)
+        fut = client.submit(_run_batch, model, [inputs[i] for i in runs], pure=False,
+                            priority=priority)
         flying[fut] = (runs, time.monotonic())
 
     if timeout is not None:
@@ -451,7 +452,7 @@ def run_sweep(model, design: pd.DataFrame, *, scheduler: str | None = None,
               n_workers: int | None = None, max_runs: int = MAX_RUNS,
               confirm: bool = False, progress: bool = True,
               batch_size: int = 25, timeout: float | None = None,
-              connect_timeout: float = CONNECT_TIMEOUT) -> SweepResult:
+              connect_timeout: float = CONNECT_TIMEOUT, priority: float = 0.0) -> SweepResult:
     """Run ``model(**inputs)`` for every row of ``design`` on a Dask cluster, or in-process.
 
     Which scheduler: ``"synchronous"`` runs in this process, one run after another, with no
@@ -480,6 +481,8 @@ def run_sweep(model, design: pd.DataFrame, *, scheduler: str | None = None,
     progress : bool, show a progress bar; batch_size : int [-] runs per Dask task
     timeout : float [s]  per run (default none); connect_timeout : float [s]  to reach a
               scheduler at an address
+    priority : float [-]  Dask's task priority (higher runs first): where several sweeps share
+               one cluster, a queued run of the sweep with the higher priority is taken first
 
     Returns
     -------
@@ -512,7 +515,8 @@ def run_sweep(model, design: pd.DataFrame, *, scheduler: str | None = None,
             else _local_client(n_workers)
         try:
             workers = len(client.scheduler_info(n_workers=-1)["workers"])
-            outputs = _run_on_cluster(client, model, inputs, int(batch_size), timeout, progress)
+            outputs = _run_on_cluster(client, model, inputs, int(batch_size), timeout, progress,
+                                      priority)
         finally:
             client.close()
             if cluster is not None:
