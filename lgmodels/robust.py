@@ -126,18 +126,25 @@ def evaluate(build, assumptions, *, lhs: int, seed: int, scheduler: str | None =
     """
     from lgmodels.sweep import run_sweep
 
-    t0 = time.process_time()
     record = build(assumptions)
     design = scenario_design(assumptions, lhs=lhs, seed=seed)
-    # shortest sweep first where several studies share one cluster (lgmodels reproduce, nbval):
-    # a queued scenario of the study whose sweep should cost least (its scenarios times the
-    # nominal build's CPU time) is taken first, which shortens the mean notebook's wait
-    expected = len(design) * (time.process_time() - t0)
-    # one scenario per task: the scheduler gives a free worker the next one (scenarios differ
-    # up to 10x in cost, and one batch per worker left one of two with the costly half)
-    sweep = run_sweep(functools.partial(_run_scenario, build, assumptions), design,
-                      scheduler=scheduler, progress=progress, batch_size=1, priority=-expected)
-    robust = RobustRecord(record, sweep.table, type(assumptions).ranges(), assumptions)
+    runner = functools.partial(_run_scenario, build, assumptions)
+    # the first scenario runs here, timed: shortest sweep first where several studies share one
+    # cluster (lgmodels reproduce, nbval): the others go with priority minus their expected cost
+    # (their number times this one's CPU time), so a short study's queued scenarios are taken
+    # before a long one's (the nominal build is no measure: the study has memoised its runs)
+    t0 = time.process_time()
+    first = run_sweep(runner, design.iloc[:1], scheduler="synchronous", progress=False)
+    tables = [first.table]
+    if len(design) > 1:
+        expected = (len(design) - 1) * (time.process_time() - t0)
+        # one scenario per task: the scheduler gives a free worker the next one (scenarios
+        # differ up to 10x in cost, and one batch per worker left one of two with the costly half)
+        tables.append(run_sweep(runner, design.iloc[1:], scheduler=scheduler, progress=progress,
+                                batch_size=1, priority=-expected).table)
+    table = pd.concat(tables, ignore_index=True).sort_values("run", kind="stable")
+    robust = RobustRecord(record, table.reset_index(drop=True), type(assumptions).ranges(),
+                          assumptions)
     robust.judge()
     return robust
 
