@@ -246,3 +246,24 @@ def test_adding_an_assumption_leaves_the_other_hypercube_columns_where_they_were
     np.testing.assert_allclose(fractions, expected, rtol=0, atol=1e-12)
     # one value in each sixth of the range
     assert sorted((expected * 6).astype(int)) == list(range(6))
+
+
+def test_evaluate_runs_one_scenario_here_and_gives_the_others_minus_their_expected_cost(monkeypatch):
+    """Shortest sweep first on a shared cluster: priority = -(scenarios left) x (first one's CPU)."""
+    import lgmodels.sweep as sweep
+    from lgmodels.robust import evaluate
+
+    calls = []
+    real = sweep.run_sweep
+
+    def spy(model, design, **kw):
+        calls.append((len(design), kw.get("scheduler"), kw.get("priority", 0.0)))
+        return real(model, design, **{**kw, "scheduler": "synchronous"})
+
+    monkeypatch.setattr(sweep, "run_sweep", spy)
+    robust = evaluate(toy_build, Toy(), lhs=3, seed=1)
+    n = len(scenario_design(Toy(), lhs=3, seed=1))
+    assert [c[:2] for c in calls] == [(1, "synchronous"), (n - 1, None)]
+    assert calls[0][2] == 0.0 and calls[1][2] <= 0.0
+    assert list(robust.scenarios["run"]) == list(range(n))          # one table, in run order
+    assert robust.record.row("near")["status"] == judged(lhs=3).record.row("near")["status"]
