@@ -129,7 +129,6 @@ SCOPE: dict[str, list[str]] = {
         "lgmodels.sim.crash.xǁCrashResultǁaudit*", "lgmodels.sim.crash.xǁCrashResultǁgear_work*"],
     "lgmodels/sim/trailing_arm.py": [
         "lgmodels.sim.trailing_arm.xǁTrailingArmGearǁlever_inertia*",
-        "lgmodels.sim.trailing_arm.xǁTrailingArmGearǁ_rhs*",
         "lgmodels.sim.trailing_arm.xǁTrailingArmGearǁ_reference_rhs*",
         "lgmodels.sim.trailing_arm.x__scene_loop*",
         "lgmodels.sim.trailing_arm.xǁTrailingArmGearǁ_ground*",

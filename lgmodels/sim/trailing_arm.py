@@ -182,10 +182,6 @@ class TrailingArmGear:
                                    stop_damping=s.stop_damping / n)
 
     # -- scipy reference -------------------------------------------------------------
-    def _rhs(self, t, q):
-        """The reference's right-hand side at ``t`` [s], ``q`` (see :meth:`_reference_rhs`)."""
-        return self._reference_rhs()(t, q)
-
     def _reference_rhs(self):
         """``rhs(t, q)`` of the two-coordinate reference, q = (y [m], phi [rad], vy [m/s],
         w [rad/s], dissipated energy [J]): Lagrange's equations of the runner and the lever
