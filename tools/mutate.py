@@ -95,7 +95,8 @@ MODULE_TESTS: dict[str, list[str]] = {
                                    "tests/sim/test_cantilever_closed_form.py"],
     "lgmodels/sim/crash.py": ["tests/sim/test_crash.py", "tests/sim/test_crash_mutants.py"],
     "lgmodels/sim/trailing_arm.py": ["tests/sim/test_trailing_arm.py",
-                                     "tests/sim/test_trailing_arm_reference.py"],
+                                     "tests/sim/test_trailing_arm_reference.py",
+                                     "tests/sim/test_trailing_arm_mutants.py"],
     # the drop's own checks only: its kernels at a hand-valued state, the sampled efficiency,
     # audit and reaction factor, the free-fall start, the closed form through the rebound
     # (test_drop.py and test_integrate.py under NUMBA_DISABLE_JIT, instrumented, took more than
@@ -359,16 +360,34 @@ EQUIVALENT: dict[str, str] = {
         "a groove 11 m up for 10: the runner moves centimetres",
     "lgmodels.sim.trailing_arm.x__build_scene__mutmut_67":
         "the runner held on the groove at (0, 1) for its origin: it never turns (infinite moment), so every point of it keeps x = 0 alike",
-    "lgmodels.sim.trailing_arm.x__run_scene__mutmut_48":
-        "top_x - xb for + xb: the runner stays at x = 0 on its vertical groove",
+    "lgmodels.sim.trailing_arm.x__run_scene__mutmut_11":
+        "dtype None (or none) on p's list of Python floats and ints gives float64: the same array (measured: linear, oleo and 40-element gears)",
+    "lgmodels.sim.trailing_arm.x__run_scene__mutmut_13":
+        "dtype None (or none) on p's list of Python floats and ints gives float64: the same array (measured: linear, oleo and 40-element gears)",
+    "lgmodels.sim.trailing_arm.x__run_scene__mutmut_21":
+        "dtype None (or none) on the strut's kernel_params, float() each, gives float64: the same array (measured: linear, oleo, split)",
+    "lgmodels.sim.trailing_arm.x__run_scene__mutmut_23":
+        "dtype None (or none) on the strut's kernel_params, float() each, gives float64: the same array (measured: linear, oleo, split)",
+    "lgmodels.sim.trailing_arm.x__run_scene__mutmut_26":
+        "dtype None (or none) on the tyre's kernel_params, float() each, gives float64: the same array (measured)",
+    "lgmodels.sim.trailing_arm.x__run_scene__mutmut_28":
+        "dtype None (or none) on the tyre's kernel_params, float() each, gives float64: the same array (measured)",
+    "lgmodels.sim.trailing_arm.x__run_scene__mutmut_62":
+        "the Python path's step lambda ignores its space argument: 0, None and 1 alike",
     "lgmodels.sim.trailing_arm.x__run_scene__mutmut_75":
-        "vbx + vxb for - vxb: the runner's x velocity is 0 on its vertical groove",
-    "lgmodels.sim.trailing_arm.x__run_scene__mutmut_107":
-        "- vxb dt for + vxb dt: the runner's x velocity is 0 on its vertical groove",
-    "lgmodels.sim.trailing_arm.x__run_scene__mutmut_108":
-        "vxb / dt for vxb dt: the runner's x velocity is 0 on its vertical groove",
-    "lgmodels.sim.trailing_arm.x__run_scene__mutmut_140":
-        "+fx for -fx on the runner: the vertical groove takes any horizontal force on it",
+        "the Python path's step lambda ignores its space argument: 0, None and 1 alike",
+    "lgmodels.sim.trailing_arm.xǁLinkageResultǁ_build__mutmut_15":
+        "+lc sin(phi) w for -: vcx enters only as vcx**2 in kin, and (-a)**2 is a**2 bit for bit",
+    "lgmodels.sim.trailing_arm.xǁLinkageResultǁ_build__mutmut_64":
+        "+ stored_energy(0.0) for -: it is exactly 0.0 for both struts (energy from zero stroke; measured linear and oleo), and x + 0.0 is x - 0.0",
+    "lgmodels.sim.trailing_arm.xǁLinkageResultǁ_build__mutmut_136":
+        "f_t and f_s reach _build as float64 arrays from both engines (measured): np.asarray with dtype None or none returns them unchanged",
+    "lgmodels.sim.trailing_arm.xǁLinkageResultǁ_build__mutmut_138":
+        "f_t and f_s reach _build as float64 arrays from both engines (measured): np.asarray with dtype None or none returns them unchanged",
+    "lgmodels.sim.trailing_arm.xǁLinkageResultǁ_build__mutmut_140":
+        "f_t and f_s reach _build as float64 arrays from both engines (measured): np.asarray with dtype None or none returns them unchanged",
+    "lgmodels.sim.trailing_arm.xǁLinkageResultǁ_build__mutmut_142":
+        "f_t and f_s reach _build as float64 arrays from both engines (measured): np.asarray with dtype None or none returns them unchanged",
     "lgmodels.sim.crash.x__normalised__mutmut_20":
         "q1 n for q1 / n: after an RK4 step of a unit quaternion n = 1 to about 1e-13, "
         "and the next step normalises again",
