@@ -183,6 +183,9 @@ _MONOTONE = ("a wider bracket for the touchdown stroke: the force rises with the
 #: surviving mutant -> why it cannot change any result (reviewed by hand; a name no longer
 #: produced, after a source change, simply drops out, and a new survivor shows unexplained)
 EQUIVALENT: dict[str, str] = {
+    "lgmodels.sim._skid_jit.x_pack__mutmut_6":
+        "astype(None) is astype(float64) (numpy's default dtype): the concatenated floats are "
+        "float64 either way (checked: identical array and dtype)",
     "lgmodels.laws._xp.x_maximum__mutmut_4":
         "`>=` for `>`: at a == b either operand is the same value",
     "lgmodels.laws._xp.x_minimum__mutmut_4":

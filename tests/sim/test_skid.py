@@ -91,3 +91,20 @@ def test_the_compiled_steps_between_samples_are_the_python_loops_steps(monkeypat
     for k in slow.moments:
         np.testing.assert_array_equal(fast.moments[k], slow.moments[k])
     assert np.max(fast.normal) > 0.0
+
+
+def test_the_clamps_carry_more_than_the_fuselage_weight_at_the_impact():
+    """Newton on the fuselage: while the skids decelerate it, the only forces on it besides its
+    weight are the clamp (pin) loads and the dampers', so at the peak deceleration the clamp
+    loads' sum exceeds its weight minus the dampers' (a lower bound a clamp record scaled by dt^2
+    or lost to NaN cannot meet), and stays below the drop's peak ground load (the tubes' masses
+    are 1 % of the drop's)."""
+    r = p.gear(duration=0.06).run()
+    g = r.gear
+    clamps = np.sum(np.abs(r.clamp_force), axis=1)
+    assert np.all(np.isfinite(clamps))
+    weight = g.fuselage_mass * g.gravity
+    dampers = np.max(np.sum(np.abs(r.damper_force), axis=1)) if r.damper_force.size else 0.0
+    assert np.max(clamps) > weight - dampers
+    ground = np.max(np.sum(r.normal, axis=1))
+    assert np.max(clamps) < 2.0 * ground

@@ -157,7 +157,7 @@ def test_store_sample_hand_values():
     elastic energy and the works (dampers and hinge damping summed)."""
     state = _state([[0.0, 0.4, 1.2, 0.5, -2.0, 0.1], [0.2, 0.1, -0.003, 1.0, -0.5, 2.0],
                     [0.0, -0.1, 0.01, 0.0, 0.3, -1.0]])
-    out = np.array([5500.0, 0.0, -2200.0, 0.0, 4.0, -37.0, 12.0])
+    out = np.array([5500.0, 3100.0, -2200.0, 900.0, 4.0, -37.0, 12.0])   # both skids loaded
     work = np.array([1.5, 0.25, 3.0, 0.75, 2.0])
     moment, stiffness = np.array([200.0, -300.0, 50.0]), np.array([1e4, 2e4, 5e3])
     acc = np.array([0.01, 0.02, 0.04])
@@ -172,8 +172,8 @@ def test_store_sample_hand_values():
                     pen, normal, fric, damper, moments, plastic, audit)
     np.testing.assert_allclose(cg[1], [0.4, 1.2, -2.0])
     np.testing.assert_allclose(pen[1], [0.003, -0.01])
-    np.testing.assert_allclose(normal[1], [5500.0, 0.0])
-    np.testing.assert_allclose(fric[1], [-2200.0, 0.0])
+    np.testing.assert_allclose(normal[1], [5500.0, 3100.0])
+    np.testing.assert_allclose(fric[1], [-2200.0, 900.0])
     np.testing.assert_allclose(damper[1], [-37.0, 12.0])
     np.testing.assert_allclose(moments[:, 1], [50.0, 200.0])
     np.testing.assert_allclose(plastic[1], [0.04, 0.03])
@@ -264,3 +264,29 @@ def test_a_gear_without_probes_runs_and_hands_the_kernel_integer_indices(monkeyp
     r = gear.run()
     assert r.moments == {} and len(r.time) == round(0.004 / gear.record_step) + 1
     assert seen and all(np.issubdtype(d, np.integer) for row in seen for d in row)
+
+
+def test_two_dampers_on_one_loaded_segment_add_to_its_loads_and_the_fuselage_carries_their_sum():
+    """Damper loads accumulate: on a segment that already carries hinge and soil loads, two
+    dampers add to them, and the fuselage (which carries nothing else) takes the sum of their
+    reactions; their dissipated energies add (each damper alone as the reference)."""
+    state = _state([[0.05, 0.1, 1.0, 0.2, -0.5, 0.3],          # fuselage
+                    [0.3, 0.4, 0.2, -0.1, -1.5, 0.8]])         # a tube segment
+    dampers = np.array([[0.02, 0.01, 0.3, -0.1, 800.0], [-0.03, 0.02, -0.2, -0.15, 1500.0]])
+    rows = np.array([1, 1])
+    loaded = np.array([[0.0, 0.0, 0.0], [12.0, -7.0, 0.5]])   # the segment's loads so far
+
+    def run(which, forces):
+        forces = forces.copy()
+        out = np.zeros(sj.OUT_DAMPERS + len(which))
+        energy = sj._dampers(state, forces, 0, rows[which], dampers[which], DT, out)
+        return forces, energy, out[sj.OUT_DAMPERS:]
+
+    both, e_both, f_both = run([0, 1], loaded)
+    one, e_one, f_one = run([0], np.zeros((2, 3)))
+    two, e_two, f_two = run([1], np.zeros((2, 3)))
+    assert abs(f_one[0]) > 1.0 and abs(f_two[0]) > 1.0          # both dampers work
+    np.testing.assert_allclose(f_both, [f_one[0], f_two[0]], rtol=1e-14)
+    np.testing.assert_allclose(both[1], loaded[1] + one[1] + two[1], rtol=1e-13)
+    np.testing.assert_allclose(both[0], one[0] + two[0], rtol=1e-13)
+    assert e_both == pytest.approx(e_one + e_two, rel=1e-13)
