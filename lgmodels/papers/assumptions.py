@@ -84,6 +84,25 @@ class AssumptionSet:
             out[name] = rng
         return out
 
+    def level(self, name: str) -> int:
+        """The index of assumption ``name``'s value among its range's sorted ``levels``.
+
+        Parameters
+        ----------
+        name : str, a discrete assumption (a reading of the paper: its ``Range`` has ``levels``)
+
+        Raises
+        ------
+        ValueError  if the value is not one of its levels (a bool is no level)
+        """
+        rng = self.ranges()[name]
+        levels, value = sorted(rng.levels), getattr(self, name)
+        if isinstance(value, bool) or value not in levels:
+            unit = rng.unit or "-"
+            raise ValueError(f"{name} = {value!r} [{unit}] must be "
+                             f"{' or '.join(f'{v:g}' for v in levels)}")
+        return levels.index(value)
+
     def table(self):
         """The assumptions as a DataFrame (assumption, value, low, high, source, reason)."""
         import pandas as pd

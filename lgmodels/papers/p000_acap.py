@@ -360,14 +360,6 @@ def _indexed(q: QuotedValues | None):
 
 
 # -- the model ---------------------------------------------------------------------------
-def _reading(a: Assumptions, name: str, readings: tuple) -> int:
-    """The index ``a.<name>`` into ``readings``, checked."""
-    i = getattr(a, name)
-    if isinstance(i, bool) or i not in range(len(readings)):
-        raise ValueError(f"{name} = {i!r} [-]: an index into {readings!r}")
-    return i
-
-
 def mass_properties(q: QuotedValues, a: Assumptions) -> tuple[float, float, float]:
     """Mass [kg], c.g. station [m] and c.g. water line [m] under ``a.mass_properties``.
 
@@ -375,7 +367,7 @@ def mass_properties(q: QuotedValues, a: Assumptions) -> tuple[float, float, floa
     ----------
     q : QuotedValues; a : Assumptions  (``mass_properties``: index into :data:`MASS_PROPERTIES`)
     """
-    i = _reading(a, "mass_properties", tuple(name for name, _ in MASS_PROPERTIES))
+    i = a.level("mass_properties")
     return tuple(q.si(key) for key in MASS_PROPERTIES[i][1])
 
 
@@ -414,7 +406,7 @@ def nose_force(q: QuotedValues, a: Assumptions) -> float:
     q : QuotedValues; a : Assumptions  (``nose_force_reading``: index into
         :data:`NOSE_FORCE_READINGS`)
     """
-    i = _reading(a, "nose_force_reading", tuple(name for name, _ in NOSE_FORCE_READINGS))
+    i = a.level("nose_force_reading")
     return q.si(NOSE_FORCE_READINGS[i][1])
 
 
@@ -433,7 +425,7 @@ def direction_as_read(rotation: float, stated: float, a: Assumptions) -> float:
     stated : float [rad] the text's 6.25 deg
     a : Assumptions  (``direction_reading``: index into :data:`DIRECTION_READINGS`)
     """
-    if _reading(a, "direction_reading", DIRECTION_READINGS) == 1:
+    if a.level("direction_reading") == 1:
         return rotation
     return stated + abs(rotation - stated)
 
@@ -448,7 +440,7 @@ def element_count(q: QuotedValues, a: Assumptions) -> float:
         :data:`ELEMENT_READINGS`)
     """
     listed = sum(q.si(f"statements/n_{kind}") for kind in ("beam", "quad", "tria"))
-    with_impact = _reading(a, "elements_reading", ELEMENT_READINGS) == 0
+    with_impact = a.level("elements_reading") == 0
     return listed + (q.si("statements/n_impact") if with_impact else 0.0)
 
 

@@ -228,10 +228,7 @@ def _reading(a: Assumptions, name: str) -> bool:
     ------
     ValueError  if the reading is neither 0 nor 1
     """
-    value = getattr(a, name)
-    if value not in (0.0, 1.0):
-        raise ValueError(f"{name} = {value!r} [-] must be 0 or 1")
-    return value == 1.0
+    return a.level(name) == 1
 
 
 def _paper_gap(q: QuotedValues, test: str, sim: str, over: str) -> float:

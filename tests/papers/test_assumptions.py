@@ -1,0 +1,25 @@
+"""AssumptionSet: a discrete assumption's level, checked against its range."""
+
+import pytest
+
+
+def test_level_is_the_index_of_a_discrete_assumptions_value_among_its_levels():
+    from dataclasses import dataclass, replace
+
+    from lgmodels.papers.assumptions import AssumptionSet, Range
+
+    @dataclass(frozen=True)
+    class Readings(AssumptionSet):
+        r: float = 0.0
+        s: int = 2
+        REASONS = {"r": "toy", "s": "toy"}
+        RANGES = {"r": Range(0.0, 1.0, "two readings", levels=(0.0, 1.0)),
+                  "s": Range(0, 2, "three readings", levels=(2, 0, 1))}
+
+    a = Readings()
+    assert (a.level("r"), a.level("s")) == (0, 2)
+    assert replace(a, r=1.0).level("r") == 1
+    with pytest.raises(ValueError, match=r"r = 0.5 \[-\] must be 0 or 1"):
+        replace(a, r=0.5).level("r")
+    with pytest.raises(ValueError, match="s = True"):
+        replace(a, s=True).level("s")
