@@ -166,7 +166,7 @@ def show(fig, path):
     ----------
     fig : Figure, matplotlib figure; path : Path or str, the PNG file
     """
-    fig.savefig(path, dpi=110)
+    save(fig, path)
     plt.close(fig)
     if "inline" in plt.get_backend():
         from IPython.display import Image, display
