@@ -184,14 +184,19 @@ class RobustRecord:
             out.setdefault(varied, i)
         return out
 
+    @functools.cached_property
+    def _columns(self) -> dict:
+        """``{row_id: its model values over _ok}``, filled by :meth:`_column`."""
+        return {}
+
     def _column(self, row_id: str) -> np.ndarray | None:
         """``row_id``'s model values over :attr:`_ok` as floats (NaN where none), or None."""
-        cache = self.__dict__.setdefault("_columns", {})
-        if row_id not in cache:
+        if row_id not in self._columns:
             col = ROW + row_id
-            cache[row_id] = (pd.to_numeric(self._ok[col], errors="coerce").to_numpy(dtype=float)
-                             if col in self._ok else None)
-        return cache[row_id]
+            self._columns[row_id] = (
+                pd.to_numeric(self._ok[col], errors="coerce").to_numpy(dtype=float)
+                if col in self._ok else None)
+        return self._columns[row_id]
 
     def values(self, row_id: str) -> np.ndarray:
         """Model values of ``row_id`` over the scenarios that ran (nominal excluded).

@@ -309,8 +309,6 @@ def shared_cluster(n_workers: int | None = None, modules: tuple = ()):
     except BaseException:
         # stopped (Ctrl-C reaches the workers too): their nannies' warnings while they are
         # killed are expected, and the command's promise is one line
-        import logging
-
         logging.getLogger("distributed").setLevel(logging.CRITICAL)
         raise
     finally:
